@@ -1,0 +1,44 @@
+"""The ``asc`` Typer application. Each command lives in its own module under ``cli/`` and
+registers itself on :data:`app`; heavy imports stay inside the command bodies."""
+
+from __future__ import annotations
+
+import importlib
+
+import typer
+
+from asc_sizing import __version__
+
+app = typer.Typer(
+    name="asc",
+    help="Size electric active stabilizer actuators, check bench data against the sheet, gate spec changes.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"asc-sizing {__version__}")
+        raise typer.Exit(0)
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(
+        False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
+    ),
+) -> None:
+    """Electric active stabilizer actuator sizing (exit 0 pass, 1 fail, 2 bad input or usage)."""
+
+
+# command modules, in help order; each defines its command with ``@app.command``
+COMMAND_MODULES = ("size", "schema")
+for _name in COMMAND_MODULES:
+    importlib.import_module(f"asc_sizing.cli.{_name}")
+
+
+def main() -> None:
+    app()

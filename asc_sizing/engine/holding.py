@@ -1,0 +1,61 @@
+"""Holding torque from the gear's reverse efficiency: Eqs. (16)-(19), Sec. 2.1.3-2.1.4."""
+
+from __future__ import annotations
+
+
+def active_torque_from_motor(eta_p, n, tau_m):
+    """Actuator torque the motor drives forward: Eq. (16), ``m_af1 = eta_p*n*tau_m``.
+
+    Parameters
+    ----------
+    eta_p : forward gear efficiency [-];  n : reduction ratio [-];  tau_m : motor torque [N*m]
+
+    Returns
+    -------
+    m_af1 : actuator torque [N*m]
+    """
+    return eta_p * n * tau_m
+
+
+def holding_torque_magnification(eta_p, eta_n):
+    """Return-side holding torque per unit driven torque: Eq. (17), ``m_af2/m_af1 = 1/(eta_p*eta_n)``.
+
+    Parameters
+    ----------
+    eta_p, eta_n : forward and reverse gear efficiency [-]
+
+    Returns
+    -------
+    magnification [-] (2.69 for eta_p = 0.73, eta_n = 0.51)
+    """
+    return 1.0 / (eta_p * eta_n)
+
+
+def reduced_holding_motor_torque(eta_p, eta_n, tau_m1):
+    """Motor torque that still holds the output once it is reached: Eq. (18).
+
+    ``tau_m2 = eta_p*eta_n*tau_m1`` (the current-reduction logic of Sec. 2.1.3 b).
+
+    Parameters
+    ----------
+    eta_p, eta_n : [-];  tau_m1 : motor torque while driving [N*m]
+
+    Returns
+    -------
+    tau_m2 : reduced holding motor torque [N*m]; ``tau_m2/tau_m1`` is the current ratio
+    """
+    return eta_p * eta_n * tau_m1
+
+
+def min_active_torque_for_holding(eta_p, eta_n, T_af):
+    """Least active torque that holds ``T_af`` on the return side: Eq. (19), ``m_af >= eta_p*eta_n*T_af``.
+
+    Parameters
+    ----------
+    eta_p, eta_n : [-];  T_af : actuator torque to hold (passive + active, Eq. 15) [N*m]
+
+    Returns
+    -------
+    the right-hand side ``eta_p*eta_n*T_af`` [N*m]
+    """
+    return eta_p * eta_n * T_af

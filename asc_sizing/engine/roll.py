@@ -1,0 +1,261 @@
+"""Roll moments, load transfers and actuator torques: Eqs. (1)-(15) and Fig. 4 of the paper.
+
+Every function takes floats or numpy arrays (broadcasting), so a sweep over lateral
+acceleration or beta costs no extra code. Symbols follow the paper: ``mu`` is the lateral
+acceleration [m/s^2], ``phi`` the roll angle [rad], ``W_s`` the sprung mass [kg].
+
+The paper writes the gravity term of Eqs. (1) and (4) as ``W_s*h_s*phi`` with W_s given as a
+mass (Table 1); it is a moment only with standard gravity, so these functions take ``g``
+explicitly (default 9.80665 m/s^2). With it, Eq. (12) gives the 390 N*m of Fig. 7.
+
+References
+----------
+Design and Development of Electric Active Stabilizer Suspension System, Sec. 2.1.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+G0 = 9.80665  # standard gravity [m/s^2]
+
+
+def passive_roll_gradient(W_s, h_s, K_phi_f, K_phi_r, g=G0):
+    """Roll gradient with no active moment: Eq. (1) with M_af = M_ar = 0.
+
+    ``phi / mu = W_s*h_s / (K_phi_f + K_phi_r - W_s*g*h_s)``: the gradient of a vehicle whose
+    actuators hold their angle (they then act as plain stabilizer bars), which Sec. 2.1.2 b uses
+    beyond the control range.
+
+    Parameters
+    ----------
+    W_s : sprung mass [kg]
+    h_s : roll arm, roll axis to centre of gravity [m]
+    K_phi_f, K_phi_r : front and rear roll stiffness [N*m/rad]
+    g : gravitational acceleration [m/s^2]
+
+    Returns
+    -------
+    roll gradient [rad/(m/s^2)]
+    """
+    return W_s * h_s / (K_phi_f + K_phi_r - W_s * g * h_s)
+
+
+def target_roll_angle(mu, phi_t, mu_t, mu_b, mu_c, s_p, blend="hold"):
+    """Target roll angle against lateral acceleration (Fig. 4, Sec. 2.1.2).
+
+    Three pieces:
+
+    * ``mu <= mu_b``: the straight line through the origin and the target point
+      (``phi_t`` at ``mu_t``), slope ``s_t = phi_t/mu_t``;
+    * ``mu_b < mu <= mu_c`` (the blend up to the end of the control range):
+      ``blend="hold"`` -- the roll gradient is the passive one ``s_p`` from ``mu_b`` on, which
+      holds the active roll moment of Eq. (4) at its ``mu_b`` value: the active torque peaks at
+      ``mu_b`` and rises no further (the paper's "peaks at 5 m/s^2");
+      ``blend="smooth"`` -- the gradient turns from ``s_t`` into ``s_p`` along a smoothstep,
+      ``s(x) = s_t + (s_p - s_t)*(3x^2 - 2x^3)`` with ``x = (mu - mu_b)/(mu_c - mu_b)``, giving a
+      roll curve with continuous slope and curvature; the active moment then still rises inside
+      the blend and peaks at ``mu_c``;
+    * ``mu > mu_c``: the passive gradient ``s_p`` (the normal-stabilizer roll change).
+
+    A blend in which the roll gradient is continuous at ``mu_b`` *and* the active torque does
+    not rise beyond ``mu_b`` does not exist while ``s_t < s_p``: by Eq. (4) the active moment
+    grows with ``mu`` exactly when the roll gradient is below ``s_p``.
+
+    Parameters
+    ----------
+    mu : lateral acceleration [m/s^2]
+    phi_t : target roll angle [rad] at ``mu_t`` [m/s^2]
+    mu_b : blend start [m/s^2];  mu_c : end of the control range [m/s^2]
+    s_p : passive roll gradient [rad/(m/s^2)], from :func:`passive_roll_gradient`
+    blend : ``"hold"`` or ``"smooth"``
+
+    Returns
+    -------
+    phi : roll angle [rad], same shape as ``mu`` (odd in ``mu``: left turns mirror right turns)
+    """
+    mu = np.asarray(mu, dtype=float)
+    a = np.abs(mu)
+    s_t = phi_t / mu_t
+    phi_b = s_t * mu_b
+    span = mu_c - mu_b
+    if blend == "hold" or span <= 0.0:
+        phi = np.where(a <= mu_b, s_t * a, phi_b + s_p * (a - mu_b))
+    elif blend == "smooth":
+        x = np.clip((a - mu_b) / span, 0.0, 1.0)
+        in_blend = phi_b + s_t * span * x + (s_p - s_t) * span * (x**3 - 0.5 * x**4)
+        phi_c = phi_b + s_t * span + 0.5 * (s_p - s_t) * span
+        phi = np.where(a <= mu_b, s_t * a, np.where(a <= mu_c, in_blend, phi_c + s_p * (a - mu_c)))
+    else:
+        raise ValueError(f"unknown blend {blend!r}")
+    return np.sign(mu) * phi
+
+
+def total_active_roll_moment(mu, phi, W_s, h_s, K_phi_f, K_phi_r, g=G0):
+    """Active roll moment both actuators must supply: Eq. (1) solved for M_af + M_ar.
+
+    ``M_af + M_ar = mu*W_s*h_s + W_s*g*h_s*phi - (K_phi_f + K_phi_r)*phi``
+
+    Parameters
+    ----------
+    mu : lateral acceleration [m/s^2];  phi : roll angle [rad]
+    W_s : sprung mass [kg];  h_s : roll arm [m]
+    K_phi_f, K_phi_r : roll stiffness [N*m/rad];  g : [m/s^2]
+
+    Returns
+    -------
+    total active roll moment [N*m]
+    """
+    return mu * W_s * h_s + W_s * g * h_s * phi - (K_phi_f + K_phi_r) * phi
+
+
+def axle_roll_stiffness(k_c_phi, k_t_phi):
+    """Axle roll stiffness as the sum of its parts: Eq. (2), ``K_phi = 2*k_c_phi + 2*k_t_phi``.
+
+    Parameters
+    ----------
+    k_c_phi : single-wheel coil-spring roll rate [N*m/rad]
+    k_t_phi : single-wheel actuator torsion-spring roll rate [N*m/rad]
+
+    Returns
+    -------
+    axle roll stiffness [N*m/rad]
+    """
+    return 2.0 * k_c_phi + 2.0 * k_t_phi
+
+
+def rear_active_roll_moment(M_af, alpha):
+    """Rear active roll moment from the front one: Eq. (3), ``M_ar = (1 - alpha)/alpha * M_af``.
+
+    Parameters
+    ----------
+    M_af : front active roll moment [N*m];  alpha : roll-stiffness ratio [-]
+
+    Returns
+    -------
+    M_ar : rear active roll moment [N*m]
+    """
+    return (1.0 - alpha) / alpha * M_af
+
+
+def front_active_roll_moment(mu, phi, W_s, h_s, K_phi_f, K_phi_r, alpha, g=G0):
+    """Front active roll moment: Eq. (4), from Eqs. (1)-(3).
+
+    ``M_af = alpha*[mu*W_s*h_s - phi*(K_phi_f + K_phi_r - W_s*g*h_s)]``
+
+    Parameters
+    ----------
+    mu : lateral acceleration [m/s^2];  phi : roll angle [rad]
+    W_s : sprung mass [kg];  h_s : roll arm [m]
+    K_phi_f, K_phi_r : roll stiffness [N*m/rad];  alpha : roll-stiffness ratio [-];  g : [m/s^2]
+
+    Returns
+    -------
+    M_af : front active roll moment [N*m]
+    """
+    return alpha * (mu * W_s * h_s - phi * (K_phi_f + K_phi_r - W_s * g * h_s))
+
+
+def load_transfer(mu, phi, K_phi, M_a, d, h, l_other, l, W_s):
+    """Vertical load transfer of one axle: Eqs. (5)-(7).
+
+    Moment balance about the unsprung roll centre (Eq. 5) solved for the load change (Eq. 6
+    front, Eq. 7 rear): ``dW = (K_phi*phi + M_a)/d + mu*W_s*l_other*h/(d*l)``, where
+    ``l_other`` is the distance to the *other* axle (``l_r`` for the front, ``l_f`` for the
+    rear), so that ``W_s*l_other/l`` is this axle's share of the sprung mass.
+
+    Parameters
+    ----------
+    mu : lateral acceleration [m/s^2];  phi : roll angle [rad]
+    K_phi : this axle's roll stiffness [N*m/rad];  M_a : its active roll moment [N*m]
+    d : track [m];  h : roll-centre height [m];  l_other, l : [m];  W_s : sprung mass [kg]
+
+    Returns
+    -------
+    dW : vertical load change at each wheel [N]
+    """
+    return (K_phi * phi + M_a) / d + mu * W_s * l_other * h / (d * l)
+
+
+def redistribute_load_transfer(dW_f, dW_r, beta):
+    """Desired load transfer split: Eqs. (8) and (9).
+
+    ``dW'_f = beta*(dW_f + dW_r)``, ``dW'_r = (1 - beta)*(dW_f + dW_r)``
+
+    Parameters
+    ----------
+    dW_f, dW_r : front and rear load transfer [N];  beta : front share [-]
+
+    Returns
+    -------
+    (dW'_f, dW'_r) : redistributed load transfer [N]
+    """
+    total = dW_f + dW_r
+    return beta * total, (1.0 - beta) * total
+
+
+def redistributed_active_roll_moment(mu, phi, dW_prime, K_phi, d, h, l_other, l, W_s):
+    """Active roll moment that produces a desired load transfer: Eqs. (10) and (11).
+
+    ``M' = dW'*d - mu*W_s*l_other/l*h - K_phi*phi`` (Eq. 5 solved for the active moment).
+
+    Parameters
+    ----------
+    mu : lateral acceleration [m/s^2];  phi : roll angle [rad]
+    dW_prime : desired load transfer of this axle [N]
+    K_phi : roll stiffness [N*m/rad];  d : track [m];  h : roll-centre height [m]
+    l_other, l : [m] (as in :func:`load_transfer`);  W_s : sprung mass [kg]
+
+    Returns
+    -------
+    M' : active roll moment of this axle [N*m]
+    """
+    return dW_prime * d - mu * W_s * l_other / l * h - K_phi * phi
+
+
+def actuator_active_torque(gamma, M_prime):
+    """Active torque at the actuator: Eqs. (12) and (13), ``m_a = gamma*M'``.
+
+    Parameters
+    ----------
+    gamma : roll moment to actuator torque ratio [-];  M_prime : active roll moment [N*m]
+
+    Returns
+    -------
+    m_a : active actuator torque [N*m]
+    """
+    return gamma * M_prime
+
+
+def actuator_total_roll_moment(gamma, k_c_phi, k_t_phi, phi, M_prime):
+    """Total roll moment at the actuator position, coils included: Eq. (14).
+
+    ``m_phi = gamma*(2*k_c_phi*phi + 2*k_t_phi*phi + M')``
+
+    Parameters
+    ----------
+    gamma : [-];  k_c_phi, k_t_phi : single-wheel roll rates [N*m/rad]
+    phi : roll angle [rad];  M_prime : active roll moment [N*m]
+
+    Returns
+    -------
+    m_phi : total roll moment at the actuator [N*m]
+    """
+    return gamma * (2.0 * k_c_phi * phi + 2.0 * k_t_phi * phi + M_prime)
+
+
+def actuator_torque(gamma, k_t_phi, phi, M_prime):
+    """Actuator torque, passive torsion spring plus active part: Eq. (15).
+
+    ``T_a = gamma*(2*k_t_phi*phi + M')``
+
+    Parameters
+    ----------
+    gamma : [-];  k_t_phi : single-wheel torsion-spring roll rate [N*m/rad]
+    phi : roll angle [rad];  M_prime : active roll moment [N*m]
+
+    Returns
+    -------
+    T_a : actuator torque [N*m]
+    """
+    return gamma * (2.0 * k_t_phi * phi + M_prime)

@@ -1,0 +1,206 @@
+"""Read a spec YAML safely, keep every key's line and column, and turn validation errors into
+plain messages that name file, line, field path and what was expected."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+MAX_NODES = 100_000  # expanded size limit: an alias bomb fails fast instead of eating memory
+MAX_BYTES = 5_000_000
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong with an input file."""
+
+    file: str
+    line: int | None  # 1-based
+    column: int | None  # 1-based
+    field: str  # dotted field path, "" for the whole document
+    message: str
+
+    def __str__(self) -> str:
+        where = self.file
+        if self.line is not None:
+            where += f":{self.line}"
+            if self.column is not None:
+                where += f":{self.column}"
+        field = f" {self.field}:" if self.field else ""
+        return f"{where}:{field} {self.message}"
+
+
+class InputError(Exception):
+    """Bad input: one or more problems, each with its location. The CLI exits 2 on it."""
+
+    def __init__(self, problems: list[Problem]):
+        super().__init__("\n".join(str(p) for p in problems))
+        self.problems = problems
+
+
+Positions = dict[tuple, tuple[int, int]]  # field path -> (line, column), 1-based
+
+
+def _build(node: yaml.Node, path: tuple, pos: Positions, budget: list[int], file: str) -> Any:
+    budget[0] -= 1
+    if budget[0] < 0:
+        mark = node.start_mark
+        raise InputError(
+            [
+                Problem(
+                    file,
+                    mark.line + 1,
+                    mark.column + 1,
+                    "",
+                    f"document expands to more than {MAX_NODES} nodes (alias bomb?)",
+                )
+            ]
+        )
+    pos.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
+    if isinstance(node, yaml.ScalarNode):
+        return _SCALARS.construct_object(node)
+    if isinstance(node, yaml.SequenceNode):
+        return [_build(child, (*path, i), pos, budget, file) for i, child in enumerate(node.value)]
+    if isinstance(node, yaml.MappingNode):
+        out: dict[Any, Any] = {}
+        for key_node, value_node in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                merged = _build(value_node, path, pos, budget, file)
+                for m in merged if isinstance(merged, list) else [merged]:
+                    if isinstance(m, dict):
+                        for k, v in m.items():
+                            out.setdefault(k, v)
+                continue
+            key = _SCALARS.construct_object(key_node) if isinstance(key_node, yaml.ScalarNode) else str(key_node)
+            if key in out:
+                mark = key_node.start_mark
+                raise InputError(
+                    [Problem(file, mark.line + 1, mark.column + 1, ".".join(map(str, (*path, key))), "duplicate key")]
+                )
+            pos[(*path, key)] = (key_node.start_mark.line + 1, key_node.start_mark.column + 1)
+            out[key] = _build(value_node, (*path, key), pos, budget, file)
+        return out
+    raise InputError([Problem(file, None, None, "", "unsupported YAML node")])
+
+
+class _ScalarConstructor(yaml.constructor.SafeConstructor):
+    pass
+
+
+_SCALARS = _ScalarConstructor()
+
+
+def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
+    """Parse YAML text into plain Python data plus the position of every field path.
+
+    Only YAML's standard tags are accepted (safe loading); anchors and aliases are expanded with
+    a node budget.
+    """
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        msg = f"invalid YAML: {exc.problem or exc.context}"
+        if exc.context and exc.problem:
+            msg = f"invalid YAML: {exc.problem} ({exc.context})"
+        line = mark.line + 1 if mark else None
+        col = mark.column + 1 if mark else None
+        raise InputError([Problem(file, line, col, "", msg)]) from None
+    except yaml.YAMLError as exc:
+        raise InputError([Problem(file, None, None, "", f"invalid YAML: {exc}")]) from None
+    if node is None:
+        raise InputError(
+            [Problem(file, 1, 1, "", "the file is empty; expected a mapping with vehicle, targets, actuators")]
+        )
+    pos: Positions = {}
+    try:
+        data = _build(node, (), pos, [MAX_NODES], file)
+    except yaml.constructor.ConstructorError as exc:
+        mark = exc.problem_mark
+        raise InputError(
+            [Problem(file, mark.line + 1 if mark else None, mark.column + 1 if mark else None, "", f"{exc.problem}")]
+        ) from None
+    return data, pos
+
+
+def read_text(path: str | Path) -> tuple[str, bytes]:
+    """Read a UTF-8 input file; any failure becomes an :class:`InputError`."""
+    p = Path(path)
+    try:
+        if p.is_dir():
+            raise InputError([Problem(str(path), None, None, "", "is a directory, expected a file")])
+        raw = p.read_bytes()
+    except InputError:
+        raise
+    except FileNotFoundError:
+        raise InputError([Problem(str(path), None, None, "", "no such file")]) from None
+    except OSError as exc:
+        raise InputError([Problem(str(path), None, None, "", f"cannot read: {exc.strerror or exc}")]) from None
+    if len(raw) > MAX_BYTES:
+        raise InputError([Problem(str(path), None, None, "", f"file is larger than {MAX_BYTES} bytes")])
+    try:
+        return raw.decode("utf-8-sig"), raw
+    except UnicodeDecodeError as exc:
+        raise InputError([Problem(str(path), None, None, "", f"not UTF-8 text (byte {exc.start})")]) from None
+
+
+def _describe_error(err: dict) -> str:
+    kind = err["type"]
+    msg = err["msg"]
+    if kind == "missing":
+        return "required field is missing"
+    if kind == "extra_forbidden":
+        return "unknown field (check the spelling; `asc schema` lists the fields)"
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, ") :]
+    if "input" in err and kind not in ("model_type", "dict_type") and not isinstance(err["input"], (dict, list)):
+        msg += f" (got {err['input']!r})"
+    return msg
+
+
+def validation_problems(exc, data: Any, pos: Positions, file: str) -> list[Problem]:
+    """Map a pydantic ValidationError onto file positions."""
+    problems = []
+    for err in exc.errors(include_url=False):
+        loc = tuple(err["loc"])
+        # a union of (model | None) puts the branch name in the loc: drop non-field parts
+        loc = tuple(p for p in loc if not (isinstance(p, str) and p in ("function-after", "function-before")))
+        probe = loc
+        while probe and probe not in pos:
+            probe = probe[:-1]
+        line, col = pos.get(probe, (None, None))
+        field = ".".join(str(p) for p in loc)
+        problems.append(Problem(file, line, col, field, _describe_error(err)))
+    # one message per problem, in file order
+    problems.sort(key=lambda p: (p.line or 0, p.column or 0, p.field))
+    return problems
+
+
+def load_config(path: str | Path | None = None):
+    """Load and validate a spec. ``None`` loads the embedded reference vehicle.
+
+    Returns ``(config, display_path, raw_bytes)``. Raises :class:`InputError` on any problem.
+    """
+    from pydantic import ValidationError
+
+    from asc_sizing.spec.models import Config
+
+    if path is None:
+        from importlib import resources
+
+        raw = resources.files("asc_sizing.data").joinpath("reference.yaml").read_bytes()
+        text, file = raw.decode("utf-8"), "embedded:reference.yaml"
+    else:
+        text, raw = read_text(path)
+        file = str(path)
+    data, pos = parse_yaml(text, file)
+    if not isinstance(data, dict):
+        raise InputError([Problem(file, 1, 1, "", f"expected a mapping at the top level, got {type(data).__name__}")])
+    try:
+        cfg = Config.model_validate(data)
+    except ValidationError as exc:
+        raise InputError(validation_problems(exc, data, pos, file)) from None
+    return cfg, file, raw

@@ -1,0 +1,253 @@
+"""The spec schema: what a config YAML may say, in which units, with which defaults.
+
+All values are held in SI after validation (kg, m, s, A, V, ohm, H, rad, N*m, N*m/rad). Field
+descriptions name the paper's symbol; README's config reference is generated from the same text.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from asc_sizing.spec.quantity import Q
+
+G0 = 9.80665  # standard gravity [m/s^2]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# ---------------------------------------------------------------- vehicle (Table 1)
+class AxleSpec(_Model):
+    """One axle's geometry, roll stiffness and actuator lever (Table 1, suffix f or r)."""
+
+    track: Q("m", "d_f / d_r: track (tread) width", gt=0)
+    roll_centre_height: Q("m", "h_f / h_r: roll-centre height above ground", ge=0)
+    roll_stiffness: Q("N*m/rad", "K_phi_f / K_phi_r: axle roll stiffness", gt=0)
+    coil_roll_rate: Q("N*m/rad", "k_c_phi: single-wheel coil-spring roll rate (Eq. 2)", ge=0)
+    torsion_roll_rate: Q("N*m/rad", "k_t_phi: single-wheel actuator torsion-spring roll rate (Eq. 2)", gt=0)
+    transmission_ratio: float = Field(
+        gt=0, description="gamma_f / gamma_r: roll moment to actuator torque ratio (Eqs. 12-15) [-]"
+    )
+
+
+class VehicleSpec(_Model):
+    """Vehicle data of Table 1."""
+
+    sprung_mass: Q("kg", "W_s: sprung mass", gt=0)
+    roll_arm: Q("m", "h_s: distance from roll axis to centre of gravity", gt=0)
+    wheelbase: Q("m", "l: wheelbase", gt=0)
+    l_f: Q("m", "l_f: centre of gravity to front axle", gt=0)
+    l_r: Q("m", "l_r: centre of gravity to rear axle", gt=0)
+    front: AxleSpec
+    rear: AxleSpec
+    roll_stiffness_ratio: float | None = Field(
+        default=None,
+        gt=0,
+        lt=1,
+        description="alpha: front share of the active roll moment (Eq. 3) [-]; default K_phi_f / (K_phi_f + K_phi_r)",
+    )
+
+    @model_validator(mode="after")
+    def _geometry(self) -> VehicleSpec:
+        if abs(self.l_f + self.l_r - self.wheelbase) > 1e-3 * self.wheelbase:
+            raise ValueError(
+                f"l_f + l_r = {self.l_f + self.l_r:.4g} m must equal the wheelbase "
+                f"{self.wheelbase:.4g} m (within 0.1 %)"
+            )
+        total = self.front.roll_stiffness + self.rear.roll_stiffness
+        overturn = self.sprung_mass * G0 * self.roll_arm
+        if total <= overturn:
+            raise ValueError(
+                f"total roll stiffness K_phi_f + K_phi_r = {total:.6g} N*m/rad must exceed "
+                f"W_s*g0*h_s = {overturn:.6g} N*m/rad, otherwise the body has no stable roll angle"
+            )
+        return self
+
+    @property
+    def alpha(self) -> float:
+        """Roll-stiffness ratio alpha [-], given or derived from the axle roll stiffnesses."""
+        if self.roll_stiffness_ratio is not None:
+            return self.roll_stiffness_ratio
+        return self.front.roll_stiffness / (self.front.roll_stiffness + self.rear.roll_stiffness)
+
+    def axle(self, name: str) -> AxleSpec:
+        return self.front if name == "front" else self.rear
+
+
+# ---------------------------------------------------------------- targets (Sec. 2.1.2, 2.1.4)
+class JerkRelation(_Model):
+    """Fig. 10: lateral jerk observed at a steering rate (a line through the origin)."""
+
+    steering_rate: Q("rad/s", "steering angular velocity of the reference point", gt=0)
+    jerk: Q("m/s^3", "lateral jerk at that steering rate (write g0/s for g per second)", gt=0)
+
+
+class TargetSpec(_Model):
+    """Target roll curve, control range and the conditions the requirements are taken at."""
+
+    roll_angle: Q("rad", "phi_t: target roll angle at the target lateral acceleration (Fig. 4)", gt=0)
+    roll_angle_at: Q("m/s^2", "lateral acceleration of the target roll angle (Fig. 4)", gt=0)
+    blend_start: Q("m/s^2", "lateral acceleration where the linear target roll curve ends (Sec. 2.1.2 b)", gt=0)
+    control_range_end: Q("m/s^2", "end of the control range (Sec. 2.1.2 b)", gt=0)
+    blend: Literal["hold", "smooth"] = Field(
+        default="hold",
+        description="shape of the target roll curve between blend_start and control_range_end: "
+        "'hold' keeps the active roll moment at its blend-start value (the paper's torque peak at "
+        "5 m/s^2); 'smooth' turns the roll gradient smoothly into the passive one (C2 roll curve, "
+        "torque peaks at the control-range end)",
+    )
+    limit_lateral_acceleration: Q("m/s^2", "vehicle limit lateral acceleration for the holding check (Eq. 19)", gt=0)
+    beta_range: tuple[float, float] = Field(
+        description="beta: range of the front share of the load transfer (Eqs. 8-9) [-]"
+    )
+    beta_table: list[float] = Field(
+        default_factory=list, description="beta values to tabulate torque against lateral acceleration (Fig. 8) [-]"
+    )
+    normal_use_lateral_acceleration: Q(
+        "m/s^2", "lateral acceleration of normal use for the torque-rate requirement (Sec. 2.1.4 b)", gt=0
+    )
+    design_steering_rate: Q("rad/s", "design steering angular velocity (Fig. 9)", gt=0)
+    jerk_relation: JerkRelation
+
+    @field_validator("beta_range")
+    @classmethod
+    def _beta_range(cls, v: tuple[float, float]) -> tuple[float, float]:
+        lo, hi = v
+        if not (0 < lo <= hi < 1):
+            raise ValueError(f"beta_range must satisfy 0 < min <= max < 1, got [{lo}, {hi}]")
+        return v
+
+    @field_validator("beta_table")
+    @classmethod
+    def _beta_table(cls, v: list[float]) -> list[float]:
+        for b in v:
+            if not 0 < b < 1:
+                raise ValueError(f"every beta must lie in (0, 1), got {b}")
+        return v
+
+    @model_validator(mode="after")
+    def _order(self) -> TargetSpec:
+        if not self.blend_start <= self.control_range_end <= self.limit_lateral_acceleration:
+            raise ValueError(
+                "need blend_start <= control_range_end <= limit_lateral_acceleration, got "
+                f"{self.blend_start:.4g}, {self.control_range_end:.4g}, {self.limit_lateral_acceleration:.4g} m/s^2"
+            )
+        if self.roll_angle_at > self.blend_start:
+            raise ValueError("roll_angle_at must not lie beyond blend_start (the target point is on the linear part)")
+        return self
+
+
+# ---------------------------------------------------------------- actuator (Tables 2, 3, 5)
+class GearSpec(_Model):
+    """Strain-wave gear (Sec. 2.1.3, Table 5)."""
+
+    ratio: float = Field(gt=1, description="n: reduction ratio, motor turns per output turn [-]")
+    eta_p: float = Field(gt=0, le=1, description="eta_p: forward (standard) efficiency [-]")
+    eta_n: float = Field(gt=0, le=1, description="eta_n: reverse efficiency [-]")
+    loss_constant: Q("N*m", "tau_b: constant torque loss at the wave generator (Table 5)", ge=0) = 0.0
+
+
+class MotorSpec(_Model):
+    """Brushless DC motor (Table 3)."""
+
+    resistance: Q("ohm", "R: phase-to-phase winding resistance", gt=0)
+    inertia: Q("kg*m^2", "J: rotor moment of inertia", gt=0)
+    torque_constant: Q("N*m/A", "K_t: torque constant", gt=0)
+    emf_constant: Q("V*s/rad", "K_e: back-EMF constant; default K_t (equal in SI)", gt=0) | None = None
+    pole_pairs: int = Field(gt=0, description="p: number of pole pairs [-]")
+    cogging_torque: Q("N*m", "peak cogging torque", ge=0) = 0.0
+    inductance: Q("H", "L: winding self-inductance; not given by the paper, the default is an assumed value", gt=0) = (
+        1.0e-4
+    )
+    viscous_damping: Q("N*m*s/rad", "D: viscous friction coefficient on the rotor (Eq. 26)", ge=0) = 0.0
+
+    @property
+    def K_e(self) -> float:
+        """Back-EMF constant [V*s/rad]."""
+        return self.emf_constant if self.emf_constant is not None else self.torque_constant
+
+
+class CircuitSpec(_Model):
+    """Drive circuit (Table 3) and the test conditions of Table 2."""
+
+    external_resistance: Q("ohm", "harness and driver resistance outside the motor", ge=0) = 0.0
+    supply_voltage: Q("V", "power supply voltage", gt=0)
+    current_limit: Q("A", "motor current limit; the torque requirement applies at it", gt=0)
+    test_voltage: Q("V", "supply voltage at which the torque-rate requirement applies", gt=0)
+
+
+class PackagingSpec(_Model):
+    """Size limits of the main body (Table 2)."""
+
+    max_diameter: Q("m", "maximum outer diameter", gt=0)
+    max_length: Q("m", "maximum length of the main body", gt=0)
+
+
+class StiffnessSpec(_Model):
+    """Total torsional stiffness seen at the actuator with both bar ends fixed (Table 2)."""
+
+    total: Q("N*m/rad", "specified total stiffness", gt=0)
+    tolerance: Q("N*m/rad", "allowed deviation either side of the total", ge=0)
+
+
+class _Override(_Model):
+    reason: str = Field(min_length=1, description="why the computed value is overridden (required)")
+
+    @field_validator("reason")
+    @classmethod
+    def _reason(cls, v: str) -> str:
+        if not v.strip():
+            raise ValueError("an override needs a non-empty reason")
+        return v.strip()
+
+
+class TorqueOverride(_Override):
+    """The torque requirement set by the spec instead of the computed one, with the reason."""
+
+    value: Q("N*m", "required torque at the current limit", gt=0)
+
+
+class TorqueRateOverride(_Override):
+    """The torque-rate requirement set by the spec instead of the computed one, with the reason."""
+
+    value: Q("N*m/s", "required torque rate at the test voltage", gt=0)
+
+
+class OverrideSpec(_Model):
+    """Overrides of computed requirements; each needs a reason."""
+
+    torque: TorqueOverride | None = None
+    torque_rate: TorqueRateOverride | None = None
+
+
+class ActuatorSpec(_Model):
+    """One axle's actuator: gear, motor, drive circuit, packaging and stiffness."""
+
+    gear: GearSpec
+    motor: MotorSpec
+    circuit: CircuitSpec
+    packaging: PackagingSpec
+    stiffness: StiffnessSpec
+    overrides: OverrideSpec = OverrideSpec()
+
+
+class ActuatorsSpec(_Model):
+    front: ActuatorSpec
+    rear: ActuatorSpec
+
+
+class Config(_Model):
+    """A complete spec: vehicle, targets and the two actuators."""
+
+    vehicle: VehicleSpec
+    targets: TargetSpec
+    actuators: ActuatorsSpec
+
+    def actuator(self, axle: str) -> ActuatorSpec:
+        return self.actuators.front if axle == "front" else self.actuators.rear
+
+
+AXLES = ("front", "rear")

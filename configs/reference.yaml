@@ -1,0 +1,101 @@
+# Reference vehicle and front actuator of the design paper (Tables 1-3).
+# Every physical value takes a unit; a bare number is read in the field's SI unit.
+# Standard gravity is written g0 (or gn): in unit notation `g` is the gram.
+#
+# Rear-axle values the paper does not give are marked ASSUMED; they make the rear sheet an
+# illustration of the method, not a reproduction.
+
+vehicle:
+  sprung_mass: 1762 kg          # W_s (Table 1)
+  roll_arm: 0.452 m             # h_s: roll axis to centre of gravity
+  wheelbase: 2.85 m             # l
+  l_f: 1.304 m                  # centre of gravity to front axle
+  l_r: 1.546 m                  # centre of gravity to rear axle
+  # roll_stiffness_ratio: 0.52  # alpha; omitted = K_phi_f / (K_phi_f + K_phi_r) = 0.5218
+  front:
+    track: 1.536 m              # d_f (front tread)
+    roll_centre_height: 0.084 m # h_f
+    roll_stiffness: 48380 N*m/rad     # K_phi_f
+    coil_roll_rate: 10440 N*m/rad     # k_c_phi_f, single wheel (Eq. 2)
+    torsion_roll_rate: 14760 N*m/rad  # k_t_phi_f, single wheel (Eq. 2)
+    transmission_ratio: 0.301         # gamma_f (Eq. 12)
+  rear:
+    track: 1.546 m              # d_r
+    roll_centre_height: 0.09035 m     # h_r
+    roll_stiffness: 44330 N*m/rad     # K_phi_r
+    coil_roll_rate: 9566 N*m/rad      # ASSUMED: front value scaled by K_phi_r / K_phi_f
+    torsion_roll_rate: 13524 N*m/rad  # ASSUMED: front value scaled by K_phi_r / K_phi_f
+    transmission_ratio: 0.195         # gamma_r (Eq. 13)
+
+targets:
+  roll_angle: 1 deg                   # phi_t: target roll angle (Fig. 4) ...
+  roll_angle_at: 5 m/s^2              # ... at this lateral acceleration
+  blend_start: 5.0 m/s^2              # linear target curve ends here (Sec. 2.1.2 b)
+  control_range_end: 5.5 m/s^2        # control range (Sec. 2.1.2 b)
+  blend: hold                         # active moment held from blend_start on (torque peaks at 5 m/s^2)
+  limit_lateral_acceleration: 10 m/s^2  # vehicle limit for the holding check (Eq. 19)
+  beta_range: [0.5, 0.7]              # beta: front share of the load transfer (Eqs. 8-9)
+  beta_table: [0.52, 0.6, 0.7]        # curves of Fig. 7 / Fig. 8
+  normal_use_lateral_acceleration: 0.5 g0   # Sec. 2.1.4 b
+  design_steering_rate: 150 deg/s     # about 2 sigma of real-world steering rates (Fig. 9)
+  jerk_relation:                      # Fig. 10: 150 deg/s of steering gives 1.4 g/s of jerk
+    steering_rate: 150 deg/s
+    jerk: 1.4 g0/s
+
+actuators:
+  front:
+    gear:                             # strain-wave gear (Sec. 2.1.3, Table 5)
+      ratio: 200                      # n
+      eta_p: 0.73                     # forward efficiency
+      eta_n: 0.51                     # reverse efficiency
+      loss_constant: 0 N*m            # tau_b: not given by the paper
+    motor:                            # brushless DC motor (Table 3)
+      resistance: 0.204 ohm           # R
+      inertia: 0.000196 kg*m^2        # J
+      torque_constant: 0.15 N*m/A     # K_t (K_e defaults to K_t)
+      pole_pairs: 4                   # p (12 slots / 8 poles)
+      cogging_torque: 0.1 N*m
+      inductance: 0.1 mH              # ASSUMED: the paper gives no inductance
+    circuit:
+      external_resistance: 0.095 ohm  # Table 3
+      supply_voltage: 17.5 V          # Table 3
+      current_limit: 40 A             # torque condition of Table 2
+      test_voltage: 17 V              # torque-rate condition of Table 2
+    packaging:                        # Table 2
+      max_diameter: 103 mm
+      max_length: 290 mm
+    stiffness:
+      total: 49 N*m/deg               # Table 2
+      tolerance: 4.9 N*m/deg          # ASSUMED: the paper gives no tolerance (10 %)
+    overrides:
+      torque:
+        value: 585 N*m
+        reason: "Table 2 of the paper sets min. 585 N*m at 40 A (Sec. 2.1.4 a quotes 585 N*m for beta = 0.7 at 5 m/s^2); the printed Eqs. (1)-(15) give more, see docs/paper-reproduction.md"
+      torque_rate:
+        value: 1400 N*m/s
+        reason: "Table 2 of the paper sets min. 1400 N*m/s at 17 V (Sec. 2.1.4 b: 501 N*m x 1.4 g/s / 0.5 g); the printed equations give 638 N*m at 0.5 g, see docs/paper-reproduction.md"
+  rear:
+    # ASSUMED: the paper specifies the front actuator only; the rear uses the same hardware.
+    gear:
+      ratio: 200
+      eta_p: 0.73
+      eta_n: 0.51
+      loss_constant: 0 N*m
+    motor:
+      resistance: 0.204 ohm
+      inertia: 0.000196 kg*m^2
+      torque_constant: 0.15 N*m/A
+      pole_pairs: 4
+      cogging_torque: 0.1 N*m
+      inductance: 0.1 mH
+    circuit:
+      external_resistance: 0.095 ohm
+      supply_voltage: 17.5 V
+      current_limit: 40 A
+      test_voltage: 17 V
+    packaging:
+      max_diameter: 103 mm
+      max_length: 290 mm
+    stiffness:
+      total: 18 N*m/deg               # ASSUMED: 2 k_t_phi_r gamma_r^2 rounded
+      tolerance: 1.8 N*m/deg          # ASSUMED (10 %)
