@@ -67,7 +67,7 @@ def render_rich(renderable, width: int = 110) -> str:
 
     buf = io.StringIO()
     Console(file=buf, width=width, color_system=None, force_terminal=False, legacy_windows=False).print(renderable)
-    return buf.getvalue()
+    return "\n".join(line.rstrip() for line in buf.getvalue().splitlines()) + "\n"
 
 
 def print_rich(renderable) -> None:

@@ -1,8 +1,9 @@
-"""``asc schema``: the config's JSON Schema, for editors and validation in CI."""
+"""``asc schema``: the config's JSON Schema (for editors and CI), or its field reference."""
 
 from __future__ import annotations
 
 import json
+from enum import Enum
 from pathlib import Path
 
 import typer
@@ -11,11 +12,24 @@ from asc_sizing.cli.app import app
 from asc_sizing.cli.common import write_output
 
 
+class SchemaFormat(str, Enum):
+    json = "json"
+    markdown = "markdown"
+
+
 @app.command("schema")
 def schema(
+    fmt: SchemaFormat = typer.Option(
+        SchemaFormat.json, "--format", "-f", help="json: JSON Schema; markdown: field table."
+    ),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
 ) -> None:
     """Print the JSON Schema of the spec YAML (point your editor's YAML plugin at it)."""
+    if fmt is SchemaFormat.markdown:
+        from asc_sizing.spec.reference_doc import config_reference_markdown
+
+        write_output(config_reference_markdown(), output)
+        return
     from asc_sizing.spec.models import Config
 
     doc = Config.model_json_schema()

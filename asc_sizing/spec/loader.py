@@ -91,6 +91,8 @@ class _ScalarConstructor(yaml.constructor.SafeConstructor):
 
 
 _SCALARS = _ScalarConstructor()
+# libyaml's parser when PyYAML was built with it (ten times faster); both keep node positions
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
@@ -100,7 +102,7 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
     a node budget.
     """
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = yaml.compose(text, Loader=_LOADER)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         msg = f"invalid YAML: {exc.problem or exc.context}"
@@ -154,10 +156,16 @@ def _describe_error(err: dict) -> str:
         return "required field is missing"
     if kind == "extra_forbidden":
         return "unknown field (check the spelling; `asc schema` lists the fields)"
+    if kind in ("model_type", "dict_type", "model_attributes_type"):
+        got = err.get("input")
+        return f"expected a mapping of fields, got {type(got).__name__} {got!r}"[:200]
+    if kind in ("list_type", "tuple_type"):
+        return f"expected a list, got {err.get('input')!r}"[:200]
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
-    if "input" in err and kind not in ("model_type", "dict_type") and not isinstance(err["input"], (dict, list)):
-        msg += f" (got {err['input']!r})"
+    got = err.get("input")
+    if kind not in ("model_type", "dict_type") and not isinstance(got, (dict, list)) and repr(got) not in msg:
+        msg += f" (got {got!r})"
     return msg
 
 
