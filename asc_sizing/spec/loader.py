@@ -60,22 +60,41 @@ def _build(node: yaml.Node, path: tuple, pos: Positions, budget: list[int], file
             ]
         )
     pos.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
+    if node.tag not in _PLAIN_TAGS.get(type(node), ()):
+        # a tag such as !!python/object/apply on a list or mapping must not pass as plain data
+        mark = node.start_mark
+        raise InputError(
+            [
+                Problem(
+                    file,
+                    mark.line + 1,
+                    mark.column + 1,
+                    ".".join(map(str, path)),
+                    f"YAML tag {node.tag!r} is not allowed; a spec holds plain numbers, strings, lists and mappings",
+                )
+            ]
+        )
     if isinstance(node, yaml.ScalarNode):
         return _SCALARS.construct_object(node)
     if isinstance(node, yaml.SequenceNode):
         return [_build(child, (*path, i), pos, budget, file) for i, child in enumerate(node.value)]
     if isinstance(node, yaml.MappingNode):
         out: dict[Any, Any] = {}
+        from_merge: set = set()  # keys a merge (<<) supplied; an explicit key may override them once
         for key_node, value_node in node.value:
             if key_node.tag == "tag:yaml.org,2002:merge":
                 merged = _build(value_node, path, pos, budget, file)
                 for m in merged if isinstance(merged, list) else [merged]:
                     if isinstance(m, dict):
                         for k, v in m.items():
-                            out.setdefault(k, v)
+                            if k not in out:
+                                out[k] = v
+                                from_merge.add(k)
                 continue
             key = _SCALARS.construct_object(key_node) if isinstance(key_node, yaml.ScalarNode) else str(key_node)
-            if key in out:
+            if key in from_merge:
+                from_merge.discard(key)
+            elif key in out:
                 mark = key_node.start_mark
                 raise InputError(
                     [Problem(file, mark.line + 1, mark.column + 1, ".".join(map(str, (*path, key))), "duplicate key")]
@@ -91,6 +110,13 @@ class _ScalarConstructor(yaml.constructor.SafeConstructor):
 
 
 _SCALARS = _ScalarConstructor()
+_YAML_TAG = "tag:yaml.org,2002:"
+# the only tags a spec node may carry (the ones YAML's core schema resolves plain values to)
+_PLAIN_TAGS = {
+    yaml.ScalarNode: {_YAML_TAG + t for t in ("str", "int", "float", "bool", "null", "timestamp")},
+    yaml.SequenceNode: {_YAML_TAG + "seq"},
+    yaml.MappingNode: {_YAML_TAG + "map"},
+}
 # libyaml's parser when PyYAML was built with it (ten times faster); both keep node positions
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
@@ -146,7 +172,13 @@ def read_text(path: str | Path) -> tuple[str, bytes]:
     try:
         return raw.decode("utf-8-sig"), raw
     except UnicodeDecodeError as exc:
-        raise InputError([Problem(str(path), None, None, "", f"not UTF-8 text (byte {exc.start})")]) from None
+        start = exc.start + (3 if raw.startswith(b"\xef\xbb\xbf") else 0)  # offset in the file, BOM included
+        line_start = raw.rfind(b"\n", 0, start) + 1
+        line = raw.count(b"\n", 0, start) + 1
+        column = len(raw[line_start:start].decode("utf-8", "replace")) + 1
+        raise InputError(
+            [Problem(str(path), line, column, "", f"not UTF-8 text (byte {start} is {raw[start]:#04x})")]
+        ) from None
 
 
 def _describe_error(err: dict) -> str:

@@ -25,9 +25,11 @@ def Q(unit: str, description: str, **constraints: Any) -> Any:
     ``constraints`` are pydantic numeric constraints (``gt=0``, ``le=1`` ...) applied to the SI
     value.
     """
+    bounds = {"gt": "exclusiveMinimum", "ge": "minimum", "lt": "exclusiveMaximum", "le": "maximum"}
+    number = {"type": "number", **{bounds[k]: v for k, v in constraints.items() if k in bounds}}
     schema = {
         "anyOf": [
-            {"type": "number"},
+            number,
             {"type": "string", "pattern": r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\s*\S.*)?$"},
         ],
         "description": f"{description} [{unit}; a bare number is read in {unit}]",

@@ -1,0 +1,111 @@
+"""Shared fixtures: run the ``asc`` CLI in-process, write modified copies of the reference spec."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from asc_sizing.cli import app
+
+ROOT = Path(__file__).resolve().parents[1]
+REFERENCE_YAML = ROOT / "configs" / "reference.yaml"
+EMBEDDED_YAML = ROOT / "asc_sizing" / "data" / "reference.yaml"
+
+
+@dataclass(frozen=True)
+class CliResult:
+    """Outcome of one CLI run: exit code and the two output streams kept apart."""
+
+    exit_code: int
+    stdout: str
+    stderr: str
+
+    @property
+    def output(self) -> str:
+        return self.stdout + self.stderr
+
+    def error_lines(self) -> list[str]:
+        return [line for line in self.stderr.splitlines() if line.startswith("error: ")]
+
+
+def invoke(args: Sequence[object]) -> CliResult:
+    """Run ``asc ARGS`` in this process.
+
+    The installed Typer's ``CliRunner`` always captures stdout and stderr separately
+    (``result.stdout`` / ``result.stderr``; ``result.output`` is the interleaved mix). An exception
+    that escapes the command is re-raised here, so a test sees the real error instead of a bare
+    exit code 1; ``SystemExit`` (``typer.Exit``) is the normal way out and only sets the code.
+    """
+    result = CliRunner().invoke(app, [str(a) for a in args], catch_exceptions=True)
+    if result.exception is not None and not isinstance(result.exception, SystemExit):
+        raise result.exception
+    return CliResult(result.exit_code, result.stdout, result.stderr)
+
+
+@pytest.fixture
+def run_cli() -> Callable[[Sequence[object]], CliResult]:
+    """``run_cli(["size", path, "--format", "json"])`` -> :class:`CliResult`."""
+    return invoke
+
+
+@pytest.fixture(scope="session")
+def reference_text() -> str:
+    return REFERENCE_YAML.read_text(encoding="utf-8")
+
+
+def line_of(text: str, needle: str) -> int:
+    """1-based number of the only line of ``text`` that contains ``needle``."""
+    hits = [i for i, line in enumerate(text.splitlines(), start=1) if needle in line]
+    assert len(hits) == 1, f"{needle!r} is on lines {hits}, expected exactly one"
+    return hits[0]
+
+
+@dataclass(frozen=True)
+class WrittenConfig:
+    path: Path
+    text: str
+
+    def line_of(self, needle: str) -> int:
+        return line_of(self.text, needle)
+
+
+@pytest.fixture
+def write_config(tmp_path, reference_text) -> Callable[..., WrittenConfig]:
+    """Write a copy of the reference spec with text substitutions into ``tmp_path``.
+
+    ``write_config({"sprung_mass: 1762 kg": "sprung_mass: 1762 m"})`` replaces the first
+    occurrence of each key (front before rear where both axles share a line) and fails the test if
+    a key does not occur, so a reference edit cannot silently turn a test into a no-op. Editing
+    the text rather than re-dumping the data keeps every other line where it was, so expected
+    line numbers can be read off the written text. ``regex=True`` treats the keys as patterns
+    (``re.MULTILINE``), e.g. to delete a whole line.
+    """
+
+    def write(
+        replacements: Mapping[str, str] | None = None,
+        *,
+        text: str | bytes | None = None,
+        name: str = "spec.yaml",
+        regex: bool = False,
+    ) -> WrittenConfig:
+        path = tmp_path / name
+        if isinstance(text, bytes):
+            path.write_bytes(text)
+            return WrittenConfig(path, text.decode("utf-8", "replace"))
+        body = reference_text if text is None else text
+        for old, new in (replacements or {}).items():
+            if regex:
+                body, n = re.subn(old, new, body, count=1, flags=re.MULTILINE)
+                assert n == 1, f"pattern {old!r} not found in the spec"
+            else:
+                assert old in body, f"{old!r} not found in the spec"
+                body = body.replace(old, new, 1)
+        path.write_text(body, encoding="utf-8")
+        return WrittenConfig(path, body)
+
+    return write
