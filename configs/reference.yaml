@@ -67,6 +67,32 @@ actuators:
     stiffness:
       total: 49 N*m/deg               # Table 2
       tolerance: 4.9 N*m/deg          # ASSUMED: the paper gives no tolerance (10 %)
+    motor_design:                     # slot/pole study, Sec. 2.2.2 (asc motor); the paper gives none of these
+      stack_length: 40 mm             # ASSUMED: no motor length in the paper (main body max. 290 mm)
+      airgap: 0.5 mm                  # ASSUMED
+      airgap_flux_density: 0.9 T      # ASSUMED: fundamental amplitude at the bore; sets the magnet thickness
+      electric_loading: 40 kA/m       # ASSUMED: RMS at the current limit (short-time peak)
+      current_density: 15 A/mm^2      # ASSUMED: RMS at the current limit (short-time peak)
+      fill_factor: 0.55               # ASSUMED: copper / winding window
+      slot_liner: 0.3 mm              # ASSUMED
+      coil_separation: 1.0 mm         # ASSUMED: nozzle clearance between the two coils of a slot
+      slot_opening: 2.0 mm            # ASSUMED
+      tooth_tip_height: 1.0 mm        # ASSUMED
+      tooth_flux_density: 1.7 T       # ASSUMED
+      stator_yoke_flux_density: 1.5 T # ASSUMED
+      rotor_yoke_flux_density: 1.5 T  # ASSUMED: the hollow shaft is the rotor yoke
+      magnet_remanence: 1.2 T         # ASSUMED: sintered NdFeB at operating temperature
+      magnet_recoil_permeability: 1.05
+      magnet_arc_ratio: 0.75          # ASSUMED: arc / pole pitch used by the sizing
+      magnet_arc_range: [0.5, 0.95]   # arcs searched by the cogging study
+      stated_magnet_arc: 32.25 deg    # Sec. 2.2.2 b: the paper's magnet arc, for comparison
+      magnet_density: 7500 kg/m^3
+      iron_density: 7850 kg/m^3
+      hollow_shaft_bore: 25 mm        # ASSUMED: the paper says hollow motor (Sec. 2.2.1), gives no bore
+      hollow_shaft_min_wall: 2 mm     # ASSUMED
+      housing_wall: 3 mm              # ASSUMED: radial, around the stator core
+      design_speed: 1000 rpm          # between 952 rpm (torque-rate need) and 1114 rpm (no-load at 17.5 V)
+      candidate_poles: [4, 6, 8, 10, 12, 14, 16]   # N_s = 1.5 x poles: 6/4, 9/6, ..., 24/16
     overrides:
       torque:
         value: 585 N*m

@@ -35,7 +35,7 @@ def _root(
 
 
 # command modules, in help order; each defines its command with ``@app.command``
-COMMAND_MODULES = ("size", "schema")
+COMMAND_MODULES = ("size", "motor", "schema")
 for _name in COMMAND_MODULES:
     importlib.import_module(f"asc_sizing.cli.{_name}")
 

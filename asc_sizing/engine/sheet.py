@@ -245,6 +245,9 @@ def _axle_sheet(cfg: Config, axle: str) -> ActuatorSheet:
             level="info",
         )
     )
+    from asc_sizing.motor.checks import motor_checks
+
+    checks += motor_checks(cfg, axle, by_id)
     for r in reqs:
         if r.override_is_weaker:
             checks.append(

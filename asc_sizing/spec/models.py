@@ -10,6 +10,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from asc_sizing.motor.spec import MotorDesignSpec
 from asc_sizing.spec.quantity import Q
 
 G0 = 9.80665  # standard gravity [m/s^2]
@@ -232,6 +233,7 @@ class ActuatorSpec(_Model):
     packaging: PackagingSpec
     stiffness: StiffnessSpec
     overrides: OverrideSpec = OverrideSpec()
+    motor_design: MotorDesignSpec = MotorDesignSpec()
 
 
 class ActuatorsSpec(_Model):

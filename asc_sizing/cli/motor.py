@@ -1,0 +1,69 @@
+"""``asc motor``: slot/pole candidates, selection, rotor inertia and magnet-arc study of an actuator's motor."""
+
+from __future__ import annotations
+
+import hashlib
+from enum import Enum
+from pathlib import Path
+
+import typer
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error, usage_error
+from asc_sizing.spec.loader import InputError
+
+
+class Axle(str, Enum):
+    front = "front"
+    rear = "rear"
+
+
+def _renderers():
+    from asc_sizing.render import motor_json, motor_markdown, motor_table
+
+    return {"table": motor_table.render, "json": motor_json.render, "markdown": motor_markdown.render}
+
+
+@app.command("motor")
+def motor(
+    config: Path = typer.Argument(
+        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+    ),
+    axle: Axle = typer.Option(Axle.front, "--axle", help="Which actuator's motor."),
+    poles: int = typer.Option(
+        None, "--poles", help="Magnet poles of the magnet-arc study. Default: the spec motor's 2 x pole_pairs."
+    ),
+    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
+    plot: Path = typer.Option(
+        None, "--plot", help="Also draw Figs. 12 and 13 into FILE.png or FILE.svg (needs matplotlib)."
+    ),
+) -> None:
+    """Size the N_s = 1.5 P motor candidates, select the smallest core that fits, and study magnet
+    arc against cogging torque (exit 0 a candidate fits, 1 none fits, 2 bad input)."""
+    if poles is not None and (poles < 4 or poles % 2):
+        usage_error(f"--poles must be an even number >= 4, got {poles}")
+    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
+        usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+    from asc_sizing.engine.sheet import build_sheet
+    from asc_sizing.motor.study import motor_study
+    from asc_sizing.spec.loader import load_config
+
+    try:
+        cfg, path, raw = load_config(config)
+    except InputError as err:
+        input_error(err)
+    sheet = build_sheet(cfg, path, raw)
+    T_a = sheet.actuator(axle.value).requirement("torque").value
+    study = motor_study(
+        cfg, axle.value, T_a, config_path=path, config_sha256=hashlib.sha256(raw).hexdigest(), study_poles=poles
+    )
+    if plot is not None:
+        from asc_sizing.render.motor_plot import PlotError, save_plot
+
+        try:
+            save_plot(study, plot)
+        except PlotError as exc:
+            usage_error(str(exc))
+    emit(study, fmt, output, _renderers())
+    raise typer.Exit(EXIT_PASS if study.passed else EXIT_FAIL)
