@@ -74,6 +74,11 @@ class Check:
         return self.level == "required" or (strict and self.level == "warning")
 
 
+def ge_word(ok: bool) -> str:
+    """``">="`` when a minimum check holds, ``"<"`` when it does not (for check details)."""
+    return ">=" if ok else "<"
+
+
 @dataclass(frozen=True)
 class BetaTable:
     """Active actuator torque m_a [N*m] against lateral acceleration for several beta (Fig. 8)."""

@@ -165,13 +165,16 @@ def test_strict_turns_weaker_override_warnings_into_failure(run_cli):
 
 
 def test_weaker_override_with_reason_passes_with_a_warning(run_cli, write_config):
-    # keep only a weaker torque override; drop the torque-rate override
+    # a weaker torque override only; the torque-rate requirement is lowered at its source (a
+    # slower design steering rate) so that the computed value needs no override and the
+    # transient model meets it
     cfg = write_config(
         {
             r"^      torque:\n        value: 585 N\*m\n        reason: .*$": (
                 "      torque:\n        value: 500 N*m\n        reason: customer target"
             ),
             r"^      torque_rate:\n        value: 1400 N\*m/s\n        reason: .*\n": "",
+            r"design_steering_rate: 150 deg/s": "design_steering_rate: 100 deg/s",
         },
         regex=True,
     )
@@ -188,7 +191,14 @@ def test_weaker_override_with_reason_passes_with_a_warning(run_cli, write_config
 
 
 def test_stronger_overrides_raise_no_warning_and_pass_strict(run_cli, write_config):
-    cfg = write_config({"        value: 585 N*m": "        value: 700 N*m", "value: 1400 N*m/s": "value: 2000 N*m/s"})
+    # 1500 N*m/s is above the computed 1191 N*m/s at 100 deg/s and within the model's 1569 N*m/s
+    cfg = write_config(
+        {
+            "        value: 585 N*m": "        value: 700 N*m",
+            "value: 1400 N*m/s": "value: 1500 N*m/s",
+            "design_steering_rate: 150 deg/s": "design_steering_rate: 100 deg/s",
+        }
+    )
     code, doc, _ = size_json(run_cli, cfg.path, "--strict")
     assert code == 0, doc
     assert check(doc, "front", "override_torque") is None

@@ -4,8 +4,13 @@ registers itself on :data:`app`; heavy imports stay inside the command bodies.""
 from __future__ import annotations
 
 import importlib
+import os
 
-import typer
+# The CLI uses no pydantic plugins; looking them up scans every installed distribution's entry
+# points (about 10 ms of start-up). A user who sets the variable keeps their choice.
+os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
+
+import typer  # noqa: E402
 
 from asc_sizing import __version__
 
@@ -35,7 +40,7 @@ def _root(
 
 
 # command modules, in help order; each defines its command with ``@app.command``
-COMMAND_MODULES = ("size", "motor", "schema")
+COMMAND_MODULES = ("size", "simulate", "motor", "schema")
 for _name in COMMAND_MODULES:
     importlib.import_module(f"asc_sizing.cli.{_name}")
 

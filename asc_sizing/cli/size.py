@@ -23,7 +23,9 @@ def size(
         None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
     ),
     fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
-    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."),
+    output: Path = typer.Option(
+        None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
+    ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""

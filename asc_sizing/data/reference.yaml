@@ -101,9 +101,12 @@ actuators:
         value: 1400 N*m/s
         reason: "Table 2 of the paper sets min. 1400 N*m/s at 17 V (Sec. 2.1.4 b: 501 N*m x 1.4 g/s / 0.5 g); the printed equations give 638 N*m at 0.5 g, see docs/paper-reproduction.md"
   rear:
-    # ASSUMED: the paper specifies the front actuator only; the rear uses the same hardware.
+    # ASSUMED: the paper specifies the front actuator only; the rear uses the same motor and
+    # circuit with a lower gear ratio.
     gear:
-      ratio: 200
+      ratio: 160                      # ASSUMED: lower than the front's 200; with 200 the softer rear bar
+                                      # gives 581 N*m/s at 17 V in the transient model, below the
+                                      # rear requirement of 703 N*m/s (torque_rate_model check)
       eta_p: 0.73
       eta_n: 0.51
       loss_constant: 0 N*m
@@ -125,3 +128,24 @@ actuators:
     stiffness:
       total: 18 N*m/deg               # ASSUMED: 2 k_t_phi_r gamma_r^2 rounded
       tolerance: 1.8 N*m/deg          # ASSUMED (10 %)
+
+simulation:                           # transient model scenarios (asc simulate, model checks of asc size)
+  step_dt: 2 ms                       # voltage step: integration step (convergence study, docs/simulate.md)
+  # step_duration: 1.5 s              # omitted: 1.3 x the stall time estimated from the torque-speed line
+  controller_bandwidth: 5 Hz          # ASSUMED: PID angle-controller poles at -2*pi*5 Hz (the paper gives no controller)
+  sine_amplitude: 130 N*m             # Fig. 16: +/-130 N*m torque command
+  sine_steps_per_period: 400
+  sine_cycles: 3                      # the last period is measured
+  sine_frequency_min: 0.5 Hz
+  sine_frequency_max: 8 Hz
+  sine_sweep_points: 12
+  hold_torque: 500 N*m                # Sec. 2.1.4 b: 501 N*m at normal use
+  hold_move_time: 0.8 s
+  hold_time: 1.0 s
+  hold_return_time: 0.8 s
+  hold_rest_time: 0.2 s
+  hold_dt: 1 ms
+  hold_dead_band: 0.1 deg             # ASSUMED: dead band of the target output angle (Sec. 4.2)
+  hold_reduction_rate: 50 A/s         # ASSUMED: current reduction rate (Sec. 3.5)
+  hold_slip: 0.01 deg                 # ASSUMED: slip that ends the reduction
+  hold_margin: 0.05                   # ASSUMED: current added once the bar slips

@@ -10,7 +10,7 @@ import numpy as np
 from asc_sizing.engine import holding, rate, stiffness
 from asc_sizing.engine.roll import G0, axle_roll_stiffness
 from asc_sizing.engine.torques import actuator_torques
-from asc_sizing.sheet import ActuatorSheet, BetaTable, Check, Requirement, Sheet
+from asc_sizing.sheet import ActuatorSheet, BetaTable, Check, Requirement, Sheet, ge_word
 from asc_sizing.spec.models import AXLES, Config
 
 DEG = math.pi / 180.0
@@ -176,7 +176,7 @@ def _axle_sheet(cfg: Config, axle: str) -> ActuatorSheet:
             value=eff,
             limit=need,
             unit="N*m",
-            detail=f"Eq. (19): m_a >= eta_p*eta_n*T_a{x}(a_y = {mu_lim:g} m/s^2): {eff:.4g} >= "
+            detail=f"Eq. (19): m_a >= eta_p*eta_n*T_a{x}(a_y = {mu_lim:g} m/s^2): {eff:.4g} {ge_word(eff >= need)} "
             f"{T_lim[k]:.4g} / {mag:.3g} = {need:.4g} N*m (worst beta = {beta_grid[k]:.3g})",
         )
     )
@@ -192,7 +192,7 @@ def _axle_sheet(cfg: Config, axle: str) -> ActuatorSheet:
             unit="N*m",
             detail=f"Eq. (16) with Table 5: n*(eta_p*K_t*I_max - tau_b) = {g.ratio:g}*({g.eta_p:g}*"
             f"{act.motor.torque_constant:g}*{act.circuit.current_limit:g} - {g.loss_constant:g}) = "
-            f"{m_drive:.4g} N*m >= torque requirement {eff:.4g} N*m",
+            f"{m_drive:.4g} N*m {ge_word(m_drive >= eff)} torque requirement {eff:.4g} N*m",
         )
     )
     checks.append(
@@ -245,8 +245,10 @@ def _axle_sheet(cfg: Config, axle: str) -> ActuatorSheet:
             level="info",
         )
     )
+    from asc_sizing.model.checks import model_checks
     from asc_sizing.motor.checks import motor_checks
 
+    checks += model_checks(cfg, axle, by_id)
     checks += motor_checks(cfg, axle, by_id)
     for r in reqs:
         if r.override_is_weaker:

@@ -10,6 +10,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from asc_sizing.model.spec import SimulationSpec
 from asc_sizing.motor.spec import MotorDesignSpec
 from asc_sizing.spec.quantity import Q
 
@@ -247,6 +248,7 @@ class Config(_Model):
     vehicle: VehicleSpec
     targets: TargetSpec
     actuators: ActuatorsSpec
+    simulation: SimulationSpec = SimulationSpec()
 
     def actuator(self, axle: str) -> ActuatorSpec:
         return self.actuators.front if axle == "front" else self.actuators.rear

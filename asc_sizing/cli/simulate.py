@@ -1,0 +1,240 @@
+"""``asc simulate step|sine|hold``: the transient model on the bench (both bar ends fixed)."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from enum import Enum
+from pathlib import Path
+
+import typer
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.common import EXIT_PASS, input_error, print_rich, render_rich, usage_error, write_output
+from asc_sizing.spec.loader import InputError
+
+
+class Scenario(str, Enum):
+    step = "step"
+    sine = "sine"
+    hold = "hold"
+
+
+class Axle(str, Enum):
+    front = "front"
+    rear = "rear"
+
+
+class SummaryFormat(str, Enum):
+    table = "table"
+    json = "json"
+
+
+PROGRESS_MIN_WORK = 400_000  # scenario-steps from which a terminal shows a progress bar
+
+
+def _positive(name: str, value: float | None) -> None:
+    if value is not None and not (math.isfinite(value) and value > 0):
+        usage_error(f"{name} must be a positive number, got {value:g}")
+
+
+class _Progress:
+    """A rich progress bar on stderr for long runs on a terminal; otherwise nothing."""
+
+    def __init__(self, enabled: bool):
+        self.enabled = enabled and sys.stderr.isatty()
+        self._bar = None
+
+    def __enter__(self):
+        if self.enabled:
+            from rich.console import Console
+            from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+            self._bar = Progress(
+                TextColumn("{task.description}"),
+                BarColumn(),
+                TextColumn("{task.completed}/{task.total} steps"),
+                TimeRemainingColumn(),
+                console=Console(stderr=True),
+                transient=True,
+            )
+            self._bar.__enter__()
+        return self
+
+    def task(self, description: str, total: int):
+        if self._bar is None:
+            return None
+        tid = self._bar.add_task(description, total=total)
+        return lambda done: self._bar.update(tid, completed=done)
+
+    def __exit__(self, *exc):
+        if self._bar is not None:
+            self._bar.__exit__(*exc)
+        return False
+
+
+@app.command("simulate")
+def simulate(
+    scenario: Scenario = typer.Argument(..., help="step: voltage step; sine: torque sine sweep; hold: hold a target."),
+    config: Path = typer.Argument(None, help="Spec YAML. Omitted: the embedded reference vehicle.", show_default=False),
+    axle: Axle = typer.Option(Axle.front, "--axle", help="Actuator to simulate."),
+    voltage: list[float] = typer.Option(
+        None,
+        "--voltage",
+        "-V",
+        help="step: step voltage(s) [V], repeat for a sweep (default: test voltage); sine, hold: supply voltage [V].",
+    ),
+    frequency: list[float] = typer.Option(None, "--frequency", help="sine: frequency(ies) [Hz] to record."),
+    torque: float = typer.Option(None, "--torque", help="hold: output torque at the target [N*m]."),
+    amplitude: float = typer.Option(None, "--amplitude", help="sine: command amplitude [N*m]."),
+    bandwidth: float = typer.Option(None, "--bandwidth", help="sine, hold: controller pole frequency [Hz]."),
+    dt: float = typer.Option(None, "--dt", help="Integration step in seconds (sine: the largest step)."),
+    duration: float = typer.Option(
+        None, "--duration", help="Simulated time in seconds (sine: periods = duration x lowest frequency, at least 2)."
+    ),
+    output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE ('-': stdout)."),
+    fmt: SummaryFormat = typer.Option(SummaryFormat.table, "--format", "-f", help="Summary format."),
+) -> None:
+    """Simulate a bench scenario, print a summary and optionally write the time series (CSV).
+
+    Exit 0 when the run completes, 2 on bad input or usage.
+    """
+    for name, value in (
+        ("--torque", torque),
+        ("--amplitude", amplitude),
+        ("--bandwidth", bandwidth),
+        ("--dt", dt),
+        ("--duration", duration),
+    ):
+        _positive(name, value)
+    for v in voltage or []:
+        _positive("--voltage", v)
+    for f in frequency or []:
+        _positive("--frequency", f)
+    if scenario is not Scenario.step and voltage and len(voltage) > 1:
+        usage_error(f"{scenario.value}: give at most one --voltage (the supply voltage)")
+    if scenario is not Scenario.sine and (frequency or amplitude is not None):
+        usage_error("--frequency and --amplitude apply to the sine scenario only")
+    if scenario is not Scenario.hold and torque is not None:
+        usage_error("--torque applies to the hold scenario only")
+    if scenario is Scenario.step and bandwidth is not None:
+        usage_error("--bandwidth applies to the sine and hold scenarios only")
+
+    from asc_sizing.spec.loader import load_config
+
+    try:
+        cfg, path, _raw = load_config(config)
+    except InputError as err:
+        input_error(err)
+
+    import numpy as np
+
+    from asc_sizing.model import report
+    from asc_sizing.model.params import ActuatorParams
+
+    params = ActuatorParams.from_config(cfg, axle.value)
+    s = cfg.simulation
+    to_stdout = output is not None and str(output) == "-"
+    try:
+        if scenario is Scenario.step:
+            from asc_sizing.model.scenarios import default_step_duration, simulate_step
+
+            V = np.array(voltage, dtype=float) if voltage else np.array([params.V_test])
+            dur = duration if duration is not None else (s.step_duration or default_step_duration(params, V))
+            step = dt if dt is not None else s.step_dt
+            work = V.size * dur / step
+            with _Progress(work >= PROGRESS_MIN_WORK) as bar:
+                res = simulate_step(
+                    params,
+                    V,
+                    duration=dur,
+                    dt=step,
+                    settings=s,
+                    progress=bar.task("voltage step", int(round(dur / step))),
+                )
+            summary = report.step_summary(res, path, axle.value)
+            csv = report.series_csv(res.series, "voltage", "V", V) if output is not None else None
+        elif scenario is Scenario.sine:
+            from asc_sizing.model.scenarios import simulate_sine, sine_sweep, sweep_grid
+
+            if voltage:
+                params = params.replace(V=voltage[0])
+            grid = np.asarray(sweep_grid(params, s))
+            cycles = None
+            if duration is not None:
+                lowest = min(float(grid.min()), min(frequency) if frequency else math.inf)
+                cycles = max(2, int(round(duration * lowest)))
+            opts = {"cycles": cycles, "dt": dt, "bandwidth": bandwidth}
+            M = s.sine_steps_per_period
+            work = grid.size * (cycles or s.sine_cycles) * M
+            with _Progress(work >= PROGRESS_MIN_WORK) as bar:
+                sweep = sine_sweep(
+                    params,
+                    grid,
+                    amplitude,
+                    settings=s,
+                    progress=bar.task("sine sweep", (cycles or s.sine_cycles) * M),
+                    **opts,
+                )
+                record_f = list(frequency) if frequency else []
+                f45 = float(np.ravel(sweep.phase_45deg_frequency)[0])
+                if not record_f and math.isfinite(f45):
+                    record_f = [f45]
+                cases = None
+                if record_f:
+                    cases = simulate_sine(
+                        params,
+                        np.array(record_f),
+                        amplitude,
+                        settings=s,
+                        progress=bar.task("recorded runs", (cycles or s.sine_cycles) * M),
+                        **opts,
+                    )
+            summary = report.sine_summary(sweep, cases, path, axle.value)
+            csv = None
+            if output is not None:
+                if cases is None:
+                    usage_error("no frequency to record: the lag does not cross 45 deg; give --frequency")
+                csv = report.series_csv(cases.series, "frequency", "Hz", record_f)
+        else:
+            from asc_sizing.model.scenarios import simulate_hold
+
+            if voltage:
+                params = params.replace(V=voltage[0])
+            step = dt if dt is not None else s.hold_dt
+            total = (
+                duration
+                if duration is not None
+                else (s.hold_move_time + s.hold_time + s.hold_return_time + s.hold_rest_time)
+            )
+            with _Progress(2 * total / step >= PROGRESS_MIN_WORK) as bar:
+                res = simulate_hold(
+                    params,
+                    torque,
+                    dt=step,
+                    duration=duration,
+                    bandwidth=bandwidth,
+                    settings=s,
+                    progress=bar.task("hold", int(round(total / step))),
+                )
+            summary = report.hold_summary(res, path, axle.value)
+            csv = report.series_csv(res.series, "reduction", "-", [0, 1]) if output is not None else None
+    except ValueError as exc:
+        usage_error(str(exc))
+
+    if csv is not None:
+        write_output(csv, output)
+    if fmt is SummaryFormat.json:
+        text = json.dumps(summary, indent=2) + "\n"
+        if to_stdout:
+            sys.stderr.write(text)
+        else:
+            sys.stdout.write(text)
+    else:
+        table = report.summary_table(summary)
+        if to_stdout:
+            sys.stderr.write(render_rich(table))
+        else:
+            print_rich(table)
+    raise typer.Exit(EXIT_PASS)

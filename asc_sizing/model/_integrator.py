@@ -1,0 +1,549 @@
+"""Fixed-step integrator of the actuator on the bench (both bar ends fixed).
+
+Method
+------
+The state of every scenario is the motor current ``i`` [A], the rotor speed ``omega`` [rad/s]
+and ``q = tau_f/n = k_out*theta/n**2`` [N*m], the bar torque referred to the motor (rotor angle
+``theta = q/kappa``, ``kappa = k_out/n**2``; output angle ``theta/n``; output torque ``n*q``).
+Over one step of length ``dt`` the drive voltage ``u`` is held constant (the drive is sampled,
+like a digital controller). While the rotor turns in direction ``s`` the gear's load on the
+motor is the threshold of that direction (:func:`~asc_sizing.model._gear.turning_threshold`),
+which is linear in ``q`` on each branch of Table 5:
+``tau_w = g*(q + s*tau_b)`` with ``g = 1/eta_p`` while the motor drives the bar
+(``s*q + tau_b >= 0``) and ``g = eta_n`` while the bar drives the motor. On a branch the model
+(Eqs. 20-27 in the rotor frame, see :mod:`asc_sizing.model._motor`)
+
+    L*di/dt = u - R*i - K_e*omega
+    J*domega/dt = K_t*i - D*omega - g*(q + s*tau_b)
+    dq/dt = kappa*omega
+
+is linear with constant inputs, and the step is its exact solution (zero-order-hold
+discretization; the matrix exponential of each branch is computed once per parameter set). The
+step size is therefore set only by the events the step cannot resolve: changes of gear branch
+and of stick/slip, the current limit, and the sampling of the controller. The default steps
+come from the convergence study in ``benchmarks/model_bench.py`` (docs/simulate.md).
+
+Gear modes (Table 5 with the stuck band of :mod:`asc_sizing.model._gear`):
+
+* turning (``omega != 0``): branch and direction as above, taken at the start of the step;
+* stuck (``omega == 0``): the rotor stays put while the motor torque ``K_t*i`` lies inside
+  ``[backdrive, push]`` for the present ``q``; only the current evolves
+  (``L*di/dt = u - R*i``). Outside the band the gear breaks away in that direction at the
+  start of the step (the lossless torque ``q`` lies inside the band, so the direction is
+  ``sign(K_t*i - q)``);
+* a turning rotor whose speed changes sign within a step stops at the end of the step
+  (``omega = 0``) and the band decides the next step; the kinetic energy it had left is booked
+  as gear loss. Stick and slip therefore cannot chatter: a rotor is either exactly at rest or
+  turning against the threshold of its direction.
+
+Current limit and voltage limit: the drive sets ``u`` so that the current at the end of the
+step equals the commanded current (deadbeat current control), the command being clipped to
+``+/- I_max`` and ``u`` to ``+/- V``. For a voltage step this is the supply voltage until the
+current would exceed ``I_max``, then the voltage that holds the current at the limit.
+
+Batches: every quantity is an array over the batch (parameter sets, voltages, frequencies); a
+step costs a fixed number of numpy operations whatever the batch size, fewest while every rotor
+of the batch turns on the same gear branch.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.model._gear import turning_threshold
+from asc_sizing.model._motor import rotor_frame_system
+from asc_sizing.model.params import ActuatorParams
+
+
+# ---------------------------------------------------------------------------- matrix functions
+def expm(M: np.ndarray) -> np.ndarray:
+    """Matrix exponential of a batch of small square matrices, ``M`` of shape ``(..., m, m)``.
+
+    Scaling and squaring with the diagonal (6, 6) Pade approximant: each matrix is scaled by
+    ``2**-s`` until its 1-norm is at most 1/2, where the approximant's relative error is below
+    ``4e-16``, and the result squared ``s`` times.
+    """
+    M = np.asarray(M, dtype=float)
+    norm = np.abs(M).sum(axis=-2).max(axis=-1)
+    s = np.maximum(0, np.ceil(np.log2(np.maximum(norm, 1e-300) / 0.5))).astype(int)
+    A = M / (2.0**s)[..., None, None]
+    q = 6
+    c = [1.0]
+    for k in range(1, q + 1):
+        c.append(c[-1] * (q - k + 1) / (k * (2 * q - k + 1)))
+    eye = np.broadcast_to(np.eye(M.shape[-1]), M.shape)
+    A2 = A @ A
+    A4 = A2 @ A2
+    A6 = A4 @ A2
+    U = A @ (c[1] * eye + c[3] * A2 + c[5] * A4)
+    V = c[0] * eye + c[2] * A2 + c[4] * A4 + c[6] * A6
+    E = np.linalg.solve(V - U, V + U)
+    for k in range(int(s.max(initial=0))):
+        square = s > k
+        if np.all(square):
+            E = E @ E
+        else:
+            E = np.where(square[..., None, None], E @ E, E)
+    return E
+
+
+def gramian(F: np.ndarray, C: np.ndarray, h) -> np.ndarray:
+    """``W = integral_0^h expm(F.T*s) @ C @ expm(F*s) ds`` for a batch of matrices.
+
+    Used for the exact integral of a quadratic form along a step (copper loss ``R*i**2``). The
+    integral is evaluated on a short base interval by 6-point Gauss-Legendre quadrature and
+    extended by doubling, ``W(2t) = W(t) + expm(F*t).T @ W(t) @ expm(F*t)``, which only adds
+    positive semidefinite terms and stays accurate for stiff ``F``.
+
+    Parameters
+    ----------
+    F : ndarray, shape (B, m, m)
+    C : ndarray, shape (m, m) or (B, m, m), symmetric
+    h : array_like, shape (B,)
+        Interval lengths.
+    """
+    F = np.asarray(F, dtype=float)
+    h = np.broadcast_to(np.asarray(h, dtype=float), F.shape[:-2])
+    norm = np.abs(F).sum(axis=-2).max(axis=-1) * h
+    doublings = int(max(0, np.ceil(np.log2(max(float(norm.max(initial=0.0)), 1e-300) / 0.25))))
+    h0 = h / 2.0**doublings
+    nodes, weights = np.polynomial.legendre.leggauss(6)
+    W = np.zeros(F.shape)
+    for x, wgt in zip(nodes, weights):
+        s = 0.5 * h0 * (x + 1.0)
+        E = expm(F * s[..., None, None])
+        W = W + (0.5 * h0 * wgt)[..., None, None] * (np.swapaxes(E, -1, -2) @ C @ E)
+    Phi = expm(F * h0[..., None, None])
+    for _ in range(doublings):
+        W = W + np.swapaxes(Phi, -1, -2) @ W @ Phi
+        Phi = Phi @ Phi
+    return W
+
+
+# ---------------------------------------------------------------------------- discretization
+class _Branch:
+    """Exact step of a turning rotor on one gear branch (load slope ``g``), per scenario.
+
+    With ``xi = (i, omega, q, u, c)`` at the start of the step (``c = s*tau_b``), the end of the
+    step is ``(i, omega, q, Q) = T @ xi`` (``Q`` the charge ``integral(i dt)``); ``W_i`` and
+    ``W_w`` give ``integral(i**2 dt) = xi @ W_i @ xi`` and ``integral(omega**2 dt)``.
+    """
+
+    def __init__(self, p: ActuatorParams, dt: np.ndarray, g: np.ndarray, kappa: np.ndarray):
+        A, Bm = rotor_frame_system(p.R_total, p.L, p.K_t, p.K_e, p.J, p.D)
+        nb = A.shape[0]
+        J = np.asarray(p.J, dtype=float)
+        self.g = np.asarray(g, dtype=float)
+        # states (i, omega, q, Q), inputs (u, c)
+        M = np.zeros((nb, 6, 6))
+        M[:, 0:2, 0:2] = A
+        M[:, 0, 4] = Bm[:, 0, 0]  # u
+        M[:, 1, 2] = -self.g / J  # load slope on q
+        M[:, 1, 5] = -self.g / J  # constant part of the load
+        M[:, 2, 1] = kappa  # dq/dt = kappa*omega
+        M[:, 3, 0] = 1.0  # dQ/dt = i
+        E = expm(M * dt[:, None, None])
+        self.T = np.concatenate([E[:, 0:4, 0:3], E[:, 0:4, 4:6]], axis=2)  # (B, 4, 5)
+        F = np.zeros((nb, 5, 5))
+        F[:, 0:3, 0:3] = M[:, 0:3, 0:3]
+        F[:, 0:3, 3:5] = M[:, 0:3, 4:6]
+        self._F = F
+        self._dt = dt
+        self._W: dict[int, np.ndarray] = {}
+        # loop coefficients, contiguous per row: end (i, omega, q) from (i, omega, q), u and c
+        Tt = np.ascontiguousarray(np.moveaxis(self.T, 0, -1))  # (4, 5, B)
+        self.C = np.ascontiguousarray(Tt[0:3, 0:3])
+        self.Gu = np.ascontiguousarray(Tt[0:3, 3])
+        self.Gc = np.ascontiguousarray(Tt[0:3, 4])
+
+    def W(self, index: int) -> np.ndarray:
+        if index not in self._W:
+            C = np.zeros((5, 5))
+            C[index, index] = 1.0
+            self._W[index] = gramian(self._F, C, self._dt)
+        return self._W[index]
+
+
+class Discretization:
+    """Exact zero-order-hold steps of the rotor-frame model for each scenario of a flat batch.
+
+    ``forward`` and ``reverse`` (:class:`_Branch`) are the turning rotor on the two gear
+    branches (load slopes ``1/eta_p`` and ``eta_n``). Stuck rotor, ``zeta = (i, u)``: the end
+    current and charge are ``S @ zeta``, ``integral(i**2 dt) = zeta @ W_s @ zeta``. Gramians are
+    computed on first use (only energy accounting needs them).
+    """
+
+    def __init__(self, p: ActuatorParams, dt: np.ndarray):
+        self.dt = np.asarray(dt, dtype=float)  # (B,) [s]
+        self.kappa = np.asarray(p.k_out, dtype=float) / np.asarray(p.n, dtype=float) ** 2
+        self.forward = _Branch(p, self.dt, 1.0 / np.asarray(p.eta_p, dtype=float), self.kappa)
+        self.reverse = _Branch(p, self.dt, np.asarray(p.eta_n, dtype=float), self.kappa)
+        nb = self.dt.shape[0]
+        Ms = np.zeros((nb, 3, 3))
+        Ms[:, 0, 0] = -np.asarray(p.R_total) / p.L
+        Ms[:, 0, 1] = 1.0 / np.asarray(p.L)
+        Ms[:, 2, 0] = 1.0
+        Es = expm(Ms * self.dt[:, None, None])
+        self.S = Es[:, [0, 2], 0:2]  # (B, 2, 2)
+        self._Fs = Ms[:, 0:2, 0:2].copy()
+        self._Fs[:, 1, :] = 0.0
+        self._W_s: np.ndarray | None = None
+
+    @property
+    def W_s(self) -> np.ndarray:
+        if self._W_s is None:
+            C = np.zeros((2, 2))
+            C[0, 0] = 1.0
+            self._W_s = gramian(self._Fs, C, self.dt)
+        return self._W_s
+
+
+def discretize(p: ActuatorParams, dt: np.ndarray) -> Discretization:
+    """Zero-order-hold matrices for a flat batch ``p`` (1-D fields) and steps ``dt`` [s]."""
+    return Discretization(p, dt)
+
+
+# ---------------------------------------------------------------------------- the run
+class State:
+    """State of a flat batch at one instant (arrays of shape (B,)).
+
+    The integrator carries the bar torque referred to the motor, ``q = k_out*theta/n**2``
+    [N*m], instead of the angle; ``theta`` [rad] is derived on access.
+    """
+
+    __slots__ = ("i", "omega", "q", "kappa")
+
+    def __init__(self, i, omega, q, kappa):
+        self.i = i  # motor current [A]
+        self.omega = omega  # rotor speed [rad/s]
+        self.q = q  # k_out*theta/n**2 [N*m]
+        self.kappa = kappa  # k_out/n**2 [N*m/rad]
+
+    @property
+    def theta(self) -> np.ndarray:
+        """Rotor angle [rad]."""
+        return self.q / self.kappa
+
+    @classmethod
+    def rest(cls, kappa) -> State:
+        nb = np.shape(kappa)[0]
+        return cls(np.zeros(nb), np.zeros(nb), np.zeros(nb), kappa)
+
+
+@dataclass
+class Record:
+    """Time series of a run: states at the ``N + 1`` instants, inputs of the ``N`` steps."""
+
+    i: np.ndarray  # (N+1, B) [A]
+    omega: np.ndarray  # (N+1, B) [rad/s]
+    q: np.ndarray  # (N+1, B) k_out*theta/n**2 [N*m]
+    u: np.ndarray  # (N, B) drive voltage held over each step [V]
+    direction: np.ndarray  # (N, B) +1/-1 turning direction of the step, 0 stuck
+    forward: np.ndarray  # (N, B) bool: gear branch of a turning step (True: motor drives the bar)
+    stick_loss: np.ndarray  # (N, B) kinetic energy left when the rotor stopped in the step [J]
+    kappa: np.ndarray  # (B,) [N*m/rad]
+
+    @property
+    def turning(self) -> np.ndarray:
+        return self.direction != 0.0
+
+    @property
+    def theta(self) -> np.ndarray:
+        """Rotor angle [rad], (N+1, B)."""
+        return self.q / self.kappa
+
+
+@dataclass
+class Run:
+    """Outcome of :func:`integrate`: the final state and, if recorded, the time series."""
+
+    params: ActuatorParams  # flat
+    disc: Discretization
+    n_steps: int
+    final: State
+    record: Record | None = None
+
+
+def _uniform(s: np.ndarray) -> float:
+    """+1 or -1 when every entry of ``s`` has that value, else 0."""
+    lo, hi = float(s.min(initial=0.0)), float(s.max(initial=0.0))
+    return lo if lo == hi and lo != 0.0 else 0.0
+
+
+STUCK, FORWARD, REVERSE = 0, 1, 2  # row modes: stuck gear, turning on the forward / reverse branch
+
+
+def integrate(
+    p: ActuatorParams,
+    disc: Discretization,
+    drive,
+    n_steps: int,
+    record: bool = True,
+    state: State | None = None,
+    progress=None,
+) -> Run:
+    """Advance a flat batch ``n_steps`` fixed steps under ``drive``.
+
+    ``drive`` provides ``command(k, state) -> (i_star, v_lim)`` (current command, already within
+    ``+/- I_max``, and the voltage limit, arrays of shape (B,)) and
+    ``observe(k, state, u, turning)`` after each step (``turning``: bool array, the rotor turned
+    during the step, or ``True``/``False`` when every rotor of the batch did/did not). ``state``
+    is updated in place; a drive that keeps a value must copy it. ``progress(k)`` (optional) is
+    called every 256 steps.
+
+    Every row carries the step coefficients of its present mode (stuck, forward branch, reverse
+    branch); a step is one einsum over the batch, and only rows whose mode changed get new
+    coefficients.
+    """
+    nb = disc.dt.shape[0]
+    kappa = disc.kappa
+    st = state if state is not None else State.rest(kappa)
+    # Two (3, B) buffers take turns: X = (i, omega, q) at the start of a step, Y at its end.
+    X = np.zeros((3, nb))
+    Y = np.zeros((3, nb))
+    X[0], X[1], X[2] = st.i, st.omega, st.q
+    F, Rv = disc.forward, disc.reverse
+    a_s, b_s = np.ascontiguousarray(disc.S[:, 0, 0]), np.ascontiguousarray(disc.S[:, 0, 1])
+    K_t = p.K_t
+    eta_p, eta_n = (np.broadcast_to(np.asarray(x, dtype=float), (nb,)) for x in (p.eta_p, p.eta_n))
+    has_tau_b = bool(np.any(p.tau_b))
+    tau_b = np.broadcast_to(np.asarray(p.tau_b, dtype=float), (nb,)) if has_tau_b else 0.0
+    J = np.asarray(p.J)
+    # coefficients of each mode: end (i, omega, q) from (i, omega, q), from u, from c = s*tau_b
+    C_tab = np.zeros((3, 3, 3, nb))
+    C_tab[STUCK, 0, 0] = a_s  # L*di/dt = u - R*i with the rotor held
+    C_tab[STUCK, 2, 2] = 1.0  # q stays
+    C_tab[FORWARD], C_tab[REVERSE] = F.C, Rv.C
+    Gu_tab = np.zeros((3, 3, nb))
+    Gu_tab[STUCK, 0] = b_s
+    Gu_tab[FORWARD], Gu_tab[REVERSE] = F.Gu, Rv.Gu
+    Gc_tab = np.zeros((3, 3, nb))
+    Gc_tab[FORWARD], Gc_tab[REVERSE] = F.Gc, Rv.Gc
+    C, Gu, Gc = np.empty((3, 3, nb)), np.empty((3, nb)), np.empty((3, nb))
+    mode = np.full(nb, -1, dtype=np.int8)
+    uniform = -1  # the mode of every row when they share one, else -1
+    Ru = np.empty((3, nb))
+    tm, d, s, u = (np.empty(nb) for _ in range(4))
+    # stuck band of the rotors at rest; q does not change while a rotor rests, so the thresholds
+    # are computed again only for rotors that turned since (``band_ok`` False)
+    push, back = np.empty(nb), np.empty(nb)
+    band_ok = np.zeros(nb, dtype=bool)
+    rec = None
+    if record:
+        rec = Record(
+            i=np.empty((n_steps + 1, nb)),
+            omega=np.empty((n_steps + 1, nb)),
+            q=np.empty((n_steps + 1, nb)),
+            u=np.empty((n_steps, nb)),
+            direction=np.empty((n_steps, nb)),
+            forward=np.empty((n_steps, nb), dtype=bool),
+            stick_loss=np.empty((n_steps, nb)),
+            kappa=kappa,
+        )
+        rec.i[0], rec.omega[0], rec.q[0] = X
+    now = State(X[0], X[1], X[2], kappa)
+    moving = X[1] != 0.0
+    all_moving = np.count_nonzero(moving) == nb
+    np.copysign(1.0, X[1], out=s)  # direction of the turning rotors (kept valid while they turn)
+    s *= moving
+    s_all = _uniform(s)  # +1 or -1 when every rotor turns that way, else 0
+    for k in range(n_steps):
+        i, w, q = X
+        if all_moving:
+            turning = True
+        else:
+            rest = ~moving
+            stale = rest & ~band_ok
+            if np.count_nonzero(stale):
+                idx = np.flatnonzero(stale)
+                tb = tau_b[idx] if has_tau_b else 0.0
+                push[idx] = turning_threshold(q[idx], 1.0, eta_p[idx], eta_n[idx], tb)
+                back[idx] = turning_threshold(q[idx], -1.0, eta_p[idx], eta_n[idx], tb)
+                band_ok |= stale
+            np.multiply(K_t, i, out=tm)
+            up = rest & (tm > push)
+            down = rest & (tm < back)
+            breaks = up | down
+            if not np.count_nonzero(moving) and not np.count_nonzero(breaks):
+                # every rotor stuck and staying stuck: only the currents change
+                i_star, v_lim = drive.command(k, now)
+                alpha = a_s * i
+                np.subtract(i_star, alpha, out=u)
+                u /= b_s
+                np.minimum(u, v_lim, out=u)
+                np.maximum(u, -v_lim, out=u)
+                if rec is not None:
+                    rec.u[k] = u
+                    rec.direction[k] = 0.0
+                    rec.forward[k] = True
+                    rec.stick_loss[k] = 0.0
+                np.multiply(b_s, u, out=i)
+                i += alpha
+                if rec is not None:
+                    rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = X
+                drive.observe(k, now, u, False)
+                if progress is not None and (k & 255) == 255:
+                    progress(k + 1)
+                continue
+            turning = moving | breaks
+            s *= moving
+            s += up
+            s -= down
+            s_all = _uniform(s) if np.count_nonzero(turning) == nb else 0.0
+        # gear branch of the turning rotors: the motor drives the bar when s*q + tau_b >= 0
+        if s_all != 0.0 and not has_tau_b and (q.min() >= 0.0 if s_all > 0 else q.max() <= 0.0):
+            fwd = True
+        else:
+            np.multiply(s, q, out=d)
+            if has_tau_b:
+                d += tau_b
+            fwd = d >= 0.0
+            n_fwd = int(np.count_nonzero(fwd))
+            fwd = True if n_fwd == nb else (False if n_fwd == 0 else fwd)
+        # mode of every row, and the coefficients of rows whose mode changed
+        if turning is True and not isinstance(fwd, np.ndarray):
+            target = FORWARD if fwd else REVERSE
+            if uniform != target:
+                C[...], Gu[...], Gc[...] = C_tab[target], Gu_tab[target], Gc_tab[target]
+                mode.fill(target)
+                uniform = target
+        else:
+            if isinstance(fwd, np.ndarray):
+                new_mode = np.where(fwd, FORWARD, REVERSE).astype(np.int8)
+            else:
+                new_mode = np.full(nb, FORWARD if fwd else REVERSE, dtype=np.int8)
+            if turning is not True:
+                new_mode *= turning
+            changed = new_mode != mode
+            if np.count_nonzero(changed):
+                idx = np.flatnonzero(changed)
+                m = new_mode[idx]
+                C[:, :, idx] = np.moveaxis(C_tab[m, :, :, idx], 0, -1)
+                Gu[:, idx] = Gu_tab[m, :, idx].T
+                Gc[:, idx] = Gc_tab[m, :, idx].T
+                mode[idx] = m
+                uniform = -1
+        # the step: one einsum for the state, the drive voltage from the predicted current
+        np.einsum("rjb,jb->rb", C, X, out=Y)
+        if has_tau_b:
+            Y += Gc * (s * tau_b)
+        i_star, v_lim = drive.command(k, now)
+        np.subtract(i_star, Y[0], out=u)
+        u /= Gu[0]
+        np.minimum(u, v_lim, out=u)
+        np.maximum(u, -v_lim, out=u)
+        np.multiply(Gu, u, out=Ru)
+        Y += Ru
+        # still turning the same way at the end of the step (stuck rows have s = 0)
+        if s_all > 0.0:
+            keep = Y[1] > 0.0
+        elif s_all < 0.0:
+            keep = Y[1] < 0.0
+        else:
+            keep = s * Y[1] > 0.0
+        if turning is not True:
+            band_ok &= ~turning
+        if rec is not None:
+            rec.u[k] = u
+            rec.direction[k] = s
+            rec.forward[k] = (mode == FORWARD) if uniform < 0 else uniform == FORWARD
+            rec.stick_loss[k] = np.where(keep, 0.0, 0.5 * J * Y[1] * Y[1]) * turning
+        Y[1] *= keep
+        X, Y = Y, X
+        now.i, now.omega, now.q = X
+        moving = keep
+        all_moving = np.count_nonzero(keep) == nb
+        if all_moving and turning is True and np.count_nonzero(band_ok):
+            band_ok = np.zeros(nb, dtype=bool)
+        if rec is not None:
+            rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = X
+        drive.observe(k, now, u, turning)
+        if progress is not None and (k & 255) == 255:
+            progress(k + 1)
+    if progress is not None:
+        progress(n_steps)
+    final = State(X[0].copy(), X[1].copy(), X[2].copy(), kappa)
+    return Run(params=p, disc=disc, n_steps=n_steps, final=final, record=rec)
+
+
+# ---------------------------------------------------------------------------- energy
+@dataclass(frozen=True)
+class Energy:
+    """Energy terms of a recorded run, per scenario [J].
+
+    ``electrical`` is the energy the drive delivers to the motor terminals (``u*i``), net of
+    what flows back; ``regenerated`` is the part that flowed back (power ``u*i < 0``, counted
+    per step). The balance is ``electrical = copper + gear + viscous + d_spring + d_kinetic +
+    d_magnetic``.
+    """
+
+    electrical: np.ndarray
+    regenerated: np.ndarray
+    copper: np.ndarray
+    gear: np.ndarray
+    viscous: np.ndarray
+    d_spring: np.ndarray
+    d_kinetic: np.ndarray
+    d_magnetic: np.ndarray
+
+    @property
+    def residual(self) -> np.ndarray:
+        return self.electrical - (
+            self.copper + self.gear + self.viscous + self.d_spring + self.d_kinetic + self.d_magnetic
+        )
+
+
+def _quadratic(W, xi):
+    return np.einsum("nbj,bjk,nbk->nb", xi, W, xi)
+
+
+def step_energies(run: Run) -> dict[str, np.ndarray]:
+    """Per-step energy terms of a recorded run, arrays of shape (N, B) [J], exact for the
+    stepped trajectory (quadratic forms of the Gramians)."""
+    rec, disc, p = run.record, run.disc, run.params
+    if rec is None:
+        raise ValueError("energy terms need a recorded run (record=True)")
+    kappa = disc.kappa
+    c = rec.direction * np.asarray(p.tau_b, dtype=float)
+    xi = np.stack([rec.i[:-1], rec.omega[:-1], rec.q[:-1], rec.u, c], axis=-1)  # (N, B, 5)
+    zeta = xi[..., [0, 3]]
+    turning, fwd = rec.turning, rec.forward
+    F, R = disc.forward, disc.reverse
+    charge_t = np.where(fwd, np.einsum("bj,nbj->nb", F.T[:, 3, :], xi), np.einsum("bj,nbj->nb", R.T[:, 3, :], xi))
+    charge = np.where(turning, charge_t, np.einsum("bj,nbj->nb", disc.S[:, 1, :], zeta))
+    i2_t = np.where(fwd, _quadratic(F.W(0), xi), _quadratic(R.W(0), xi))
+    i2 = np.where(turning, i2_t, _quadratic(disc.W_s, zeta))
+    w2 = np.where(turning, np.where(fwd, _quadratic(F.W(1), xi), _quadratic(R.W(1), xi)), 0.0)
+    q0, q1 = rec.q[:-1], rec.q[1:]
+    d_spring = (q1**2 - q0**2) / (2.0 * kappa)
+    g = np.where(fwd, F.g, R.g)
+    work_in = g * ((q1**2 - q0**2) / 2.0 + c * (q1 - q0)) / kappa  # integral of tau_w*omega
+    gear = np.where(turning, work_in - d_spring, 0.0) + rec.stick_loss
+    return {
+        "electrical": rec.u * charge,
+        "copper": np.asarray(p.R_total) * i2,
+        "viscous": np.asarray(p.D) * w2,
+        "gear": gear,
+        "d_spring": d_spring,
+        "charge": charge,
+    }
+
+
+def energy(run: Run, start: int = 0, stop: int | None = None) -> Energy:
+    """Energy terms of a recorded run over steps ``start:stop`` (default: the whole run)."""
+    rec, p = run.record, run.params
+    e = step_energies(run)
+    sl = slice(start, stop)
+    s0, s1 = start, (run.n_steps if stop is None else stop)
+    return Energy(
+        electrical=e["electrical"][sl].sum(axis=0),
+        regenerated=np.maximum(-e["electrical"][sl], 0.0).sum(axis=0),
+        copper=e["copper"][sl].sum(axis=0),
+        gear=e["gear"][sl].sum(axis=0),
+        viscous=e["viscous"][sl].sum(axis=0),
+        d_spring=e["d_spring"][sl].sum(axis=0),
+        d_kinetic=0.5 * np.asarray(p.J) * (rec.omega[s1] ** 2 - rec.omega[s0] ** 2),
+        d_magnetic=0.5 * np.asarray(p.L) * (rec.i[s1] ** 2 - rec.i[s0] ** 2),
+    )

@@ -1,0 +1,807 @@
+"""Bench scenarios of the transient model, both bar ends fixed (Fig. 14).
+
+* :func:`simulate_step`: voltage step, torque against time, largest torque rate, torque at the
+  current limit (Table 4, Fig. 15).
+* :func:`simulate_sine` and :func:`sine_sweep`: sinusoidal torque command through the PID angle
+  controller, gain and phase against frequency, frequency at 45 degrees of lag (Fig. 16).
+* :func:`simulate_hold`: move to a target angle and hold it, without and with the
+  holding-current reduction (Sec. 3.5, 4.2, Figs. 21 and 23; Eq. 18).
+
+Every function takes an :class:`~asc_sizing.model.params.ActuatorParams` whose fields may be
+arrays, and scenario inputs (voltage, frequency) that broadcast against them: the batch shape of
+the result is the broadcast shape. Settings left ``None`` come from
+:class:`~asc_sizing.model.spec.SimulationSpec` defaults or the ``settings`` passed in.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.model._control import BenchController, HoldLogic, VoltageStep, pid_gains
+from asc_sizing.model._gear import backdrive_threshold, push_threshold
+from asc_sizing.model._integrator import Energy, Run, discretize, energy, integrate, step_energies
+from asc_sizing.model._motor import commutated_currents
+from asc_sizing.model.params import ActuatorParams
+from asc_sizing.model.spec import SimulationSpec
+
+_DEFAULTS = SimulationSpec()
+
+
+def _settings(settings: SimulationSpec | None) -> SimulationSpec:
+    return _DEFAULTS if settings is None else settings
+
+
+def _flat_batch(params: ActuatorParams, *inputs) -> tuple[tuple[int, ...], ActuatorParams, list[np.ndarray]]:
+    shape = np.broadcast_shapes(params.batch_shape, *(np.shape(x) for x in inputs))
+    size = int(np.prod(shape)) if shape else 1
+    flat = params.broadcast(shape).reshape(size)
+    arrays = [np.ascontiguousarray(np.broadcast_to(np.asarray(x, dtype=float), shape)).reshape(size) for x in inputs]
+    return shape, flat, arrays
+
+
+def _shaped(x: np.ndarray, shape: tuple[int, ...]):
+    """Reshape a flat per-scenario array to the batch shape; a 0-d result becomes a float/bool."""
+    out = np.reshape(x, shape + np.shape(x)[1:])
+    return out[()] if out.ndim == 0 else out
+
+
+# ---------------------------------------------------------------------------- time series
+@dataclass(frozen=True)
+class Series:
+    """Time series of a recorded scenario; arrays of shape ``batch + (N + 1,)`` (time last).
+
+    States (currents, speed, angle, torque) are the values at ``t``; the drive voltage, the
+    electrical power and the supply current are the values held over the step that starts at
+    ``t`` (the last row repeats the last step).
+
+    Attributes
+    ----------
+    t : time [s]
+    supply_voltage : supply voltage [V]
+    drive_voltage : DC-equivalent voltage the inverter applies [V]
+    I_uv, I_vw, I_wu : currents of the three line-pair circuits (Eqs. 20-22) [A]
+    motor_current : motor current, ``tau_m = K_t*i`` [A]
+    supply_current : current drawn from the supply (lossless inverter) [A]
+    motor_speed : rotor speed [rad/s]
+    output_angle : output angle, flexspline against housing [rad]
+    output_torque : bar torque on the output [N*m]
+    electrical_power : power into the motor terminals [W] (negative: regenerating)
+    """
+
+    t: np.ndarray
+    supply_voltage: np.ndarray
+    drive_voltage: np.ndarray
+    I_uv: np.ndarray
+    I_vw: np.ndarray
+    I_wu: np.ndarray
+    motor_current: np.ndarray
+    supply_current: np.ndarray
+    motor_speed: np.ndarray
+    output_angle: np.ndarray
+    output_torque: np.ndarray
+    electrical_power: np.ndarray
+
+    COLUMNS = (
+        ("t", "s"),
+        ("supply_voltage", "V"),
+        ("drive_voltage", "V"),
+        ("I_uv", "A"),
+        ("I_vw", "A"),
+        ("I_wu", "A"),
+        ("motor_current", "A"),
+        ("supply_current", "A"),
+        ("motor_speed", "rad/s"),
+        ("output_angle", "rad"),
+        ("output_torque", "N*m"),
+        ("electrical_power", "W"),
+    )
+
+
+def _series(run: Run, V_supply: np.ndarray, shape: tuple[int, ...], rows: slice = slice(None)) -> Series:
+    rec, dt = run.record, run.disc.dt[rows]
+    p = run.params.take(np.arange(run.disc.dt.shape[0])[rows])
+    N = run.n_steps
+    k = np.arange(N + 1)
+    t = k[None, :] * dt[:, None]  # (B, N+1)
+    power_steps = step_energies(run)["electrical"][:, rows] / dt[None, :]  # (N, B)
+    power = np.concatenate([power_steps, power_steps[-1:]], axis=0).T
+    u = np.concatenate([rec.u[:, rows], rec.u[-1:, rows]], axis=0).T
+    i = rec.i[:, rows].T
+    theta = rec.theta[:, rows].T
+    I3 = commutated_currents(i, theta, np.asarray(p.p)[:, None])
+
+    def sh(x):
+        return np.reshape(x, shape + (N + 1,))
+
+    V = np.broadcast_to(V_supply[:, None], t.shape)
+    return Series(
+        t=sh(t),
+        supply_voltage=sh(V),
+        drive_voltage=sh(u),
+        I_uv=sh(I3[0]),
+        I_vw=sh(I3[1]),
+        I_wu=sh(I3[2]),
+        motor_current=sh(i),
+        supply_current=sh(power / V),
+        motor_speed=sh(rec.omega.T),
+        output_angle=sh(theta / np.asarray(p.n)[:, None]),
+        output_torque=sh(theta * (np.asarray(p.k_out) / np.asarray(p.n))[:, None]),
+        electrical_power=sh(power),
+    )
+
+
+def _energy_shaped(e: Energy, shape) -> Energy:
+    return Energy(**{name: _shaped(getattr(e, name), shape) for name in Energy.__dataclass_fields__})
+
+
+# ---------------------------------------------------------------------------- bench rows
+@dataclass
+class _Rows:
+    """Per-scenario settings of one kind of bench row, flat arrays of length ``B``."""
+
+    kind: str  # "step", "sine" or "hold"
+    params: ActuatorParams
+    dt: np.ndarray
+    gains: tuple[np.ndarray, np.ndarray, np.ndarray]
+    b: np.ndarray
+    i_bias: np.ndarray
+    v_lim: np.ndarray
+    a_sine: np.ndarray
+    a_hold: np.ndarray
+    hold: dict | None = None  # HoldLogic fields
+    meta: dict | None = None
+
+    @property
+    def size(self) -> int:
+        return self.dt.shape[0]
+
+
+def _forward_stiffness(p: ActuatorParams):
+    return np.asarray(p.k_out) / (np.asarray(p.n) ** 2 * np.asarray(p.eta_p))
+
+
+def _stall_time(p: ActuatorParams, V: np.ndarray) -> np.ndarray:
+    """Rough time for a voltage step to stall the rotor against the bar [s].
+
+    Along the torque-speed line the output torque approaches the voltage-limited stall torque
+    ``T_v = n*eta_p*K_t*V/R`` with the time constant ``T_v/r_0``, ``r_0 = k_out*V/(n*K_e)`` the
+    no-load torque rate; the current limit stops it at ``T_i = n*eta_p*K_t*I_max``. Returns the
+    time to reach ``T_i`` (or three time constants when ``T_i >= T_v``).
+    """
+    T_v = p.n * p.eta_p * p.K_t * V / p.R_total
+    T_i = p.n * p.eta_p * p.K_t * p.I_max
+    tau = T_v / (p.k_out * V / (p.n * p.K_e))
+    ratio = np.where(T_i < T_v, T_v / np.maximum(T_v - T_i, 1e-12 * T_v), np.exp(3.0))
+    return tau * np.log(ratio)
+
+
+def _step_rows(pf: ActuatorParams, V: np.ndarray, dt: np.ndarray) -> _Rows:
+    zero = np.zeros(V.shape)
+    return _Rows("step", pf, dt, (zero, zero, zero), zero, np.asarray(pf.I_max, float), V, zero, zero)
+
+
+def _sine_rows(pf: ActuatorParams, f: np.ndarray, A: float, M: int, cycles: int, f_c: float) -> _Rows:
+    theta_amp = pf.n * A / pf.k_out
+    gains = pid_gains(pf.J, pf.D, _forward_stiffness(pf), f_c)
+    zero = np.zeros(f.shape)
+    return _Rows(
+        "sine",
+        pf,
+        1.0 / (f * M),
+        gains,
+        np.ones(f.shape),
+        zero,
+        np.asarray(pf.V, float),
+        theta_amp,
+        zero,
+        meta={"frequency": f, "M": M, "cycles": cycles, "amplitude": A, "bandwidth": f_c},
+    )
+
+
+def _hold_timeline(s: SimulationSpec, include_return: bool, duration: float | None):
+    times = np.array([s.hold_move_time, s.hold_time, s.hold_return_time, s.hold_rest_time], dtype=float)
+    if duration is not None:
+        times = times * float(duration) / times.sum()
+    if not include_return:
+        times[2:] = 0.0
+    return times
+
+
+def _hold_rows(
+    pf: ActuatorParams,
+    T_target: np.ndarray,
+    reduce: np.ndarray,
+    s: SimulationSpec,
+    dt: float,
+    times: np.ndarray,
+    f_c: float,
+) -> _Rows:
+    nb = T_target.shape[0]
+    k1 = max(1, int(round(times[0] / dt)))
+    k2 = k1 + max(1, int(round(times[1] / dt)))
+    k3 = k2 + (max(1, int(round(times[2] / dt))) if times[2] > 0 else 0)
+    n_steps = k3 + int(round(times[3] / dt))
+    t = np.arange(n_steps + 1) * dt
+    shape = _min_jerk(t / (k1 * dt))
+    if k3 > k2:
+        shape = shape - _min_jerk((t - k2 * dt) / ((k3 - k2) * dt))
+    zero = np.zeros(nb)
+    hold = {
+        "k_start": np.full(nb, k1),
+        "k_end": np.full(nb, k2),
+        "reduce": reduce,
+        "band": pf.n * s.hold_dead_band,
+        "rate_dt": np.full(nb, s.hold_reduction_rate * dt),
+        "slip": pf.n * s.hold_slip,
+        "margin": np.full(nb, s.hold_margin),
+    }
+    return _Rows(
+        "hold",
+        pf,
+        np.full(nb, dt),
+        pid_gains(pf.J, pf.D, _forward_stiffness(pf), f_c),
+        zero,
+        zero,
+        np.asarray(pf.V, float),
+        zero,
+        pf.n * T_target / pf.k_out,
+        hold=hold,
+        meta={"k": (k1, k2, k3, n_steps), "shape": shape, "dt": dt, "bandwidth": f_c},
+    )
+
+
+def _run_rows(rows: list[_Rows], n_steps: int, record: bool, progress=None):
+    """One batch run of several kinds of rows; returns the run, the controller, and a slice per
+    row kind."""
+    slices, start = {}, 0
+    for r in rows:
+        slices[r.kind] = slice(start, start + r.size)
+        start += r.size
+    pf = ActuatorParams.stack([r.params for r in rows])
+
+    def cat(get):
+        return np.concatenate([np.asarray(get(r), dtype=float) for r in rows])
+
+    sine = next((r for r in rows if r.kind == "sine"), None)
+    hold_rows = next((r for r in rows if r.kind == "hold"), None)
+    hold = None
+    hold_shape = None
+    capture_k = None
+    if hold_rows is not None:
+        fields_ = {}
+        for name in ("k_start", "k_end", "reduce", "band", "rate_dt", "slip", "margin"):
+            parts = [r.hold[name] if r.hold is not None else np.zeros(r.size) for r in rows]
+            fields_[name] = np.concatenate([np.asarray(x) for x in parts])
+        fields_["k_start"] = fields_["k_start"].astype(int)
+        fields_["k_end"] = fields_["k_end"].astype(int)
+        fields_["reduce"] = fields_["reduce"].astype(bool)
+        hold = HoldLogic(**fields_)
+        shape = hold_rows.meta["shape"]
+        hold_shape = np.concatenate([shape, np.full(max(0, n_steps + 1 - shape.size), shape[-1])])
+        capture_k = hold_rows.meta["k"][1]
+    ctrl = BenchController(
+        pf,
+        cat(lambda r: r.dt),
+        tuple(cat(lambda r, j=j: r.gains[j]) for j in range(3)),
+        cat(lambda r: r.b),
+        cat(lambda r: r.i_bias),
+        cat(lambda r: r.v_lim),
+        a_sine=cat(lambda r: r.a_sine) if sine is not None else None,
+        M=sine.meta["M"] if sine is not None else None,
+        a_hold=cat(lambda r: r.a_hold) if hold_rows is not None else None,
+        hold_shape=hold_shape,
+        hold=hold,
+        fourier_first=(sine.meta["cycles"] - 1) * sine.meta["M"] + 1 if sine is not None else None,
+        capture_k=capture_k,
+    )
+    disc = discretize(pf, ctrl.dt)
+    run = integrate(pf, disc, ctrl, n_steps, record=record, progress=progress)
+    return run, ctrl, slices
+
+
+# ---------------------------------------------------------------------------- step
+@dataclass(frozen=True)
+class StepResult:
+    """Voltage step with both bar ends fixed (Table 4, Fig. 15). Arrays have the batch shape.
+
+    Attributes
+    ----------
+    voltage : step voltage [V]
+    dt : integration step [s]
+    duration : simulated time [s]
+    torque_rate_max : largest output torque rate ``k_out*omega/n`` [N*m/s]
+    torque_final : output torque at the end [N*m]
+    current_final : motor current at the end [A]
+    at_current_limit : the rotor ended at rest with the current at the limit
+    settled : the rotor ended at rest (stuck gear)
+    settle_time : end of the last step in which the rotor turned [s]
+    torque_static_limit : quasi-static torque at the current limit, ``n*(eta_p*K_t*I_max -
+        tau_b)`` (Eq. 16 with Table 5), for comparison [N*m]
+    series : time series (``record=True``)
+    energy : energy terms over the run (``record=True``)
+    """
+
+    voltage: np.ndarray | float
+    dt: float
+    duration: float
+    torque_rate_max: np.ndarray | float
+    torque_final: np.ndarray | float
+    current_final: np.ndarray | float
+    at_current_limit: np.ndarray | bool
+    settled: np.ndarray | bool
+    settle_time: np.ndarray | float
+    torque_static_limit: np.ndarray | float
+    series: Series | None = None
+    energy: Energy | None = None
+    run: Run | None = None
+
+
+def default_step_duration(params: ActuatorParams, voltage=None) -> float:
+    """Default length of a voltage step [s]: 1.3 times the longest estimated stall time of the
+    batch (the time constant of the torque-speed line, see :func:`_stall_time`), at least 0.1 s."""
+    _, pf, (V,) = _flat_batch(params, params.V_test if voltage is None else voltage)
+    return float(max(0.1, 1.3 * float(np.max(_stall_time(pf, V)))))
+
+
+def simulate_step(
+    params: ActuatorParams,
+    voltage=None,
+    duration: float | None = None,
+    dt: float | None = None,
+    record: bool = True,
+    settings: SimulationSpec | None = None,
+    progress=None,
+) -> StepResult:
+    """Switch ``voltage`` onto the motor at ``t = 0`` with both bar ends fixed.
+
+    Parameters
+    ----------
+    params : ActuatorParams
+        Actuator(s); fields may be arrays.
+    voltage : array_like, optional
+        Step voltage [V]; broadcasts against ``params``. Default ``params.V_test``.
+    duration : float, optional
+        Simulated time [s]. Default ``settings.step_duration``, or when that is not set
+        :func:`default_step_duration` (long enough for every rotor of the batch to stall).
+    dt : float, optional
+        Integration step [s]. Default ``settings.step_dt``.
+    record : bool
+        Keep the time series and energy terms (memory ``~ 100 bytes * batch * steps``).
+    settings : SimulationSpec, optional
+    progress : callable, optional
+        ``progress(steps_done)``.
+
+    Returns
+    -------
+    StepResult
+    """
+    s = _settings(settings)
+    dt = float(s.step_dt if dt is None else dt)
+    volts = params.V_test if voltage is None else voltage
+    if duration is None:
+        duration = s.step_duration if s.step_duration is not None else default_step_duration(params, volts)
+    duration = float(duration)
+    if not (dt > 0 and duration > 0):
+        raise ValueError("dt and duration must be positive")
+    shape, pf, (V,) = _flat_batch(params, volts)
+    if np.any(V <= 0):
+        raise ValueError("the step voltage must be positive")
+    n_steps = max(1, int(round(duration / dt)))
+    disc = discretize(pf, np.full(V.shape, dt))
+    drive = VoltageStep(pf.I_max, V)
+    run = integrate(pf, disc, drive, n_steps, record=record, progress=progress)
+    fin = run.final
+    settled = fin.omega == 0.0
+    return StepResult(
+        voltage=_shaped(V, shape),
+        dt=dt,
+        duration=n_steps * dt,
+        torque_rate_max=_shaped(pf.k_out / pf.n * drive.omega_max, shape),
+        torque_final=_shaped(pf.n * fin.q, shape),
+        current_final=_shaped(fin.i, shape),
+        at_current_limit=_shaped(settled & (np.abs(fin.i) >= pf.I_max * (1.0 - 1e-9)), shape),
+        settled=_shaped(settled, shape),
+        settle_time=_shaped((drive.last_turning + 1) * dt, shape),
+        torque_static_limit=_shaped(pf.n * (pf.eta_p * pf.K_t * pf.I_max - pf.tau_b), shape),
+        series=_series(run, V, shape) if record else None,
+        energy=_energy_shaped(energy(run), shape) if record else None,
+        run=run,
+    )
+
+
+# ---------------------------------------------------------------------------- sine
+@dataclass(frozen=True)
+class SineResult:
+    """Response to ``T_ref = amplitude*sin(2*pi*f*t)`` (Fig. 16). Arrays have the batch shape.
+
+    ``gain`` and ``phase_lag`` are those of the fundamental of the output torque over the last
+    simulated period against the command; ``phase_lag > 0`` means the torque lags.
+
+    Attributes
+    ----------
+    frequency : command frequency [Hz]
+    amplitude : command amplitude [N*m]
+    gain : torque amplitude / command amplitude [-]
+    phase_lag : phase lag of the torque [deg]
+    torque_amplitude : amplitude of the fundamental [N*m]
+    torque_offset : mean torque over the measured period [N*m]
+    current_peak : largest |motor current| in the measured period [A]
+    dt : integration step of each scenario [s]
+    steps_per_period : [-]
+    cycles : periods simulated [-]
+    bandwidth : controller pole frequency f_c [Hz]
+    series : time series (``record=True``)
+    """
+
+    frequency: np.ndarray | float
+    amplitude: float
+    gain: np.ndarray | float
+    phase_lag: np.ndarray | float
+    torque_amplitude: np.ndarray | float
+    torque_offset: np.ndarray | float
+    current_peak: np.ndarray | float
+    dt: np.ndarray | float
+    steps_per_period: int
+    cycles: int
+    bandwidth: float
+    series: Series | None = None
+    run: Run | None = None
+
+
+def _sine_settings(s: SimulationSpec, f: np.ndarray, amplitude, cycles, steps_per_period, dt, bandwidth):
+    A = float(s.sine_amplitude if amplitude is None else amplitude)
+    cycles = int(s.sine_cycles if cycles is None else cycles)
+    f_c = float(s.controller_bandwidth if bandwidth is None else bandwidth)
+    if np.any(f <= 0) or A <= 0 or cycles < 2 or f_c <= 0:
+        raise ValueError("frequency, amplitude and bandwidth must be positive and cycles at least 2")
+    if dt is not None:
+        if dt <= 0:
+            raise ValueError("dt must be positive")
+        M = max(16, int(math.ceil(1.0 / (float(f.min()) * float(dt)) - 1e-9)))
+    else:
+        M = int(s.sine_steps_per_period if steps_per_period is None else steps_per_period)
+    return A, cycles, M, f_c
+
+
+def _sine_result(ctrl: BenchController, sl: slice, rows: _Rows, shape, series=None, run=None) -> SineResult:
+    M = rows.meta["M"]
+    A = rows.meta["amplitude"]
+    a = 2.0 / M * ctrl.s_sum[sl]
+    b = 2.0 / M * ctrl.c_sum[sl]
+    amp = np.hypot(a, b)
+    return SineResult(
+        frequency=_shaped(rows.meta["frequency"], shape),
+        amplitude=A,
+        gain=_shaped(amp / A, shape),
+        phase_lag=_shaped(-np.degrees(np.arctan2(b, a)), shape),
+        torque_amplitude=_shaped(amp, shape),
+        torque_offset=_shaped(ctrl.mean[sl] / M, shape),
+        current_peak=_shaped(ctrl.i_peak[sl], shape),
+        dt=_shaped(rows.dt, shape),
+        steps_per_period=M,
+        cycles=rows.meta["cycles"],
+        bandwidth=rows.meta["bandwidth"],
+        series=series,
+        run=run,
+    )
+
+
+def simulate_sine(
+    params: ActuatorParams,
+    frequency,
+    amplitude: float | None = None,
+    cycles: int | None = None,
+    steps_per_period: int | None = None,
+    dt: float | None = None,
+    bandwidth: float | None = None,
+    record: bool = True,
+    settings: SimulationSpec | None = None,
+    progress=None,
+) -> SineResult:
+    """Sinusoidal torque command ``amplitude*sin(2*pi*frequency*t)`` through the PID angle
+    controller (:class:`~asc_sizing.model._control.BenchController`, ``b = 1``), with the
+    supply-voltage and current limits active.
+
+    Every frequency runs ``cycles`` whole periods of ``steps_per_period`` steps, so its step is
+    ``1/(frequency*steps_per_period)``. Given ``dt``, ``steps_per_period`` is the least that
+    keeps every step at or below ``dt``.
+
+    Parameters
+    ----------
+    params : ActuatorParams
+    frequency : array_like
+        Command frequency [Hz]; broadcasts against ``params``.
+    amplitude : float, optional
+        Command amplitude [N*m]. Default ``settings.sine_amplitude``.
+    cycles, steps_per_period : int, optional
+    dt : float, optional
+        Largest integration step [s].
+    bandwidth : float, optional
+        Controller pole frequency f_c [Hz]. Default ``settings.controller_bandwidth``.
+    record : bool
+    settings : SimulationSpec, optional
+    progress : callable, optional
+
+    Returns
+    -------
+    SineResult
+    """
+    s = _settings(settings)
+    shape, pf, (f,) = _flat_batch(params, frequency)
+    A, cycles, M, f_c = _sine_settings(s, f, amplitude, cycles, steps_per_period, dt, bandwidth)
+    rows = _sine_rows(pf, f, A, M, cycles, f_c)
+    run, ctrl, sl = _run_rows([rows], cycles * M, record, progress)
+    series = _series(run, pf.V, shape, sl["sine"]) if record else None
+    return _sine_result(ctrl, sl["sine"], rows, shape, series, run)
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """Gain and phase against frequency and the frequency of 45 degrees of lag (Fig. 16).
+
+    ``frequency``, ``gain``, ``phase_lag`` have shape ``batch + (F,)``, ascending in frequency;
+    ``phase_45deg_frequency`` has the batch shape (NaN where the lag does not cross 45 degrees in
+    the swept range). It interpolates the lag quadratically in log-frequency through the three
+    simulated frequencies nearest the first crossing.
+    """
+
+    frequency: np.ndarray
+    gain: np.ndarray
+    phase_lag: np.ndarray
+    phase_45deg_frequency: np.ndarray | float
+    amplitude: float
+    steps_per_period: int
+    cycles: int
+    bandwidth: float
+
+
+def crossing_frequency(f, lag, level: float = 45.0):
+    """First frequency at which ``lag`` rises through ``level``, along the last axis.
+
+    Quadratic interpolation in ``log(f)`` through the bracketing pair and the nearer of their
+    neighbours (linear when only two points exist); NaN where the lag does not cross.
+
+    Parameters
+    ----------
+    f : array_like, shape (..., F)
+        Ascending frequencies [Hz].
+    lag : array_like, shape (..., F)
+        Phase lag [deg].
+    level : float
+        Lag to find [deg].
+
+    Returns
+    -------
+    ndarray, shape (...)
+        [Hz]
+    """
+    f = np.asarray(f, dtype=float)
+    lag = np.asarray(lag, dtype=float)
+    x = np.log(f)
+    above = lag >= level
+    idx = np.argmax(above, axis=-1)
+    ok = above.any(axis=-1) & (idx > 0)
+    nF = f.shape[-1]
+    j1 = np.clip(idx, 1, nF - 1)
+    j0 = j1 - 1
+    out = np.full(j1.shape, np.nan)
+    for pos in np.ndindex(j1.shape):
+        if not ok[pos]:
+            continue
+        a, b = int(j0[pos]), int(j1[pos])
+        xs, ys = x[pos], lag[pos]
+        if nF >= 3:
+            c = a - 1 if (a - 1 >= 0 and (b + 1 >= nF or xs[a] - xs[a - 1] <= xs[b + 1] - xs[b])) else b + 1
+            c = min(max(c, 0), nF - 1)
+            idxs = sorted({a, b, c})
+        else:
+            idxs = [a, b]
+        if len(idxs) == 3:
+            coef = np.polyfit(xs[idxs], ys[idxs], 2)
+            coef[-1] -= level
+            roots = np.roots(coef)
+            real = roots[np.isreal(roots)].real
+            inside = real[(real >= xs[a] - 1e-12) & (real <= xs[b] + 1e-12)]
+            if inside.size:
+                out[pos] = math.exp(float(inside.min()))
+                continue
+        t = (level - ys[a]) / (ys[b] - ys[a]) if ys[b] != ys[a] else 0.0
+        out[pos] = math.exp(xs[a] + t * (xs[b] - xs[a]))
+    return out
+
+
+def sweep_grid(params: ActuatorParams, settings: SimulationSpec | None = None) -> np.ndarray:
+    """Default frequency grid of :func:`sine_sweep` [Hz], shape ``batch + (F,)``.
+
+    ``settings.sine_sweep_points`` frequencies log-spaced from ``sine_frequency_min`` to
+    ``sine_frequency_max``, the same for every parameter set.
+    """
+    s = _settings(settings)
+    grid = np.geomspace(s.sine_frequency_min, s.sine_frequency_max, s.sine_sweep_points)
+    return np.broadcast_to(grid, params.batch_shape + grid.shape)
+
+
+def sine_sweep(
+    params: ActuatorParams,
+    frequencies=None,
+    amplitude: float | None = None,
+    settings: SimulationSpec | None = None,
+    progress=None,
+    **sine_options,
+) -> SweepResult:
+    """Run :func:`simulate_sine` over a frequency grid in one batch and locate 45 degrees of lag.
+
+    Parameters
+    ----------
+    params : ActuatorParams
+    frequencies : array_like, optional
+        Ascending grid [Hz], shape ``(F,)`` or ``batch + (F,)``. Default :func:`sweep_grid`.
+    amplitude : float, optional
+        Command amplitude [N*m].
+    sine_options
+        Passed to :func:`simulate_sine` (``cycles``, ``steps_per_period``, ``dt``, ``bandwidth``).
+    """
+    bshape = params.batch_shape
+    grid = sweep_grid(params, settings) if frequencies is None else np.asarray(frequencies, dtype=float)
+    grid = np.broadcast_to(grid, bshape + grid.shape[-1:])
+    if grid.shape[-1] < 2 or np.any(np.diff(grid, axis=-1) <= 0):
+        raise ValueError("frequencies must be ascending along the last axis, at least two of them")
+    p = params.broadcast(bshape).reshape(bshape + (1,))
+    res = simulate_sine(p, grid, amplitude, record=False, settings=settings, progress=progress, **sine_options)
+    lag = np.asarray(res.phase_lag)
+    f45 = crossing_frequency(grid, lag)
+    return SweepResult(
+        frequency=np.array(grid),
+        gain=np.asarray(res.gain),
+        phase_lag=lag,
+        phase_45deg_frequency=f45[()] if np.ndim(f45) == 0 else f45,
+        amplitude=res.amplitude,
+        steps_per_period=res.steps_per_period,
+        cycles=res.cycles,
+        bandwidth=res.bandwidth,
+    )
+
+
+# ---------------------------------------------------------------------------- hold
+def _min_jerk(x):
+    """Minimum-jerk ramp 0 -> 1 on x in [0, 1] (constant outside)."""
+    x = np.clip(x, 0.0, 1.0)
+    return x**3 * (10.0 - 15.0 * x + 6.0 * x**2)
+
+
+@dataclass(frozen=True)
+class HoldResult:
+    """Move to a target, hold, return (Figs. 21, 23). Arrays have shape ``batch + (2,)``: index 0
+    without, index 1 with the holding-current reduction; scalars per batch element otherwise.
+
+    Attributes
+    ----------
+    torque : output torque at the target [N*m]
+    holding_current : motor current at the end of the hold [A], ``(..., 2)``
+    holding_current_ratio : reduced / unreduced holding current [-] (Eq. 18 predicts
+        ``eta_p*eta_n``; the logic adds its margin)
+    slip_current_ratio : current at which the bar began to turn the rotor back / current on
+        reaching the dead band [-]
+    threshold_ratio : backdrive / push threshold of the gear at the target torque [-]
+        (``eta_p*eta_n`` for ``tau_b = 0``)
+    eq18_ratio : ``eta_p*eta_n`` [-]
+    energy : energy terms over the whole run, fields of shape ``(..., 2)`` [J] (``record=True``)
+    hold_energy : energy terms over the hold window, fields of shape ``(..., 2)`` [J]
+    dt : integration step [s]
+    times : (move, hold, return, rest) durations [s]
+    bandwidth : controller pole frequency f_c [Hz]
+    series : time series, shape ``batch + (2, N + 1)`` (``record=True``)
+    """
+
+    torque: np.ndarray | float
+    holding_current: np.ndarray
+    holding_current_ratio: np.ndarray | float
+    slip_current_ratio: np.ndarray | float
+    threshold_ratio: np.ndarray | float
+    eq18_ratio: np.ndarray | float
+    dt: float
+    times: tuple[float, float, float, float]
+    bandwidth: float
+    energy: Energy | None = None
+    hold_energy: Energy | None = None
+    series: Series | None = None
+    run: Run | None = None
+
+
+def _hold_result(ctrl: BenchController, sl: slice, rows: _Rows, shape, run: Run | None, record: bool) -> HoldResult:
+    """``shape`` is ``batch + (2,)``."""
+    pf = rows.params
+    i_end = np.abs(ctrl.i_captured[sl]).reshape(shape)
+    h = ctrl.hold
+    slip = (np.abs(h.i_slip[sl]) / np.abs(h.i_entry[sl])).reshape(shape)[..., 1]
+    base = shape[:-1]
+    T_b = (pf.k_out * rows.a_hold / pf.n).reshape(shape)[..., 0].ravel()
+    pb = pf.take(np.arange(0, rows.size, 2))
+    hp = push_threshold(T_b, pb.n, pb.eta_p, pb.eta_n, pb.tau_b)
+    hm = backdrive_threshold(T_b, pb.n, pb.eta_p, pb.eta_n, pb.tau_b)
+    k1, k2, k3, n_steps = rows.meta["k"]
+    dt = rows.meta["dt"]
+    e_all = e_hold = series = None
+    if record:
+        e_all = energy(run)
+        e_hold = energy(run, k1, k2)
+        e_all = _energy_shaped(Energy(**{f: getattr(e_all, f)[sl] for f in Energy.__dataclass_fields__}), shape)
+        e_hold = _energy_shaped(Energy(**{f: getattr(e_hold, f)[sl] for f in Energy.__dataclass_fields__}), shape)
+        series = _series(run, pf.V, shape, sl)
+    return HoldResult(
+        torque=_shaped(T_b, base),
+        holding_current=i_end,
+        holding_current_ratio=_shaped((i_end[..., 1] / i_end[..., 0]).ravel(), base),
+        slip_current_ratio=_shaped(slip.ravel(), base),
+        threshold_ratio=_shaped(hm / hp, base),
+        eq18_ratio=_shaped(pb.eta_p * pb.eta_n, base),
+        dt=dt,
+        times=(k1 * dt, (k2 - k1) * dt, (k3 - k2) * dt, (n_steps - k3) * dt),
+        bandwidth=rows.meta["bandwidth"],
+        energy=e_all,
+        hold_energy=e_hold,
+        series=series,
+        run=run,
+    )
+
+
+def _hold_batch(params: ActuatorParams, torque):
+    base_shape = np.broadcast_shapes(params.batch_shape, np.shape(torque))
+    p2 = params.broadcast(base_shape).reshape(base_shape + (1,))
+    return _flat_batch(p2, np.asarray(torque, dtype=float)[..., None], np.array([0.0, 1.0]))
+
+
+def simulate_hold(
+    params: ActuatorParams,
+    torque=None,
+    dt: float | None = None,
+    duration: float | None = None,
+    bandwidth: float | None = None,
+    include_return: bool = True,
+    record: bool = True,
+    settings: SimulationSpec | None = None,
+    progress=None,
+) -> HoldResult:
+    """Move the output to the angle of ``torque`` (bar ends fixed), hold it, and return to zero,
+    once without and once with the holding-current reduction, both in one batch.
+
+    The controller is :class:`~asc_sizing.model._control.BenchController` with ``b = 0`` (I-PD),
+    so the move ends without overshoot and the dead band is reached while pushing.
+
+    Parameters
+    ----------
+    params : ActuatorParams
+    torque : array_like, optional
+        Output torque at the target [N*m]; the target angle is ``torque/k_out``. Default
+        ``settings.hold_torque``.
+    dt : float, optional
+        Integration step [s]. Default ``settings.hold_dt``.
+    duration : float, optional
+        Total time [s]; scales the move, hold, return and rest times of ``settings`` together.
+    bandwidth : float, optional
+        Controller pole frequency f_c [Hz].
+    include_return : bool
+        Simulate the return to zero and the rest after it (``False``: stop at the end of the
+        hold; the holding currents need no more).
+    record : bool
+        Keep the time series and energy terms.
+    settings : SimulationSpec, optional
+    progress : callable, optional
+
+    Returns
+    -------
+    HoldResult
+    """
+    s = _settings(settings)
+    dt = float(s.hold_dt if dt is None else dt)
+    f_c = float(s.controller_bandwidth if bandwidth is None else bandwidth)
+    times = _hold_timeline(s, include_return, duration)
+    if dt <= 0 or np.any(times[:2] <= 0) or (include_return and times[2] <= 0) or f_c <= 0:
+        raise ValueError("dt, bandwidth and the move, hold and return times must be positive")
+    shape, pf, (T_target, red) = _hold_batch(params, s.hold_torque if torque is None else torque)
+    rows = _hold_rows(pf, T_target, red > 0.5, s, dt, times, f_c)
+    run, ctrl, sl = _run_rows([rows], rows.meta["k"][3], record, progress)
+    return _hold_result(ctrl, sl["hold"], rows, shape, run, record)

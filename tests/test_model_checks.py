@@ -1,0 +1,64 @@
+"""Model checks for the requirement sheet: one shared batch for both axles, same figures as the
+stand-alone scenarios."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from asc_sizing.model import ActuatorParams, model_checks, simulate_hold, simulate_step, sine_sweep
+from asc_sizing.model.checks import _results_for
+from asc_sizing.sheet import Requirement
+from asc_sizing.spec.loader import load_config
+
+
+def _req(rid: str, value: float, unit: str) -> Requirement:
+    return Requirement(rid, rid, "min", value, value, unit, "", "", {})
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return load_config(None)[0]
+
+
+def test_checks_ids_levels_and_verdicts(cfg):
+    reqs = {"torque": _req("torque", 585.0, "N*m"), "torque_rate": _req("torque_rate", 1400.0, "N*m/s")}
+    checks = {c.id: c for c in model_checks(cfg, "front", reqs)}
+    assert list(checks) == ["torque_rate_model", "torque_model", "response_45deg", "holding_current_ratio"]
+    assert checks["torque_rate_model"].level == "required" and checks["torque_rate_model"].passed
+    assert checks["torque_model"].level == "required" and checks["torque_model"].passed
+    assert checks["torque_rate_model"].limit == 1400.0 and checks["torque_model"].limit == 585.0
+    for cid in ("response_45deg", "holding_current_ratio"):
+        assert checks[cid].level == "info" and checks[cid].passed is None
+    assert checks["response_45deg"].unit == "Hz" and 1.0 < checks["response_45deg"].value < 5.0
+    # a requirement above the model's figure fails the check
+    strict = {"torque": _req("torque", 950.0, "N*m"), "torque_rate": _req("torque_rate", 1600.0, "N*m/s")}
+    failed = {c.id: c for c in model_checks(cfg, "front", strict)}
+    assert failed["torque_rate_model"].passed is False and failed["torque_model"].passed is False
+
+
+def test_shared_batch_matches_the_stand_alone_scenarios(cfg):
+    res = _results_for(cfg)
+    assert res.axles == ("front", "rear")
+    for j, axle in enumerate(res.axles):
+        p = ActuatorParams.from_config(cfg, axle)
+        step_test = simulate_step(p, p.V_test, record=False)
+        step_supply = simulate_step(p, p.V, record=False)
+        assert res.torque_rate[j] == pytest.approx(step_test.torque_rate_max, rel=5e-3)
+        assert res.torque[j] == pytest.approx(step_supply.torque_final, rel=5e-3)
+        hold = simulate_hold(p, include_return=False, record=False)
+        assert res.holding_current_ratio[j] == pytest.approx(hold.holding_current_ratio, rel=0.01)
+    sweep = sine_sweep(ActuatorParams.stack([ActuatorParams.from_config(cfg, a) for a in res.axles]))
+    np.testing.assert_allclose(res.phase_45deg_frequency, sweep.phase_45deg_frequency, rtol=1e-9)
+
+
+def test_rear_actuator_of_the_reference_config(cfg):
+    """The rear bar (18 N*m/deg) with the front's motor and gear: the torque rate at 17 V is bounded
+    by the no-load speed against the softer bar, k_out*V/(n*K_e)."""
+    p = ActuatorParams.from_config(cfg, "rear")
+    res = _results_for(cfg)
+    bound = p.k_out * p.V_test / (p.n * p.K_e)
+    assert 0.95 * bound < res.torque_rate[1] < bound
+    assert math.isfinite(res.phase_45deg_frequency[1])
