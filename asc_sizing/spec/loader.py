@@ -224,18 +224,30 @@ def load_config(path: str | Path | None = None):
 
     Returns ``(config, display_path, raw_bytes)``. Raises :class:`InputError` on any problem.
     """
-    from pydantic import ValidationError
-
-    from asc_sizing.spec.models import Config
-
     if path is None:
         from importlib import resources
 
         raw = resources.files("asc_sizing.data").joinpath("reference.yaml").read_bytes()
-        text, file = raw.decode("utf-8"), "embedded:reference.yaml"
-    else:
-        text, raw = read_text(path)
-        file = str(path)
+        return load_config_bytes(raw, "embedded:reference.yaml")
+    text, raw = read_text(path)
+    return _validate(text, raw, str(path))
+
+
+def load_config_bytes(raw: bytes, display: str):
+    """Load and validate a spec held in memory (e.g. read from git); ``display`` names it in
+    messages. Returns ``(config, display, raw)``."""
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError([Problem(display, None, None, "", f"not UTF-8 text (byte {exc.start})")]) from None
+    return _validate(text, raw, display)
+
+
+def _validate(text: str, raw: bytes, file: str):
+    from pydantic import ValidationError
+
+    from asc_sizing.spec.models import Config
+
     data, pos = parse_yaml(text, file)
     if not isinstance(data, dict):
         raise InputError([Problem(file, 1, 1, "", f"expected a mapping at the top level, got {type(data).__name__}")])

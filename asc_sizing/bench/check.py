@@ -1,0 +1,126 @@
+"""``asc check`` as a function: read bench files, extract, judge against the sheet."""
+
+from __future__ import annotations
+
+import glob
+from dataclasses import dataclass
+from pathlib import Path
+
+from asc_sizing.bench.traces import SinePoint, TraceReport, analyse_trace
+from asc_sizing.bench.types import Measurement, Trace
+from asc_sizing.bench.verdict import CheckReport, evaluate
+from asc_sizing.spec.loader import InputError, Problem
+
+PHASE_LAG_TARGET = 45.0  # Fig. 16: response frequency at 45 deg phase lag [deg]
+
+
+@dataclass(frozen=True)
+class ResponseSummary:
+    """Frequency response of one actuator from its sine tests (Fig. 16)."""
+
+    actuator: str
+    points: tuple[SinePoint, ...]
+    f_45: float | None  # frequency at 45 deg phase lag [Hz]
+    note: str
+
+
+@dataclass(frozen=True)
+class BenchData:
+    """Everything read from the bench files of one run."""
+
+    files: tuple[str, ...]
+    measurements: tuple[Measurement, ...]  # summary rows and trace figures
+    traces: tuple[Trace, ...]
+    reports: tuple[TraceReport, ...]
+
+
+def expand_paths(paths) -> list[Path]:
+    """Bench arguments as files: a directory stands for its ``*.csv`` files, a pattern with
+    ``*``, ``?`` or ``[`` that names no file for its matches (sorted)."""
+    out: list[Path] = []
+    problems = []
+    for arg in paths:
+        p = Path(arg)
+        if p.is_dir():
+            found = sorted(p.glob("*.csv"))
+            if not found:
+                problems.append(Problem(str(arg), None, None, "", "directory holds no *.csv bench file"))
+            out += found
+        elif not p.exists() and any(c in str(arg) for c in "*?["):
+            found = sorted(Path(m) for m in glob.glob(str(arg)))
+            if not found:
+                problems.append(Problem(str(arg), None, None, "", "pattern matches no file"))
+            out += found
+        else:
+            out.append(p)
+    if problems:
+        raise InputError(problems)
+    return out
+
+
+def load_bench(paths, defaults: dict[str, str] | None = None) -> BenchData:
+    """Read summaries and traces (see :func:`expand_paths`); problems of all files are reported
+    together."""
+    from asc_sizing.bench.readers import read_bench
+
+    paths = expand_paths(paths)
+    problems = []
+    measurements: list[Measurement] = []
+    traces: list[Trace] = []
+    reports: list[TraceReport] = []
+    for p in paths:
+        try:
+            got = read_bench(p, defaults)
+        except InputError as exc:
+            problems.extend(exc.problems)
+            continue
+        if isinstance(got, Trace):
+            traces.append(got)
+            rep = analyse_trace(got)
+            reports.append(rep)
+            measurements.extend(rep.measurements)
+        else:
+            measurements.extend(got)
+    if problems:
+        raise InputError(problems)
+    return BenchData(tuple(str(p) for p in paths), tuple(measurements), tuple(traces), tuple(reports))
+
+
+def response_summaries(reports) -> tuple[ResponseSummary, ...]:
+    """Pool the sine points of each actuator and find the 45 deg phase-lag frequency."""
+    from asc_sizing.bench.extract import frequency_at_phase_lag
+
+    out = []
+    for actuator in sorted({r.actuator for r in reports if r.sine}):
+        points = sorted((p for r in reports if r.actuator == actuator for p in r.sine), key=lambda p: p.frequency)
+        ok = [p for p in points if p.usable]
+        f45, note = frequency_at_phase_lag([p.frequency for p in ok], [p.lag for p in ok], PHASE_LAG_TARGET)
+        out.append(ResponseSummary(actuator, tuple(points), f45, note))
+    return tuple(out)
+
+
+def run_check(
+    cfg, config_path: str, raw: bytes, bench: BenchData, strict: bool = False, model: bool = True
+) -> CheckReport:
+    """Build the sheet of ``cfg`` and judge ``bench`` against it; with ``model``, also identify
+    the gear (and motor) constants and compare the transient model with the records
+    (:mod:`asc_sizing.bench.model_check`)."""
+    from asc_sizing.engine.sheet import build_sheet
+
+    sheet = build_sheet(cfg, config_path, raw, strict=strict)
+    rows = evaluate(sheet, cfg, list(bench.measurements))
+    identification = None
+    if model:
+        from asc_sizing.bench.model_check import identify_all
+
+        identification = identify_all(cfg, bench) or None
+    return CheckReport(
+        config_path=sheet.config_path,
+        config_sha256=sheet.config_sha256,
+        bench_files=tuple(Path(f).as_posix() for f in bench.files),
+        rows=tuple(rows),
+        strict=strict,
+        traces=bench.reports,
+        response=response_summaries(bench.reports),
+        identification=identification,
+    )

@@ -1,0 +1,341 @@
+"""``asc diff``: what a spec change does to the requirement sheet, and whether the recorded
+bench evidence still covers it (the CI gate on changes to ``configs/``).
+
+BASE and NEW are spec files or ``REV:path`` read through ``git show`` (``path`` as git reads it:
+from the top of the repository, or ``./path`` from the current directory).
+
+The gate fails when the new spec fails its own checks, or when a *tightened* requirement is no
+longer covered by the bench evidence: the evidence fails the new value, or it verified the old
+requirement and does not verify the new one (for example a torque measured at 40 A after the
+current limit moved to 35 A). A tightened requirement that no evidence covered before either
+(or any tightened requirement when no bench data is given) fails the gate only under ``--strict``.
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Literal
+
+from asc_sizing.bench.verdict import RequirementCheck, check_requirement, sheet_condition
+from asc_sizing.sheet import Requirement, Sheet
+from asc_sizing.spec.loader import InputError, Problem
+
+REL_EPS = 1e-9  # relative change below which two requirement values are the same
+GIT_TIMEOUT = 30.0  # [s]
+
+Direction = Literal["unchanged", "tightened", "loosened", "added", "removed"]
+
+
+# ---------------------------------------------------------------- reading BASE / NEW
+def is_git_spec(arg: str) -> bool:
+    """True when ``arg`` names ``REV:path`` rather than an existing file."""
+    if Path(arg).exists() or ":" not in arg:
+        return False
+    rev, path = arg.split(":", 1)
+    if len(rev) == 1 and rev.isalpha() and path[:1] in ("\\", "/"):  # a Windows drive letter
+        return False
+    return bool(rev) and bool(path)
+
+
+def git_show(arg: str, cwd: str | Path | None = None) -> bytes:
+    """Contents of ``REV:path`` from git; failures become an :class:`InputError` naming ``arg``."""
+    try:
+        proc = subprocess.run(["git", "show", arg], cwd=cwd, capture_output=True, timeout=GIT_TIMEOUT, check=False)
+    except FileNotFoundError:
+        raise InputError(
+            [Problem(arg, None, None, "", "cannot run git to read REV:path (is git installed?)")]
+        ) from None
+    except subprocess.TimeoutExpired:
+        raise InputError([Problem(arg, None, None, "", f"git show took longer than {GIT_TIMEOUT:g} s")]) from None
+    if proc.returncode != 0:
+        lines = proc.stderr.decode("utf-8", "replace").strip().splitlines()
+        why = lines[-1].removeprefix("fatal: ") if lines else f"git show exited {proc.returncode}"
+        raise InputError([Problem(arg, None, None, "", f"git cannot read it: {why}")])
+    return proc.stdout
+
+
+def load_spec(arg: str, cwd: str | Path | None = None):
+    """Load a spec from a path or ``REV:path``; returns ``(config, display_path, raw_bytes)``."""
+    from asc_sizing.spec.loader import load_config, load_config_bytes
+
+    if not is_git_spec(arg):
+        return load_config(arg)
+    return load_config_bytes(git_show(arg, cwd), arg)
+
+
+# ---------------------------------------------------------------- comparing sheets
+def _same(a: float | None, b: float | None) -> bool:
+    if a is None or b is None:
+        return a is b
+    return math.isclose(a, b, rel_tol=REL_EPS, abs_tol=1e-12)
+
+
+def direction(old: Requirement, new: Requirement, old_cond: float | None, new_cond: float | None) -> tuple:
+    """How a requirement moved: ``(direction, what)`` with ``what`` the changed parts.
+
+    A minimum that rises, a maximum that falls, a nominal band that loses any part, a lower
+    test current or voltage (the same torque is harder to reach) or a changed kind tightens it.
+    """
+    tight, loose, what = False, False, []
+    if old.kind != new.kind:
+        tight = True
+        what.append("kind")
+    elif new.kind == "nominal":
+        o_lo, o_hi = old.value - (old.tolerance or 0.0), old.value + (old.tolerance or 0.0)
+        n_lo, n_hi = new.value - (new.tolerance or 0.0), new.value + (new.tolerance or 0.0)
+        if not _same(old.value, new.value):
+            what.append("value")
+        if not _same(old.tolerance, new.tolerance):
+            what.append("tolerance")
+        tight = (n_lo > o_lo and not _same(n_lo, o_lo)) or (n_hi < o_hi and not _same(n_hi, o_hi))
+        loose = (n_lo < o_lo and not _same(n_lo, o_lo)) or (n_hi > o_hi and not _same(n_hi, o_hi))
+    elif not _same(old.value, new.value):
+        what.append("value")
+        up = new.value > old.value
+        tight, loose = (up, not up) if new.kind == "min" else (not up, up)
+    if old_cond is not None and new_cond is not None:
+        if not _same(old_cond, new_cond):
+            what.append("condition")
+            tight = tight or new_cond < old_cond
+            loose = loose or new_cond > old_cond
+    elif old.condition != new.condition:
+        what.append("condition")
+        tight = True
+    if tight:
+        return "tightened", tuple(what)
+    if loose:
+        return "loosened", tuple(what)
+    return "unchanged", tuple(what)
+
+
+def requirement_text(r: Requirement) -> str:
+    """``min. 585 N*m at 40 A``, ``49 ± 4.9 N*m/deg``, ``max. 103 mm``."""
+    if r.kind == "nominal":
+        text = f"{r.value:.4g} ± {r.tolerance or 0.0:.3g} {r.unit}"
+    else:
+        text = f"{r.kind}. {r.value:.4g} {r.unit}"
+    return f"{text} {r.condition}" if r.condition.startswith("at ") else text
+
+
+def move_text(ch: RequirementChange) -> str:
+    """``min. 585 N*m at 40 A -> min. 700 N*m at 40 A (+115 N*m, +19.66 %)``."""
+    if ch.old is None:
+        return f"new: {requirement_text(ch.new)}"
+    if ch.new is None:
+        return f"removed: {requirement_text(ch.old)}"
+    if not ch.what:
+        return requirement_text(ch.new)
+    text = f"{requirement_text(ch.old)} -> {requirement_text(ch.new)}"
+    if "value" in ch.what and ch.delta_pct is not None:
+        text += f" ({ch.delta:+.4g} {ch.new.unit}, {ch.delta_pct:+.4g} %)"
+    return text
+
+
+def coverage_text(cov: RequirementCheck) -> str:
+    """What the bench evidence says about a requirement, in a few words."""
+    d = cov.decisive
+    if d is not None:
+        u = cov.requirement.unit
+        return f"measured {d.measured:.4g} {u} in {d.measurement.source}, margin {d.margin:+.4g} {u}"
+    unusable = [e for e in cov.evidence if e.detail]
+    if unusable:
+        return f"{unusable[0].measurement.source}: {unusable[0].detail}"
+    return "no bench measurement of it"
+
+
+@dataclass(frozen=True)
+class RequirementChange:
+    """One requirement of one actuator in BASE and NEW, with the bench coverage of each."""
+
+    actuator: str
+    id: str
+    old: Requirement | None
+    new: Requirement | None
+    direction: Direction
+    what: tuple[str, ...]
+    old_coverage: RequirementCheck | None = None  # None when no bench data was given
+    coverage: RequirementCheck | None = None
+    gate_failure: str = ""
+
+    @property
+    def changed(self) -> bool:
+        return self.direction != "unchanged" or bool(self.what)
+
+    @property
+    def req(self) -> Requirement:
+        return self.new if self.new is not None else self.old
+
+    @property
+    def delta(self) -> float | None:
+        if self.old is None or self.new is None:
+            return None
+        return self.new.value - self.old.value
+
+    @property
+    def delta_pct(self) -> float | None:
+        d = self.delta
+        if d is None or not self.old.value:
+            return None
+        return 100.0 * d / self.old.value
+
+    def summary(self) -> str:
+        """One line: ``Torque (front): min. 585 N*m at 40 A -> min. 700 N*m at 40 A (+115 N*m,
+        +19.66 %), tightened; bench: ...``."""
+        text = f"{self.req.label} ({self.actuator}): {move_text(self)}, {self.direction}"
+        if self.coverage is not None:
+            text += f"; bench: {self.coverage.status.replace('_', ' ')} ({coverage_text(self.coverage)})"
+        return text
+
+
+@dataclass(frozen=True)
+class CheckChange:
+    """A sheet check whose outcome differs between BASE and NEW (``absent`` when missing)."""
+
+    actuator: str
+    id: str
+    old: str  # pass | fail | warn | info | absent
+    new: str
+    detail: str  # the new check's detail (the old one's when removed)
+
+
+@dataclass(frozen=True)
+class FailingCheck:
+    actuator: str
+    id: str
+    detail: str
+
+
+@dataclass(frozen=True)
+class DiffReport:
+    base_path: str
+    new_path: str
+    base_sha256: str
+    new_sha256: str
+    changes: tuple[RequirementChange, ...]  # every requirement, changed or not
+    check_changes: tuple[CheckChange, ...]
+    new_failing_checks: tuple[FailingCheck, ...]
+    bench_files: tuple[str, ...]
+    strict: bool = False
+
+    @property
+    def bench_given(self) -> bool:
+        return bool(self.bench_files)
+
+    @property
+    def reasons(self) -> tuple[str, ...]:
+        out = [f"the new spec fails check {k.id} ({k.actuator}): {k.detail}" for k in self.new_failing_checks]
+        out += [c.gate_failure for c in self.changes if c.gate_failure]
+        return tuple(out)
+
+    @property
+    def passed(self) -> bool:
+        return not self.reasons
+
+    @property
+    def verdict(self) -> str:
+        return "pass" if self.passed else "fail"
+
+
+def _check_state(c, strict: bool) -> str:
+    if c.passed is None:
+        return "info"
+    if c.passed:
+        return "pass"
+    return "fail" if c.fails(strict) else "warn"
+
+
+def _gate_failure(ch: RequirementChange, strict: bool) -> str:
+    if ch.direction not in ("tightened", "added"):
+        return ""
+    head = f"{ch.req.label} ({ch.actuator}) {ch.direction} {move_text(ch)}"
+    cov = ch.coverage
+    if cov is None:
+        return f"{head}: no bench evidence was given (--bench)" if strict and ch.new is not None else ""
+    if cov.status == "fail":
+        return f"{head}: the bench evidence no longer covers it ({coverage_text(cov)})"
+    if cov.status == "not_verified":
+        if ch.old_coverage is not None and ch.old_coverage.status == "pass":
+            return f"{head}: the bench evidence covered the old requirement but not the new one ({coverage_text(cov)})"
+        if strict:
+            return f"{head}: no bench evidence covers it"
+    return ""
+
+
+def compare(
+    base: Sheet, new: Sheet, base_cfg, new_cfg, measurements=None, bench_files=(), strict: bool = False
+) -> DiffReport:
+    """Compare two sheets; with ``measurements`` judge the evidence against both."""
+    changes: list[RequirementChange] = []
+    for a_new in new.actuators:
+        axle = a_new.axle
+        old_by_id = {r.id: r for r in base.actuator(axle).requirements}
+        new_by_id = {r.id: r for r in a_new.requirements}
+        for rid in dict.fromkeys([*new_by_id, *old_by_id]):
+            o, n = old_by_id.get(rid), new_by_id.get(rid)
+            oc = sheet_condition(base_cfg, axle, rid)
+            nc = sheet_condition(new_cfg, axle, rid)
+            if o is None:
+                d, what = "added", ("requirement",)
+            elif n is None:
+                d, what = "removed", ("requirement",)
+            else:
+                d, what = direction(o, n, oc, nc)
+            ch = RequirementChange(axle, rid, o, n, d, what)
+            if measurements is not None:
+                items = [m for m in measurements if m.actuator == axle and m.id == rid]
+                ch = replace(
+                    ch,
+                    old_coverage=check_requirement(o, axle, oc, items) if o is not None else None,
+                    coverage=check_requirement(n, axle, nc, items) if n is not None else None,
+                )
+            changes.append(replace(ch, gate_failure=_gate_failure(ch, strict)))
+
+    check_changes: list[CheckChange] = []
+    for a_new in new.actuators:
+        olds = {c.id: c for c in base.actuator(a_new.axle).checks}
+        news = {c.id: c for c in a_new.checks}
+        for cid in dict.fromkeys([*news, *olds]):
+            os_ = _check_state(olds[cid], strict) if cid in olds else "absent"
+            ns = _check_state(news[cid], strict) if cid in news else "absent"
+            if os_ != ns:
+                detail = (news.get(cid) or olds[cid]).detail
+                check_changes.append(CheckChange(a_new.axle, cid, os_, ns, detail))
+    failing = tuple(FailingCheck(a.axle, c.id, c.detail) for a in new.actuators for c in a.checks if c.fails(strict))
+    return DiffReport(
+        base_path=base.config_path,
+        new_path=new.config_path,
+        base_sha256=base.config_sha256,
+        new_sha256=new.config_sha256,
+        changes=tuple(changes),
+        check_changes=tuple(check_changes),
+        new_failing_checks=failing,
+        bench_files=tuple(bench_files),
+        strict=strict,
+    )
+
+
+def run_diff(base_arg: str, new_arg: str, bench=None, strict: bool = False, cwd=None) -> DiffReport:
+    """Load BASE and NEW (paths or ``REV:path``), build both sheets and compare them.
+
+    ``bench`` is a :class:`~asc_sizing.bench.check.BenchData` or None.
+    """
+    from asc_sizing.engine.sheet import build_sheet
+
+    problems = []
+    loaded = []
+    for arg in (base_arg, new_arg):
+        try:
+            loaded.append(load_spec(arg, cwd))
+        except InputError as exc:
+            problems.extend(exc.problems)
+    if problems:
+        raise InputError(problems)
+    (bcfg, bpath, braw), (ncfg, npath, nraw) = loaded
+    base = build_sheet(bcfg, bpath, braw, strict=strict)
+    new = build_sheet(ncfg, npath, nraw, strict=strict)
+    measurements = list(bench.measurements) if bench is not None else None
+    files = bench.files if bench is not None else ()
+    return compare(base, new, bcfg, ncfg, measurements, files, strict)

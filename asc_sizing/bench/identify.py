@@ -1,0 +1,332 @@
+"""Parameter identification from bench data: gear loss constant, forward efficiency, motor
+constants (Sec. 2.2.3-2.2.4, Sec. 3.3).
+
+The ``fit_*`` functions on closed-form relations (:func:`fit_gear_loss`,
+:func:`fit_motor_electrical`) take plain arrays. :func:`fit_gear_loss_model` identifies the
+same constants by running the transient model of :mod:`asc_sizing.model` through each recorded
+test and matching the measured torque.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Fit:
+    """Identified values with one standard uncertainty each (``None`` where fixed).
+
+    ``values`` and ``se`` map a parameter name (the paper's symbol: ``tau_b``, ``eta_p``,
+    ``K_e``, ``R_total``) to SI values; ``fixed`` names the parameters taken as given;
+    ``rms`` is the RMS residual of the fit in ``rms_unit``; ``points`` the data count.
+    """
+
+    values: dict
+    se: dict
+    fixed: tuple[str, ...]
+    rms: float
+    rms_unit: str
+    points: int
+    method: str
+
+
+def _ols(X, y):
+    """Least squares with the coefficient covariance from the residual variance."""
+    coef, *_ = np.linalg.lstsq(X, y, rcond=None)
+    res = y - X @ coef
+    dof = y.size - X.shape[1]
+    s2 = float(res @ res) / dof if dof > 0 else 0.0
+    cov = s2 * np.linalg.pinv(X.T @ X)
+    return coef, cov, res
+
+
+def fit_gear_loss(current, torque, n, K_t, eta_p=None, torque_se=None) -> Fit:
+    """Gear loss constant (and forward efficiency) from output torques at known motor currents.
+
+    With the gear turning forward and the motor driving (Table 5, first row) Eq. (28) gives the
+    output torque ``T = n*(eta_p*K_t*i - tau_b)`` (:func:`asc_sizing.model._gear.push_threshold`
+    solved for ``tau_f``). With currents spread over a range both ``eta_p`` and ``tau_b`` follow
+    from a straight line of ``T/n`` against ``K_t*i``; with one current, or when ``eta_p`` is
+    given, only ``tau_b``. The relation is quasi-static: rotor inertia and the kinetic energy a
+    stalling rotor puts into the bars are not in it (:func:`fit_gear_loss_model` includes them).
+
+    Parameters
+    ----------
+    current : array_like  motor current of each point [A]
+    torque : array_like  output torque at that current [N*m]
+    n : float  reduction ratio [-]
+    K_t : float  torque constant [N*m/A]
+    eta_p : float or None  forward efficiency [-]; None fits it (needs two currents or more)
+    torque_se : array_like or None  standard uncertainty of each torque [N*m]; used when a
+        single point leaves no residual to estimate the scatter from
+
+    Returns
+    -------
+    Fit  ``values["tau_b"]`` [N*m], ``values["eta_p"]`` [-]; ``rms`` residual torque [N*m].
+
+    References
+    ----------
+    Paper, Sec. 3.3, Eq. (28) and Table 5; Table 4 (665 N*m at 40 A).
+    """
+    i = np.atleast_1d(np.asarray(current, dtype=float))
+    T = np.atleast_1d(np.asarray(torque, dtype=float))
+    se_T = None if torque_se is None else np.broadcast_to(np.asarray(torque_se, dtype=float), T.shape)
+    x = K_t * i  # motor torque [N*m]
+    y = T / n  # output torque referred to the wave generator [N*m]
+    spread = float(np.ptp(i)) > 0.05 * float(np.max(np.abs(i))) if i.size >= 2 else False
+    if eta_p is None and spread:
+        coef, cov, res = _ols(np.column_stack([x, -np.ones_like(x)]), y)
+        values = {"eta_p": float(coef[0]), "tau_b": float(coef[1])}
+        se = {"eta_p": math.sqrt(cov[0, 0]), "tau_b": math.sqrt(cov[1, 1])}
+        fixed: tuple[str, ...] = ()
+        method = "Eq. (28), Table 5 row 1: straight line of T/n against K_t*i"
+    else:
+        if eta_p is None:
+            raise ValueError("one motor current identifies tau_b only: give eta_p, or points at two currents or more")
+        tb = eta_p * x - y
+        values = {"eta_p": float(eta_p), "tau_b": float(tb.mean())}
+        if tb.size > 1:
+            s = float(tb.std(ddof=1) / math.sqrt(tb.size))
+        else:
+            s = float(se_T[0] / n) if se_T is not None else float("nan")
+        se = {"eta_p": None, "tau_b": s}
+        fixed = ("eta_p",)
+        res = tb - tb.mean()
+        method = "Eq. (28), Table 5 row 1: tau_b = eta_p*K_t*i - T/n"
+    rms = float(np.sqrt(np.mean((n * res) ** 2)))
+    return Fit(values, se, fixed, rms, "N*m", int(i.size), method)
+
+
+def fit_motor_electrical(voltage, current, omega, di_dt=None, L=0.0) -> Fit:
+    """Resistance and back-EMF constant from the DC-equivalent motor circuit.
+
+    ``u = R_total*i + L*di/dt + K_e*omega`` (Eqs. 20-25 under the commutation of
+    :mod:`asc_sizing.model._motor`), solved by least squares for ``R_total`` and ``K_e`` with
+    ``L`` taken as given. Use only samples where the drive applies the full voltage (below the
+    current limit); ``K_t`` equals ``K_e`` in SI for this motor model.
+
+    Parameters
+    ----------
+    voltage : array_like  drive voltage u [V]
+    current : array_like  motor current i [A]
+    omega : array_like  motor speed [rad/s] (n times the output speed)
+    di_dt : array_like or None  rate of change of the current [A/s]
+    L : float  inductance [H]
+
+    Returns
+    -------
+    Fit  ``values["R_total"]`` [ohm], ``values["K_e"]`` [V*s/rad]; ``rms`` residual voltage [V].
+
+    References
+    ----------
+    Paper, Sec. 2.2.3, Eqs. (20)-(25); Table 3 (R = 0.204 ohm + 0.095 ohm, K_t = 0.15 N*m/A).
+    """
+    u = np.asarray(voltage, dtype=float)
+    i = np.asarray(current, dtype=float)
+    w = np.asarray(omega, dtype=float)
+    if di_dt is not None:
+        u = u - L * np.asarray(di_dt, dtype=float)
+    coef, cov, res = _ols(np.column_stack([i, w]), u)
+    values = {"R_total": float(coef[0]), "K_e": float(coef[1])}
+    se = {"R_total": math.sqrt(cov[0, 0]), "K_e": math.sqrt(cov[1, 1])}
+    return Fit(values, se, ("L",), float(np.sqrt(np.mean(res**2))), "V", int(u.size), "Eqs. (20)-(25), DC-equivalent")
+
+
+# ---------------------------------------------------------------- with the transient model
+@dataclass(frozen=True)
+class StepRecord:
+    """A recorded voltage step (bar ends fixed) for :func:`fit_gear_loss_model`.
+
+    ``t`` [s] and ``torque`` [N*m] are the record; ``voltage`` the step voltage [V],
+    ``current_limit`` the drive's limit [A], ``t_step`` the first guess of the step time [s] and
+    ``offset`` of the torque sensor offset [N*m].
+    """
+
+    t: np.ndarray
+    torque: np.ndarray
+    voltage: float
+    current_limit: float
+    t_step: float
+    offset: float = 0.0
+    label: str = ""
+
+
+MODEL_DT = 5e-4  # integration step of the identification runs [s]; halving it moves tau_b by 0.3 %
+
+
+def _model_torques(params, tau_b, eta_p, records, duration, dt):
+    """Output torque of the transient model for every (parameter set, record) pair.
+
+    ``tau_b`` and ``eta_p`` are arrays of shape (P,); returns (t [N+1], T [P, R, N+1]).
+    """
+    from asc_sizing.model import simulate_step
+
+    tb = np.asarray(tau_b, dtype=float)[:, None]
+    ep = np.asarray(eta_p, dtype=float)[:, None]
+    V = np.array([r.voltage for r in records])[None, :]
+    I_max = np.array([r.current_limit for r in records])[None, :]
+    p = params.replace(tau_b=tb, eta_p=ep, I_max=I_max)
+    res = simulate_step(p, voltage=V, duration=duration, dt=dt, record=True)
+    t = np.asarray(res.series.t).reshape(-1, np.shape(res.series.t)[-1])[0]
+    return t, np.asarray(res.series.output_torque)
+
+
+def predict_torque(t_sim, T_sim, rec: StepRecord, t0: float, offset: float):
+    """Model torque at the record's sample times for a step at ``t0`` plus the offset, and its
+    derivative with respect to ``t0``."""
+    s = rec.t - t0
+    m = np.interp(s, t_sim, T_sim, left=0.0, right=T_sim[-1])
+    dm = np.interp(s, t_sim, np.gradient(T_sim, t_sim), left=0.0, right=0.0)
+    return m + offset, -dm
+
+
+def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MODEL_DT, max_iter: int = 20) -> Fit:
+    """Gear loss constant and forward efficiency that make the transient model reproduce
+    recorded voltage steps.
+
+    The model (:func:`asc_sizing.model.simulate_step`: motor, drive with current
+    limit, strain-wave gear of Table 5 with its stuck band, bars fixed) is run for every record;
+    ``tau_b``, ``eta_p`` (shared by all records) and a step time and a sensor offset per record
+    are adjusted by Gauss-Newton least squares on the torque samples, with step halving. The
+    other parameters are those of ``params``. The uncertainty is the least-squares one from
+    the residual scatter; model error that repeats from sample to sample makes it optimistic.
+
+    Parameters
+    ----------
+    params : ActuatorParams  the actuator (single set); its ``tau_b`` and ``eta_p`` start the fit
+    records : list of StepRecord  the voltage steps
+    fit_eta_p : bool  False keeps ``eta_p`` at the value of ``params``
+    dt : float  integration step [s]
+    max_iter : int  Gauss-Newton iterations at most
+
+    Returns
+    -------
+    Fit  ``values["tau_b"]`` [N*m], ``values["eta_p"]`` [-]; ``rms`` torque residual [N*m]; the
+    per-record step times and offsets under ``values["t_step"]`` [s] and ``values["offset"]``
+    [N*m] (lists).
+
+    References
+    ----------
+    Paper, Sec. 3.3 (Eqs. 28-31, Table 5) and Sec. 2.2.4 (Table 4, Fig. 15).
+    """
+    K = len(records)
+    duration = max(float(r.t[-1] - r.t_step) for r in records) + 5 * dt
+    y = np.concatenate([r.torque for r in records])
+    tb, ep = float(params.tau_b), float(params.eta_p)
+    t0 = np.array([r.t_step for r in records], dtype=float)
+    off = np.array([r.offset for r in records], dtype=float)
+    d_tb, d_ep = 0.01, 0.002
+    n_g = 2 if fit_eta_p else 1
+
+    def evaluate(tb_, ep_, t0_, off_, jacobian: bool):
+        cand_tb = [tb_, tb_ + d_tb] + ([tb_] if fit_eta_p else [])
+        cand_ep = [ep_, ep_] + ([min(ep_ + d_ep, 1.0)] if fit_eta_p else [])
+        if not jacobian:
+            cand_tb, cand_ep = cand_tb[:1], cand_ep[:1]
+        t_sim, T = _model_torques(params, cand_tb, cand_ep, records, duration, dt)
+        preds, cols = [], []
+        for k, rec in enumerate(records):
+            m, dm_dt0 = predict_torque(t_sim, T[0, k], rec, t0_[k], off_[k])
+            preds.append(m)
+            if jacobian:
+                c = np.zeros((rec.t.size, n_g + 2 * K))
+                c[:, 0] = (predict_torque(t_sim, T[1, k], rec, t0_[k], off_[k])[0] - m) / d_tb
+                if fit_eta_p:
+                    step = cand_ep[2] - ep_
+                    c[:, 1] = (predict_torque(t_sim, T[2, k], rec, t0_[k], off_[k])[0] - m) / step
+                c[:, n_g + k] = dm_dt0
+                c[:, n_g + K + k] = 1.0
+                cols.append(c)
+        r = y - np.concatenate(preds)
+        return r, (np.vstack(cols) if jacobian else None)
+
+    r, Jm = evaluate(tb, ep, t0, off, True)
+    ssr = float(r @ r)
+    for _ in range(max_iter):
+        delta, *_ = np.linalg.lstsq(Jm, r, rcond=None)
+        lam = 1.0
+        improved = False
+        for _half in range(8):
+            ntb = max(tb + lam * delta[0], 0.0)
+            nep = min(max(ep + lam * delta[1], 0.05), 1.0) if fit_eta_p else ep
+            nt0 = t0 + lam * delta[n_g : n_g + K]
+            noff = off + lam * delta[n_g + K :]
+            r_new, _ = evaluate(ntb, nep, nt0, noff, False)
+            s_new = float(r_new @ r_new)
+            if s_new < ssr:
+                improved = True
+                break
+            lam *= 0.5
+        if not improved:
+            break
+        change = abs(ntb - tb) + (abs(nep - ep) if fit_eta_p else 0.0)
+        tb, ep, t0, off = ntb, nep, nt0, noff
+        r, Jm = evaluate(tb, ep, t0, off, True)
+        ssr = float(r @ r)
+        if change < 1e-5:
+            break
+    dof = max(1, y.size - Jm.shape[1])
+    cov = ssr / dof * np.linalg.pinv(Jm.T @ Jm)
+    values = {"tau_b": tb, "eta_p": ep, "t_step": t0.tolist(), "offset": off.tolist()}
+    se = {"tau_b": math.sqrt(cov[0, 0]), "eta_p": math.sqrt(cov[1, 1]) if fit_eta_p else None}
+    fixed = () if fit_eta_p else ("eta_p",)
+    return Fit(values, se, fixed, math.sqrt(ssr / y.size), "N*m", int(y.size), "transient model, least squares")
+
+
+def _rest_torque(params, tau_b, voltage, duration):
+    """Output torque at which a voltage step comes to rest, for each ``tau_b`` [N*m]; the run is
+    lengthened (up to 8 times) until every rotor has stopped."""
+    from asc_sizing.model import simulate_step
+
+    for _ in range(4):
+        res = simulate_step(params.replace(tau_b=tau_b), voltage=voltage, duration=duration, record=False)
+        if np.all(res.settled):
+            break
+        duration = 2.0 * float(res.duration)
+    return np.asarray(res.torque_final)
+
+
+def gear_loss_for_torque(params, torque: float, current: float, voltage: float, duration: float | None = None):
+    """Loss constant ``tau_b`` for which the transient model's voltage step, current-limited at
+    ``current``, comes to rest at the output torque ``torque``.
+
+    The final torque falls with ``tau_b``; it is evaluated on a grid in one batch and the
+    crossing refined twice. Beside Eq. (28)'s quasi-static ``tau_b = eta_p*K_t*i - T/n`` this
+    includes the kinetic energy the stalling rotor puts into the bars.
+
+    Parameters
+    ----------
+    params : ActuatorParams  single set (its ``tau_b`` is ignored)
+    torque : float  output torque at rest [N*m] (Table 4: 665 N*m)
+    current : float  current limit [A] (40 A)
+    voltage : float  step voltage [V]
+    duration : float or None  simulated time [s]; None: the model's default step duration
+
+    Returns
+    -------
+    (tau_b [N*m], torque_at_zero_loss [N*m]); tau_b is None when even ``tau_b = 0`` falls short
+    of ``torque``.
+
+    References
+    ----------
+    Paper, Table 4 (665 N*m at 40 A), Sec. 3.3 Table 5.
+    """
+    p = params.replace(I_max=float(current))
+    lo, hi = 0.0, float(params.eta_p) * float(params.K_t) * float(current)  # at hi no torque is left
+    T0 = None
+    for _ in range(3):
+        grid = np.linspace(lo, hi, 41)
+        final = _rest_torque(p, grid, voltage, duration)
+        if T0 is None:
+            T0 = float(final[0])
+            if T0 < torque:
+                return None, T0
+        below = final < torque
+        if not below.any():
+            return float(grid[-1]), T0
+        k = int(np.argmax(below))
+        lo, hi, f_lo, f_hi = float(grid[k - 1]), float(grid[k]), float(final[k - 1]), float(final[k])
+    return float(lo + (f_lo - torque) / (f_lo - f_hi) * (hi - lo)), T0

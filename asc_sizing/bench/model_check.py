@@ -1,0 +1,328 @@
+"""Model against bench: identify the gear loss constant, the forward efficiency and (where a
+trace records voltage, current and angle) the motor constants, then run the transient model
+through each recorded test with the spec's and with the identified parameters and report the
+model-vs-measurement error (issue: Sec. 2.2.4 and Sec. 3).
+
+The verdict of ``asc check`` does not depend on anything here; it is information for the
+engineer who tunes the model to the bench.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.bench import extract, identify
+from asc_sizing.bench.identify import StepRecord
+
+SINE_DT = 1e-3  # largest step of the model's sine runs [s] (200 steps per period is too coarse at 0.5 Hz)
+CURRENT_LIMIT_MARGIN = 0.95  # electrical fit: samples below 95 % of the current limit (full voltage)
+
+
+@dataclass(frozen=True)
+class Identified:
+    """One identified parameter: value and standard uncertainty [unit], the spec's value."""
+
+    name: str  # the paper's symbol: tau_b, eta_p, R, K_e
+    value: float
+    se: float | None
+    unit: str
+    spec: float | None
+    method: str
+    source: str
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """A recorded figure beside the model's, run with the spec's and the identified parameters.
+
+    ``rms_spec`` / ``rms_fit``: RMS torque difference over the record [N*m] (None for figures
+    without a time history).
+    """
+
+    source: str
+    figure: str
+    unit: str
+    measured: float | None
+    model_spec: float | None
+    model_fit: float | None
+    rms_spec: float | None = None
+    rms_fit: float | None = None
+    detail: str = ""
+
+
+@dataclass(frozen=True)
+class IdentificationReport:
+    actuator: str
+    values: tuple[Identified, ...]
+    comparisons: tuple[Comparison, ...]
+    notes: tuple[str, ...] = ()
+
+
+def _step_voltage(trace, cfg_act) -> tuple[float, str]:
+    if "step_voltage" in trace.conditions:
+        return float(trace.conditions["step_voltage"]), ""
+    if trace.has("voltage"):
+        v = np.abs(trace.channels["voltage"])
+        level = float(np.median(v[v >= 0.97 * np.percentile(v, 95)]))  # the full-voltage plateau
+        return level, f"step voltage {level:.4g} V read from the voltage column"
+    return float(
+        cfg_act.circuit.test_voltage
+    ), f"step voltage not stated: the spec's test voltage {cfg_act.circuit.test_voltage:g} V"
+
+
+def step_records(traces, cfg, actuator: str):
+    """Voltage-step and current-limit traces of one actuator as :class:`StepRecord` (with the
+    notes of any assumption made)."""
+    act = cfg.actuator(actuator)
+    out, notes = [], []
+    for tr in traces:
+        if tr.actuator != actuator or tr.test not in ("voltage_step", "current_limit"):
+            continue
+        t, T = tr.t, tr.channels["torque"]
+        i0 = extract.step_index(t, T, tr.channels.get("voltage"))
+        off, _, _ = extract.baseline(t, T, i0)
+        V, note = _step_voltage(tr, act)
+        if note:
+            notes.append(f"{tr.file}: {note}")
+        I_max = float(tr.conditions.get("current_limit", act.circuit.current_limit))
+        sign = 1.0 if np.median(T[len(T) // 2 :] - off) >= 0 else -1.0
+        out.append(StepRecord(t, sign * T, V, I_max, float(t[i0]), sign * off, tr.file))
+    return out, notes
+
+
+def electrical_fit(trace, params, w: float = 0.01):
+    """:func:`~asc_sizing.bench.identify.fit_motor_electrical` on a voltage-step trace that
+    records voltage, current and angle: motor speed ``n*d(angle)/dt`` and ``di/dt`` from local
+    least-squares slopes over ``w`` seconds; samples after the first window, turning, and below
+    the current limit (where the drive applies the full step voltage)."""
+    t = trace.t
+    i = trace.channels["current"]
+    u = trace.channels["voltage"]
+    omega = float(params.n) * extract.local_slope(t, trace.channels["angle"], w)
+    di = extract.local_slope(t, i, w)
+    i0 = extract.step_index(t, trace.channels["torque"], u)
+    I_max = float(trace.conditions.get("current_limit", params.I_max))
+    sel = (
+        (np.arange(t.size) > i0)
+        & (t > t[i0] + w)
+        & np.isfinite(omega)
+        & np.isfinite(di)
+        & (np.abs(i) < CURRENT_LIMIT_MARGIN * I_max)
+        & (t < t[-1] - w)
+    )
+    sel &= np.abs(omega) > 0.2 * np.nanmax(np.abs(omega[sel])) if sel.any() else sel
+    if sel.sum() < 20:
+        return None
+    sign = 1.0 if np.median(u[sel]) >= 0 else -1.0
+    return identify.fit_motor_electrical(
+        sign * u[sel], sign * i[sel], sign * omega[sel], sign * di[sel], float(params.L)
+    )
+
+
+def _rms(a) -> float:
+    return float(np.sqrt(np.mean(np.square(a))))
+
+
+def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, fit):
+    from asc_sizing.model import simulate_step
+
+    out = []
+    duration = max(float(r.t[-1] - r.t_step) for r in records) + 0.01
+    for k, rec in enumerate(records):
+        tr = traces_by_file[rec.label]
+        runs = []
+        for p in (p_spec, p_fit):
+            if p is None:
+                runs.append(None)
+                continue
+            q = p.replace(I_max=rec.current_limit)
+            runs.append(simulate_step(q, voltage=rec.voltage, duration=duration, dt=identify.MODEL_DT))
+        t0s = [rec.t_step, fit.values["t_step"][k] if fit else None]
+        offs = [rec.offset, fit.values["offset"][k] if fit else None]
+        rms = []
+        for run, t0, off in zip(runs, t0s, offs):
+            if run is None:
+                rms.append(None)
+                continue
+            m, _ = identify.predict_torque(run.series.t, run.series.output_torque, rec, t0, off)
+            rms.append(_rms(rec.torque - m))
+        meas = reports_by_file[rec.label].measurements[0]
+        if tr.test == "voltage_step":
+            fig, unit = "torque_rate", "N*m/s"
+            model = [float(r.torque_rate_max) if r is not None else None for r in runs]
+        else:
+            fig, unit = "torque", "N*m"
+            model = [float(r.torque_final) if r is not None else None for r in runs]
+        out.append(
+            Comparison(
+                source=rec.label,
+                figure=fig,
+                unit=unit,
+                measured=meas.value if meas.usable else None,
+                model_spec=model[0],
+                model_fit=model[1],
+                rms_spec=rms[0],
+                rms_fit=rms[1],
+                detail=f"{rec.voltage:.4g} V step, current limit {rec.current_limit:.4g} A"
+                + ("" if meas.usable else f"; measured: {meas.detail}"),
+            )
+        )
+    return out
+
+
+def _sine_comparisons(reports, p_spec, p_fit):
+    from asc_sizing.model import simulate_sine
+
+    out = []
+    for rep in reports:
+        pts = [pt for pt in rep.sine if pt.usable and pt.input_unit == "N*m"]
+        if not pts:
+            continue
+        f = np.array([pt.frequency for pt in pts])
+        amp = float(np.median([pt.input_amplitude for pt in pts]))
+        lags = []
+        for p in (p_spec, p_fit):
+            run = simulate_sine(p, f, amplitude=amp, dt=SINE_DT, record=False) if p else None
+            lags.append(np.atleast_1d(run.phase_lag) if run else None)
+        for j, pt in enumerate(pts):
+            out.append(
+                Comparison(
+                    source=pt.source,
+                    figure="phase_lag",
+                    unit="deg",
+                    measured=pt.lag,
+                    model_spec=float(lags[0][j]),
+                    model_fit=float(lags[1][j]) if lags[1] is not None else None,
+                    detail=f"+/-{amp:.4g} N*m command through the model's angle controller",
+                )
+            )
+    return out
+
+
+def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
+    """Everything the bench data of one actuator allows (see the module docstring)."""
+    from asc_sizing.model import ActuatorParams
+
+    act = cfg.actuator(actuator)
+    g, m = act.gear, act.motor
+    p_spec = ActuatorParams.from_config(cfg, actuator)
+    values: list[Identified] = []
+    notes: list[str] = []
+
+    # the figures of a Table 4 summary: which tau_b explains the torque at the current limit
+    trace_files = {tr.file for tr in bench.traces}
+    for item in bench.measurements:
+        if item.actuator != actuator or item.id != "torque" or not item.usable or item.condition is None:
+            continue
+        if item.source in trace_files:
+            continue  # a figure taken from a trace: the trace fit below uses the whole record
+        I, T = item.condition, item.value
+        static = identify.fit_gear_loss(I, T, g.ratio, m.torque_constant, eta_p=g.eta_p, torque_se=item.uncertainty)
+        values.append(
+            Identified(
+                "tau_b",
+                static.values["tau_b"],
+                static.se["tau_b"] if item.uncertainty is not None else None,
+                "N*m",
+                g.loss_constant,
+                f"Eq. (28), quasi-static: eta_p*K_t*i - T/n with eta_p = {g.eta_p:g} (spec)",
+                f"{item.source} ({T:.4g} N*m at {I:.4g} A)",
+            )
+        )
+        V = act.circuit.test_voltage
+        tb, T0 = identify.gear_loss_for_torque(p_spec, T, I, V)
+        if tb is None:
+            notes.append(
+                f"{item.source}: the model reaches only {T0:.4g} N*m at {I:.4g} A with tau_b = 0, "
+                f"below the measured {T:.4g} N*m"
+            )
+        else:
+            values.append(
+                Identified(
+                    "tau_b",
+                    tb,
+                    None,
+                    "N*m",
+                    g.loss_constant,
+                    f"transient model: {V:g} V step limited to {I:.4g} A comes to rest at the measured torque",
+                    f"{item.source} ({T:.4g} N*m at {I:.4g} A)",
+                )
+            )
+
+    # the recorded steps: tau_b and eta_p from the whole torque history
+    records, rec_notes = step_records(bench.traces, cfg, actuator)
+    notes += rec_notes
+    fit = None
+    p_fit = None
+    if records:
+        fit = identify.fit_gear_loss_model(p_spec, records)
+        p_fit = p_spec.replace(tau_b=fit.values["tau_b"], eta_p=fit.values["eta_p"])
+        src = ", ".join(r.label for r in records)
+        method = f"transient model fitted to {len(records)} recorded step(s), RMS {fit.rms:.3g} N*m"
+        values.append(Identified("tau_b", fit.values["tau_b"], fit.se["tau_b"], "N*m", g.loss_constant, method, src))
+        values.append(Identified("eta_p", fit.values["eta_p"], fit.se["eta_p"], "-", g.eta_p, method, src))
+
+    # motor constants where a step records voltage, current and angle
+    for tr in bench.traces:
+        if tr.actuator != actuator or tr.test != "voltage_step":
+            continue
+        if not all(tr.has(c) for c in ("voltage", "current", "angle")):
+            continue
+        ef = electrical_fit(tr, p_spec)
+        if ef is None:
+            notes.append(f"{tr.file}: too few turning samples below the current limit for the motor constants")
+            continue
+        R_ext = act.circuit.external_resistance
+        how = "Eqs. (20)-(25) DC-equivalent: u = R_total*i + L*di/dt + K_e*omega"
+        values.append(
+            Identified(
+                "R",
+                ef.values["R_total"] - R_ext,
+                ef.se["R_total"],
+                "ohm",
+                m.resistance,
+                f"{how}, less the spec's external {R_ext:g} ohm",
+                tr.file,
+            )
+        )
+        values.append(
+            Identified("K_e", ef.values["K_e"], ef.se["K_e"], "V*s/rad", m.K_e, f"{how}; K_t = K_e in SI", tr.file)
+        )
+
+    comparisons: list[Comparison] = []
+    if records:
+        traces_by_file = {t.file: t for t in bench.traces}
+        reports_by_file = {r.file: r for r in bench.reports}
+        comparisons += _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, fit)
+    reports = [r for r in bench.reports if r.actuator == actuator]
+    comparisons += _sine_comparisons(reports, p_spec, p_fit)
+    for rep in reports:
+        for item in rep.measurements:
+            if item.id == "total_stiffness" and item.usable:
+                comparisons.append(
+                    Comparison(
+                        rep.file,
+                        "total_stiffness",
+                        "N*m/deg",
+                        item.value * math.pi / 180,
+                        act.stiffness.total * math.pi / 180,
+                        None,
+                        detail="model: the spec's total stiffness",
+                    )
+                )
+    if not values and not comparisons:
+        return None
+    return IdentificationReport(actuator, tuple(values), tuple(comparisons), tuple(notes))
+
+
+def identify_all(cfg, bench) -> tuple[IdentificationReport, ...]:
+    """:func:`identify_actuator` for every actuator that has bench data."""
+    out = []
+    for actuator in sorted({m.actuator for m in bench.measurements} | {t.actuator for t in bench.traces}):
+        rep = identify_actuator(cfg, actuator, bench)
+        if rep is not None:
+            out.append(rep)
+    return tuple(out)

@@ -1,0 +1,78 @@
+"""``asc check``: bench data (Table 4 summaries, recorded traces) against the requirement sheet."""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+
+import typer
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.spec.loader import InputError
+
+
+class ReportFormat(str, Enum):
+    table = "table"
+    json = "json"
+    markdown = "markdown"
+    junit = "junit"
+
+
+def _renderers():
+    from asc_sizing.render import bench_check, junit
+
+    return {
+        "table": bench_check.render_table,
+        "json": bench_check.render_json,
+        "markdown": bench_check.render_markdown,
+        "junit": junit.render_check,
+    }
+
+
+def trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude) -> dict[str, str]:
+    """Trace conditions given on the command line, as text for the readers."""
+    given = {
+        "test": test,
+        "actuator": actuator,
+        "step_voltage": step_voltage,
+        "current_limit": current_limit,
+        "frequency": frequency,
+        "amplitude": amplitude,
+    }
+    return {k: v for k, v in given.items() if v is not None}
+
+
+TEST_HELP = "Test kind of traces that do not state it: voltage_step, current_limit, stiffness, sine."
+
+
+@app.command("check")
+def check(
+    bench: list[Path] = typer.Argument(..., help="Bench files: Table 4 style summaries and/or recorded traces (CSV)."),
+    config: Path = typer.Option(None, "--config", "-c", help="Spec YAML. Omitted: the embedded reference vehicle."),
+    fmt: ReportFormat = typer.Option(ReportFormat.table, "--format", "-f", help="Output format."),
+    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
+    strict: bool = typer.Option(False, "--strict", help="A requirement without bench evidence fails."),
+    test: str = typer.Option(None, "--test", help=TEST_HELP),
+    actuator: str = typer.Option(None, "--actuator", help="Actuator (front|rear) of files that do not state it."),
+    step_voltage: str = typer.Option(None, "--step-voltage", help="Step voltage of voltage_step traces, e.g. '17 V'."),
+    current_limit: str = typer.Option(None, "--current-limit", help="Current limit of current_limit traces, '40 A'."),
+    frequency: str = typer.Option(None, "--frequency", help="Frequency of single-frequency sine traces, '2 Hz'."),
+    amplitude: str = typer.Option(None, "--amplitude", help="Commanded amplitude of sine traces, '130 N*m'."),
+    model: bool = typer.Option(
+        True, "--model/--no-model", help="Identify tau_b, eta_p (and R, K_e) and compare the transient model."
+    ),
+) -> None:
+    """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
+    from asc_sizing.bench.check import load_bench, run_check
+    from asc_sizing.spec.loader import load_config
+
+    defaults = trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude)
+    try:
+        cfg, path, raw = load_config(config)
+        data = load_bench(bench, defaults)
+    except InputError as err:
+        input_error(err)
+    report = run_check(cfg, path, raw, data, strict=strict, model=model)
+    emit(report, fmt, output, _renderers())
+    raise typer.Exit(EXIT_PASS if report.passed else EXIT_FAIL)

@@ -1,0 +1,55 @@
+"""``asc diff``: the CI gate on spec changes (requirements changed, verdicts changed, bench coverage)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.check import ReportFormat
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.spec.loader import InputError
+
+
+def _renderers():
+    from asc_sizing.render import bench_diff, junit
+
+    return {
+        "table": bench_diff.render_table,
+        "json": bench_diff.render_json,
+        "markdown": bench_diff.render_markdown,
+        "junit": junit.render_diff,
+    }
+
+
+@app.command("diff")
+def diff(
+    base: str = typer.Argument(
+        ..., help="Old spec: a YAML file or REV:path read through git (origin/main:configs/x.yaml)."
+    ),
+    new: str = typer.Argument(..., help="New spec: a YAML file or REV:path."),
+    bench: list[Path] = typer.Option(
+        None, "--bench", "-b", help="Bench file whose evidence must still cover the spec."
+    ),
+    fmt: ReportFormat = typer.Option(ReportFormat.table, "--format", "-f", help="Output format."),
+    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
+    strict: bool = typer.Option(
+        False, "--strict", help="Warnings fail the new spec; a tightened requirement needs evidence."
+    ),
+) -> None:
+    """List requirement changes between two specs and gate them (exit 0 pass, 1 fail, 2 bad input).
+
+    Fails when the new spec fails its checks, or when a tightened requirement is no longer
+    covered by the bench evidence given with --bench.
+    """
+    from asc_sizing.bench.check import load_bench
+    from asc_sizing.bench.diff import run_diff
+
+    try:
+        data = load_bench(bench) if bench else None
+        report = run_diff(base, new, data, strict=strict)
+    except InputError as err:
+        input_error(err)
+    emit(report, fmt, output, _renderers())
+    raise typer.Exit(EXIT_PASS if report.passed else EXIT_FAIL)
