@@ -15,6 +15,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from asc_sizing.spec import loader
 from asc_sizing.spec.loader import InputError, Problem
 
 MAX_BYTES = 200_000_000  # a long, fast-sampled bench trace is large; refuse anything bigger
@@ -57,30 +58,13 @@ class Table:
 
 
 def read_bytes(path: str | Path) -> bytes:
-    """Read an input file; any failure becomes an :class:`InputError`."""
-    p = Path(path)
-    try:
-        if p.is_dir():
-            raise InputError([Problem(str(path), None, None, "", "is a directory, expected a CSV file")])
-        with p.open("rb") as fh:
-            raw = fh.read(MAX_BYTES + 1)
-    except InputError:
-        raise
-    except FileNotFoundError:
-        raise InputError([Problem(str(path), None, None, "", "no such file")]) from None
-    except OSError as exc:
-        raise InputError([Problem(str(path), None, None, "", f"cannot read: {exc.strerror or exc}")]) from None
-    if len(raw) > MAX_BYTES:
-        raise InputError([Problem(str(path), None, None, "", f"file is larger than {MAX_BYTES} bytes")])
-    return raw
+    """Read a CSV input file; any failure becomes an :class:`InputError`."""
+    return loader.read_bytes(path, "CSV file", MAX_BYTES)
 
 
 def decode(raw: bytes, file: str) -> str:
-    try:
-        return raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = raw[: exc.start].count(b"\n") + 1
-        raise InputError([Problem(file, line, None, "", f"not UTF-8 text (byte {exc.start})")]) from None
+    """UTF-8 text of a CSV file (BOM dropped); bad bytes are reported with line and column."""
+    return loader.decode_utf8(raw, file)
 
 
 def split_line(text: str, delimiter: str) -> list[tuple[str, int]]:

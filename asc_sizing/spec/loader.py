@@ -154,31 +154,43 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
     return data, pos
 
 
-def read_text(path: str | Path) -> tuple[str, bytes]:
-    """Read a UTF-8 input file; any failure becomes an :class:`InputError`."""
+def read_bytes(path: str | Path, what: str = "file", limit: int = MAX_BYTES) -> bytes:
+    """Read an input file of at most ``limit`` bytes; any failure becomes an :class:`InputError`."""
     p = Path(path)
     try:
         if p.is_dir():
-            raise InputError([Problem(str(path), None, None, "", "is a directory, expected a file")])
-        raw = p.read_bytes()
+            raise InputError([Problem(str(path), None, None, "", f"is a directory, expected a {what}")])
+        with p.open("rb") as fh:
+            raw = fh.read(limit + 1)
     except InputError:
         raise
     except FileNotFoundError:
         raise InputError([Problem(str(path), None, None, "", "no such file")]) from None
     except OSError as exc:
         raise InputError([Problem(str(path), None, None, "", f"cannot read: {exc.strerror or exc}")]) from None
-    if len(raw) > MAX_BYTES:
-        raise InputError([Problem(str(path), None, None, "", f"file is larger than {MAX_BYTES} bytes")])
+    if len(raw) > limit:
+        raise InputError([Problem(str(path), None, None, "", f"file is larger than {limit} bytes")])
+    return raw
+
+
+def decode_utf8(raw: bytes, file: str) -> str:
+    """UTF-8 text of ``raw`` (a leading BOM dropped); bad bytes are reported with line and column."""
     try:
-        return raw.decode("utf-8-sig"), raw
+        return raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         start = exc.start + (3 if raw.startswith(b"\xef\xbb\xbf") else 0)  # offset in the file, BOM included
         line_start = raw.rfind(b"\n", 0, start) + 1
         line = raw.count(b"\n", 0, start) + 1
         column = len(raw[line_start:start].decode("utf-8", "replace")) + 1
         raise InputError(
-            [Problem(str(path), line, column, "", f"not UTF-8 text (byte {start} is {raw[start]:#04x})")]
+            [Problem(file, line, column, "", f"not UTF-8 text (byte {start} is {raw[start]:#04x})")]
         ) from None
+
+
+def read_text(path: str | Path) -> tuple[str, bytes]:
+    """Read a UTF-8 input file: ``(text, raw bytes)``; any failure becomes an :class:`InputError`."""
+    raw = read_bytes(path)
+    return decode_utf8(raw, str(path)), raw
 
 
 def _describe_error(err: dict) -> str:
@@ -236,11 +248,7 @@ def load_config(path: str | Path | None = None):
 def load_config_bytes(raw: bytes, display: str):
     """Load and validate a spec held in memory (e.g. read from git); ``display`` names it in
     messages. Returns ``(config, display, raw)``."""
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise InputError([Problem(display, None, None, "", f"not UTF-8 text (byte {exc.start})")]) from None
-    return _validate(text, raw, display)
+    return _validate(decode_utf8(raw, display), raw, display)
 
 
 def _validate(text: str, raw: bytes, file: str):
