@@ -158,7 +158,7 @@ def render_table(report: DiffReport):
             ("Change", "left"),
             ("Bench evidence", "left"),
         ):
-            t.add_column(name, justify=justify, no_wrap=name not in ("Bench evidence",))
+            t.add_column(name, justify=justify, no_wrap=name in ("Actuator", "Change"))
         for c in changed:
             old, new = _old_new(c)
             t.add_row(
