@@ -2,8 +2,9 @@
 
 Prints, in one run:
 
-1. start-up: wall time of the default ``asc size`` beside a bare ``python -c "import numpy,
-   pydantic, typer, rich, yaml"``, and the wall time of the model checks of both axles;
+1. start-up: wall time of the default ``asc size --format json`` (and of the table output) beside
+   a bare ``python -c "import numpy, pydantic, typer, rich, yaml"``, and the wall time of the
+   model checks of both axles;
 2. throughput: a single voltage-step scenario and a batch of 10,000 parameter sets (tolerance
    study), wall time and scenario-steps per second;
 3. the same scenario and batch through ``scipy.integrate.solve_ivp`` (LSODA, RK45) on the hybrid
@@ -41,8 +42,16 @@ def best_of(fn, repeat: int = 5) -> float:
     return best
 
 
-def run_wall(args: list[str], repeat: int = 5) -> float:
-    return best_of(lambda: subprocess.run(args, cwd=ROOT, capture_output=True, check=False), repeat)
+def run_walls(commands: dict[str, list[str]], repeat: int) -> dict[str, list[float]]:
+    """Wall times [s] of each command, ``repeat`` runs each, interleaved (a change of machine
+    load then hits every command alike)."""
+    times: dict[str, list[float]] = {name: [] for name in commands}
+    for _ in range(repeat):
+        for name, args in commands.items():
+            t = time.perf_counter()
+            subprocess.run(args, cwd=ROOT, capture_output=True, check=False)
+            times[name].append(time.perf_counter() - t)
+    return times
 
 
 def header(title: str) -> None:
@@ -53,10 +62,22 @@ def header(title: str) -> None:
 
 # ---------------------------------------------------------------------------- 1. start-up
 def startup(repeat: int) -> None:
-    header(f"1. Start-up (best of {repeat})")
-    bare = run_wall([PY, "-c", "import numpy, pydantic, typer, rich, yaml"], repeat)
+    import compileall
+    import statistics
+
+    header(f"1. Start-up ({repeat} runs each, interleaved)")
+    # An installed package is byte-compiled; with PYTHONDONTWRITEBYTECODE set, a source checkout
+    # would otherwise compile every module on every run (the bare import's packages are compiled).
+    compileall.compile_dir(str(ROOT / "asc_sizing"), quiet=1)
     asc = str(Path(PY).with_name("asc"))
-    size = run_wall([asc, "size"], repeat)
+    walls = run_walls(
+        {
+            "bare": [PY, "-c", "import numpy, pydantic, typer, rich, yaml"],
+            "json": [asc, "size", "--format", "json"],
+            "table": [asc, "size"],
+        },
+        repeat,
+    )
     probe = subprocess.run([asc, "size", "--format", "json"], cwd=ROOT, capture_output=True, text=True)
     wired = "torque_rate_model" in probe.stdout
     checks_code = (
@@ -73,18 +94,22 @@ def startup(repeat: int) -> None:
     )
     model = min(
         float(subprocess.run([PY, "-c", checks_code], cwd=ROOT, capture_output=True, text=True).stdout)
-        for _ in range(repeat)
+        for _ in range(min(repeat, 9))
     )
-    print(f"bare import (numpy, pydantic, typer, rich, yaml): {bare * 1e3:7.0f} ms")
-    print(f"asc size (default):                               {size * 1e3:7.0f} ms  = {size / bare:.2f} x bare import")
-    print(f"  model checks included in asc size:              {'yes' if wired else 'no (not wired yet)'}")
-    print(f"model checks, both axles, one batch (in-process): {model * 1e3:7.0f} ms")
-    if not wired:
-        est = size + model
-        print(
-            f"asc size + model checks (estimate):               {est * 1e3:7.0f} ms  = {est / bare:.2f} x bare import"
-        )
-    print("target: default asc size within 2.5 x the bare import")
+    best = {name: min(t) for name, t in walls.items()}
+    med = {name: statistics.median(t) for name, t in walls.items()}
+    print(f"{'':48s} {'best':>8s} {'median':>9s}   best/bare  median/bare")
+    labels = {
+        "bare": "bare import (numpy, pydantic, typer, rich, yaml)",
+        "json": "asc size --format json (default config)",
+        "table": "asc size (table)",
+    }
+    for name, label in labels.items():
+        ratio = "" if name == "bare" else f"   {best[name] / best['bare']:7.2f} x {med[name] / med['bare']:10.2f} x"
+        print(f"{label:48s} {best[name] * 1e3:5.0f} ms {med[name] * 1e3:6.0f} ms{ratio}")
+    print(f"  model checks included in asc size: {'yes' if wired else 'no (not wired yet)'}")
+    print(f"model checks, both axles, one batch (in-process, best): {model * 1e3:.0f} ms")
+    print("target: asc size --format json within 2.5 x the bare import")
 
 
 # ---------------------------------------------------------------------------- 2./3. throughput
@@ -387,12 +412,13 @@ def paper() -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5, help="repeats for wall times (best of)")
+    ap.add_argument("--startup-runs", type=int, default=15, help="runs of each start-up command (best and median)")
     ap.add_argument("--sample", type=int, default=20, help="parameter sets looped through solve_ivp")
     ap.add_argument("--skip", nargs="*", default=[], choices=["startup", "throughput", "convergence", "paper"])
     args = ap.parse_args()
     sys.path.insert(0, str(ROOT))
     if "startup" not in args.skip:
-        startup(args.repeat)
+        startup(args.startup_runs)
     if "throughput" not in args.skip:
         throughput(args.sample, args.repeat)
     if "convergence" not in args.skip:

@@ -19,12 +19,21 @@ BETA_STEPS = 21  # beta grid points across beta_range (the torques are linear in
 TABLE_MU_STEP = 0.5  # lateral-acceleration step of the beta table (Fig. 8) [m/s^2]
 
 
+def _sorted_unique(x: np.ndarray) -> np.ndarray:
+    """The distinct values of a 1-D float array, ascending (``np.unique``, which in numpy 2 imports
+    ``numpy.ma`` on its first call, about 6 ms of start-up)."""
+    x = np.sort(x)
+    return x[np.concatenate(([True], x[1:] != x[:-1]))]
+
+
 def _grids(cfg: Config) -> tuple[np.ndarray, np.ndarray]:
     t = cfg.targets
     n = int(round(t.control_range_end / MU_STEP))
-    mu = np.unique(np.concatenate([np.linspace(0.0, t.control_range_end, n + 1), [t.roll_angle_at, t.blend_start]]))
+    mu = _sorted_unique(
+        np.concatenate([np.linspace(0.0, t.control_range_end, n + 1), [t.roll_angle_at, t.blend_start]])
+    )
     lo, hi = t.beta_range
-    beta = np.unique(np.concatenate([np.linspace(lo, hi, BETA_STEPS), [b for b in t.beta_table if lo <= b <= hi]]))
+    beta = _sorted_unique(np.concatenate([np.linspace(lo, hi, BETA_STEPS), [b for b in t.beta_table if lo <= b <= hi]]))
     return mu, beta
 
 

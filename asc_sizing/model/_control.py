@@ -132,6 +132,21 @@ class HoldLogic:
         windowed = self.k_end > self.k_start
         self._k_min = int(self.k_start[windowed].min()) if windowed.any() else 0
         self._k_max = int(self.k_end[windowed].max()) if windowed.any() else 0
+        # rows inside the window at every step of [k_min, k_max) when the windowed rows share one
+        # window (else None: the window is tested row by row)
+        shared = np.all(self.k_start[windowed] == self._k_min) and np.all(self.k_end[windowed] == self._k_max)
+        self._window = windowed if shared else None
+        self._band2 = 2.0 * self.band
+        self._margin1 = 1.0 + self.margin
+        if shared:
+            # the dead band and twice it, -inf outside the window: no row outside can be within it
+            self._band_in = np.where(windowed, self.band, -np.inf)
+            self._band2_in = np.where(windowed, self._band2, -np.inf)
+
+
+def _and_not(a: np.ndarray, b: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """``a & ~b`` of bool arrays in one operation (``True > False`` is the only true case)."""
+    return np.greater(a, b, out=out)
 
 
 class BenchController:
@@ -152,7 +167,15 @@ class BenchController:
     The rotor-angle reference is ``a_sine*sin(2*pi*k/M) + a_hold*hold_shape[k]`` at step ``k``.
     Probes: the largest rotor speed; the Fourier sums of the output torque over the samples
     ``k >= fourier_first``; the motor current at sample ``capture_k`` (end of the hold window).
+
+    A step of a small batch costs mostly the number of numpy operations, not their size, so the
+    controller works in preallocated buffers, takes the reference (and ``b*theta_ref``) of
+    ``REFERENCE_BLOCK`` steps at a time, keeps both Fourier sums in one array, and skips the hold
+    logic's bookkeeping while no row holds or enters the hold. The arithmetic of every value is
+    the one written above, operation for operation.
     """
+
+    REFERENCE_BLOCK = 64  # steps of reference computed at a time
 
     def __init__(
         self,
@@ -186,14 +209,34 @@ class BenchController:
         nb = self.K_t.shape[0]
         self.z = np.zeros(nb)
         self.omega_max = np.zeros(nb)
-        self.s_sum = np.zeros(nb)
-        self.c_sum = np.zeros(nb)
+        # Fourier sums of the output torque against sin and cos, one (2, B) array
+        self._sc_sum = np.zeros((2, nb))
+        self._sin_cos = None  # (M, 2, 1): sin and cos of the phase of every sample of a period
         self.mean = np.zeros(nb)
         self.i_peak = np.zeros(nb)
         self.i_captured = np.full(nb, np.nan)
         self._e = np.zeros(nb)
         self._i_raw = np.zeros(nb)
         self._held = np.zeros(nb, dtype=bool)
+        self._n_held = 0
+        self._active, self._n_active = self._held, 0  # rows that hold and reduce
+        self._sgn_one = True  # every hold direction is +1
+        self._neg_I_max = -self.I_max
+        # buffers of one step
+        self._theta, self._pd, self._i_star, self._tmp = (np.empty(nb) for _ in range(4))
+        # reference block: steps [_ref_k0, _ref_k0 + len(_ref))
+        self._ref_k0 = 0
+        self._ref = self._bref = np.empty((0, nb))
+
+    @property
+    def s_sum(self) -> np.ndarray:
+        """Sum of ``T*sin(phase)`` over the measured samples, ``T`` the output torque [N*m]."""
+        return self._sc_sum[0]
+
+    @property
+    def c_sum(self) -> np.ndarray:
+        """Sum of ``T*cos(phase)`` over the measured samples [N*m]."""
+        return self._sc_sum[1]
 
     def reference(self, k: int):
         """Rotor-angle reference at step ``k`` [rad], shape (B,)."""
@@ -204,21 +247,50 @@ class BenchController:
             ref = ref + self.a_hold * self.hold_shape[k]
         return ref
 
+    def _reference_block(self, k0: int) -> None:
+        """:meth:`reference` (rows ``_ref``) and ``b*reference`` (rows ``_bref``) of the steps
+        from ``k0`` on, the same arithmetic element by element."""
+        steps = self.REFERENCE_BLOCK
+        if self.hold_shape is not None:
+            steps = max(1, min(steps, self.hold_shape.shape[0] - k0))
+        ref = np.zeros((steps, 1))
+        if self.a_sine is not None:
+            ks = range(k0, k0 + steps)
+            sines = np.array([math.sin(2.0 * math.pi * (k % self.M) / self.M) for k in ks])
+            ref = sines[:, None] * self.a_sine
+        if self.a_hold is not None:
+            ref = ref + self.hold_shape[k0 : k0 + steps, None] * self.a_hold
+        self._ref_k0 = k0
+        self._ref = np.broadcast_to(ref, (steps, self.K_t.shape[0]))
+        self._bref = self.b * self._ref
+
     def command(self, k, state):
-        theta = state.theta
-        theta_ref = self.reference(k)
-        e = theta_ref - theta
-        pd = self.K_p * (self.b * theta_ref - theta) - self.K_d * state.omega
-        i_raw = (pd + self.K_i * self.z) / self.K_t + self.i_bias
-        i_star = np.minimum(np.maximum(i_raw, -self.I_max), self.I_max)
+        j = k - self._ref_k0
+        if not 0 <= j < self._ref.shape[0]:
+            self._reference_block(k)
+            j = 0
+        theta_ref, b_ref = self._ref[j], self._bref[j]
+        theta = np.divide(state.q, state.kappa, out=self._theta)
+        e = np.subtract(theta_ref, theta, out=self._e)
+        # pd = K_p*(b*theta_ref - theta) - K_d*omega
+        pd = np.subtract(b_ref, theta, out=self._pd)
+        pd *= self.K_p
+        pd -= np.multiply(self.K_d, state.omega, out=self._tmp)
+        # i_raw = (pd + K_i*z)/K_t + i_bias
+        i_raw = np.multiply(self.K_i, self.z, out=self._i_raw)
+        i_raw += pd
+        i_raw /= self.K_t
+        i_raw += self.i_bias
+        i_star = np.maximum(i_raw, self._neg_I_max, out=self._i_star)
+        np.minimum(i_star, self.I_max, out=i_star)
         h = self.hold
         if h is not None and h._k_min <= k < h._k_max:
-            i_star = self._hold(k, state, theta, e, pd, i_star)
-        elif h is not None and np.count_nonzero(h.held):
+            self._hold(k, state, theta, e, pd, i_star)
+        elif self._n_held:
             self._release(h.held, e, pd)
             h.held[:] = False
             self._held = h.held
-        self._e, self._i_raw = e, i_raw
+            self._n_held = self._n_active = 0
         return i_star, self.v_lim
 
     def _release(self, release, e, pd):
@@ -228,48 +300,100 @@ class BenchController:
         self.z = np.where(release, z_new, self.z)
 
     def _hold(self, k, state, theta, e, pd, i_pid):
+        """Hold logic of step ``k``; writes the held current into ``i_pid`` where a row holds.
+
+        The rows that hold and reduce (``_active``) are counted again only when a row enters,
+        leaves or slips; while every direction is +1 the ``sgn*`` products (exact for +1) are
+        left out.
+        """
         h = self.hold
-        in_window = (k >= h.k_start) & (k < h.k_end)
-        enter = in_window & (np.abs(e) <= h.band) & ~h.held
-        if np.count_nonzero(enter):
-            first = enter & ~h.started
+        abs_e = np.abs(e)
+        if h._window is not None:
+            enter = abs_e <= h._band_in
+        else:
+            in_window = (k >= h.k_start) & (k < h.k_end)
+            enter = abs_e <= h.band
+            enter &= in_window
+        _and_not(enter, h.held, out=enter)
+        n_enter = np.count_nonzero(enter)
+        if not n_enter and not self._n_held:
+            return  # nobody holds, nobody starts to
+        if n_enter:
+            first = _and_not(enter, h.started)
             h.i_hold = np.where(enter, i_pid, h.i_hold)
             h.i_entry = np.where(first, i_pid, h.i_entry)
             h.theta_peak = np.where(enter, theta, h.theta_peak)
             h.direction = np.where(enter, np.where(i_pid < 0, -1.0, 1.0), h.direction)
-            h.reducing = np.where(first, h.reduce, h.reducing & ~enter)
+            h.reducing = np.where(first, h.reduce, _and_not(h.reducing, enter))
             h.started |= first
-        keep = in_window & (np.abs(e) <= 2.0 * h.band)
-        release = h.held & ~keep
-        if np.count_nonzero(release):
+            self._sgn_one = bool(np.all(h.direction == 1.0))
+        if h._window is not None:
+            keep = abs_e <= h._band2_in
+        else:
+            keep = abs_e <= h._band2
+            keep &= in_window
+        release = _and_not(h.held, keep)
+        n_release = np.count_nonzero(release)
+        if n_release:
             self._release(release, e, pd)
-        h.held = (h.held | enter) & keep
-        active = h.held & h.reducing
-        if np.count_nonzero(active):
-            sgn = h.direction
-            h.theta_peak = np.where(active, sgn * np.maximum(sgn * h.theta_peak, sgn * theta), h.theta_peak)
-            h.i_at_rest = np.where(active & (state.omega == 0.0) | enter, h.i_hold, h.i_at_rest)
-            slipped = active & (sgn * (h.theta_peak - theta) > h.slip)
-            lowering = active & ~slipped
-            h.i_slip = np.where(slipped, h.i_at_rest, h.i_slip)
-            h.i_hold = np.where(slipped, h.i_at_rest * (1.0 + h.margin), h.i_hold)
-            h.i_hold = np.where(lowering, sgn * np.maximum(sgn * h.i_hold - h.rate_dt, 0.0), h.i_hold)
-            h.reducing = h.reducing & ~slipped
-        self._held = h.held
-        return np.where(h.held, np.minimum(np.maximum(h.i_hold, -self.I_max), self.I_max), i_pid)
+        if n_enter or n_release:
+            h.held = (h.held | enter) & keep
+            self._held = h.held
+            self._n_held = np.count_nonzero(h.held)
+            if not self._n_held:
+                self._n_active = 0
+                return
+            self._active = h.held & h.reducing
+            self._n_active = np.count_nonzero(self._active)
+        if self._n_active:
+            active = self._active
+            sgn = None if self._sgn_one else h.direction
+            if sgn is None:
+                peak = np.maximum(h.theta_peak, theta)
+            else:
+                peak = sgn * np.maximum(sgn * h.theta_peak, sgn * theta)
+            np.copyto(h.theta_peak, peak, where=active)
+            at_rest = active & (state.omega == 0.0)
+            if n_enter:
+                at_rest |= enter
+            np.copyto(h.i_at_rest, h.i_hold, where=at_rest)
+            slipped = h.theta_peak - theta if sgn is None else sgn * (h.theta_peak - theta)
+            slipped = slipped > h.slip
+            slipped &= active
+            if np.count_nonzero(slipped):
+                lowering = _and_not(active, slipped)
+                h.i_slip = np.where(slipped, h.i_at_rest, h.i_slip)
+                h.i_hold = np.where(slipped, h.i_at_rest * h._margin1, h.i_hold)
+                h.reducing = _and_not(h.reducing, slipped)
+                self._active = h.held & h.reducing
+                self._n_active = np.count_nonzero(self._active)
+            else:
+                lowering = active
+            if sgn is None:
+                lowered = np.maximum(h.i_hold - h.rate_dt, 0.0)
+            else:
+                lowered = sgn * np.maximum(sgn * h.i_hold - h.rate_dt, 0.0)
+            np.copyto(h.i_hold, lowered, where=lowering)
+        held_current = np.minimum(np.maximum(h.i_hold, self._neg_I_max), self.I_max)
+        np.copyto(i_pid, held_current, where=h.held)
 
     def observe(self, k, state, u, turning):
         e = self._e
         se = np.sign(e)
-        freeze = (se * self._i_raw >= self.I_max) | (se * u >= self.v_lim) | self._held
+        # the integral stops while the command or the voltage is at its limit in the direction of
+        # the error, and while the current is held
+        freeze = (se * self._i_raw >= self.I_max) | (se * u >= self.v_lim)
+        if self._n_held:
+            freeze |= self._held
         self.z = np.where(freeze, self.z, self.z + e * self.dt)
         np.maximum(self.omega_max, state.omega, out=self.omega_max)
         j = k + 1
         if self.fourier_first is not None and j >= self.fourier_first:
-            ph = 2.0 * math.pi * (j % self.M) / self.M
+            if self._sin_cos is None:
+                phases = [2.0 * math.pi * (m % self.M) / self.M for m in range(self.M)]
+                self._sin_cos = np.array([[[math.sin(ph)], [math.cos(ph)]] for ph in phases])
             T = self.n * state.q
-            self.s_sum += T * math.sin(ph)
-            self.c_sum += T * math.cos(ph)
+            self._sc_sum += T * self._sin_cos[j % self.M]
             self.mean += T
             np.maximum(self.i_peak, np.abs(state.i), out=self.i_peak)
         if j == self.capture_k:

@@ -294,8 +294,20 @@ def integrate(
     called every 256 steps.
 
     Every row carries the step coefficients of its present mode (stuck, forward branch, reverse
-    branch); a step is one einsum over the batch, and only rows whose mode changed get new
-    coefficients.
+    branch); a step is one einsum over the batch, and the coefficients are gathered again only
+    when a row's mode changed. A step costs a fixed number of numpy operations, which for the
+    small batches of the sheet's checks matters more than their size; the bookkeeping keeps the
+    number small:
+
+    * the stuck band (push and backdrive thresholds) of a rotor is computed once, when it comes
+      to rest (its ``q`` does not change while it rests); a turning rotor carries the band
+      ``(+inf, -inf)``, so the break-away test needs no mask;
+    * the turning direction ``s`` and the set of turning rotors change only when rotors break
+      away or stop, both counted from the number of turning rotors;
+    * between those events a row changes its mode only when its gear branch flips, so the rows'
+      table columns are worked out again only then.
+
+    The arithmetic of every state value is the same whichever path a step takes.
     """
     nb = disc.dt.shape[0]
     kappa = disc.kappa
@@ -311,25 +323,24 @@ def integrate(
     has_tau_b = bool(np.any(p.tau_b))
     tau_b = np.broadcast_to(np.asarray(p.tau_b, dtype=float), (nb,)) if has_tau_b else 0.0
     J = np.asarray(p.J)
-    # coefficients of each mode: end (i, omega, q) from (i, omega, q), from u, from c = s*tau_b
-    C_tab = np.zeros((3, 3, 3, nb))
-    C_tab[STUCK, 0, 0] = a_s  # L*di/dt = u - R*i with the rotor held
-    C_tab[STUCK, 2, 2] = 1.0  # q stays
-    C_tab[FORWARD], C_tab[REVERSE] = F.C, Rv.C
-    Gu_tab = np.zeros((3, 3, nb))
-    Gu_tab[STUCK, 0] = b_s
-    Gu_tab[FORWARD], Gu_tab[REVERSE] = F.Gu, Rv.Gu
-    Gc_tab = np.zeros((3, 3, nb))
-    Gc_tab[FORWARD], Gc_tab[REVERSE] = F.Gc, Rv.Gc
+    # Coefficients of each mode, side by side along the last axis (row b in mode m is column
+    # m*B + b): end (i, omega, q) from (i, omega, q), from u, and from c = s*tau_b.
+    C_tab = np.zeros((3, 3, 3 * nb))
+    C_tab[0, 0, :nb] = a_s  # stuck: L*di/dt = u - R*i with the rotor held
+    C_tab[2, 2, :nb] = 1.0  # stuck: q stays
+    C_tab[:, :, nb : 2 * nb], C_tab[:, :, 2 * nb :] = F.C, Rv.C
+    Gu_tab = np.zeros((3, 3 * nb))
+    Gu_tab[0, :nb] = b_s
+    Gu_tab[:, nb : 2 * nb], Gu_tab[:, 2 * nb :] = F.Gu, Rv.Gu
+    Gc_tab = np.zeros((3, 3 * nb))
+    Gc_tab[:, nb : 2 * nb], Gc_tab[:, 2 * nb :] = F.Gc, Rv.Gc
+    rows = np.arange(nb)
+    col_mode = (rows + STUCK * nb, rows + FORWARD * nb, rows + REVERSE * nb)
     C, Gu, Gc = np.empty((3, 3, nb)), np.empty((3, nb)), np.empty((3, nb))
-    mode = np.full(nb, -1, dtype=np.int8)
-    uniform = -1  # the mode of every row when they share one, else -1
+    cols = None  # the table column of every row (one of col_mode when the rows share a mode)
     Ru = np.empty((3, nb))
-    tm, d, s, u = (np.empty(nb) for _ in range(4))
-    # stuck band of the rotors at rest; q does not change while a rotor rests, so the thresholds
-    # are computed again only for rotors that turned since (``band_ok`` False)
-    push, back = np.empty(nb), np.empty(nb)
-    band_ok = np.zeros(nb, dtype=bool)
+    tm, d, u, nv = (np.empty(nb) for _ in range(4))
+    up, down = np.empty(nb, dtype=bool), np.empty(nb, dtype=bool)
     rec = None
     if record:
         rec = Record(
@@ -344,31 +355,46 @@ def integrate(
         )
         rec.i[0], rec.omega[0], rec.q[0] = X
     now = State(X[0], X[1], X[2], kappa)
+
+    both_ways = np.array([[1.0], [-1.0]])
+
+    def rest_band(idx: np.ndarray, q: np.ndarray) -> None:
+        """Stuck band of the rotors ``idx`` that rest at ``q``: push and backdrive thresholds."""
+        tb = tau_b[idx] if has_tau_b else 0.0
+        push[idx], back[idx] = turning_threshold(q[idx], both_ways, eta_p[idx], eta_n[idx], tb)
+
     moving = X[1] != 0.0
-    all_moving = np.count_nonzero(moving) == nb
-    np.copysign(1.0, X[1], out=s)  # direction of the turning rotors (kept valid while they turn)
-    s *= moving
+    n_moving = np.count_nonzero(moving)
+    s = np.where(moving, np.copysign(1.0, X[1]), 0.0)  # direction of the turning rotors, 0 at rest
     s_all = _uniform(s)  # +1 or -1 when every rotor turns that way, else 0
+    # stuck band of the resting rotors; (+inf, -inf) for the turning ones
+    push, back = np.full(nb, np.inf), np.full(nb, -np.inf)
+    if n_moving < nb:
+        rest_band(np.flatnonzero(~moving), X[2])
+    # branch of every row (motor drives the bar), two buffers: this step's and the one the present
+    # coefficients were gathered for (valid while no rotor broke away or stopped since)
+    fwd_new, fwd_rows = np.empty(nb, dtype=bool), np.empty(nb, dtype=bool)
+    rows_valid = False
+    flips = np.empty(nb, dtype=bool)
+    command, observe = drive.command, drive.observe
+    count = np.count_nonzero
+    XV, YV = tuple(X), tuple(Y)  # row views of both buffers
+    uu = np.broadcast_to(u, (3, nb))  # u on every row, for Gu*u
     for k in range(n_steps):
-        i, w, q = X
-        if all_moving:
-            turning = True
-        else:
-            rest = ~moving
-            stale = rest & ~band_ok
-            if np.count_nonzero(stale):
-                idx = np.flatnonzero(stale)
-                tb = tau_b[idx] if has_tau_b else 0.0
-                push[idx] = turning_threshold(q[idx], 1.0, eta_p[idx], eta_n[idx], tb)
-                back[idx] = turning_threshold(q[idx], -1.0, eta_p[idx], eta_n[idx], tb)
-                band_ok |= stale
+        i, w, q = XV
+        y_i, y_w, y_q = YV
+        n_turn = n_moving
+        turning = True if n_moving == nb else moving
+        if n_moving < nb:
+            # resting rotors break away when the motor torque leaves the stuck band
             np.multiply(K_t, i, out=tm)
-            up = rest & (tm > push)
-            down = rest & (tm < back)
+            np.greater(tm, push, out=up)
+            np.less(tm, back, out=down)
             breaks = up | down
-            if not np.count_nonzero(moving) and not np.count_nonzero(breaks):
+            n_breaks = count(breaks)
+            if not n_moving and not n_breaks:
                 # every rotor stuck and staying stuck: only the currents change
-                i_star, v_lim = drive.command(k, now)
+                i_star, v_lim = command(k, now)
                 alpha = a_s * i
                 np.subtract(i_star, alpha, out=u)
                 u /= b_s
@@ -382,84 +408,97 @@ def integrate(
                 np.multiply(b_s, u, out=i)
                 i += alpha
                 if rec is not None:
-                    rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = X
-                drive.observe(k, now, u, False)
+                    rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = XV
+                observe(k, now, u, False)
                 if progress is not None and (k & 255) == 255:
                     progress(k + 1)
                 continue
-            turning = moving | breaks
-            s *= moving
-            s += up
-            s -= down
-            s_all = _uniform(s) if np.count_nonzero(turning) == nb else 0.0
-        # gear branch of the turning rotors: the motor drives the bar when s*q + tau_b >= 0
+            if n_breaks:
+                s += up
+                s -= down
+                push[breaks], back[breaks] = np.inf, -np.inf
+                n_turn += n_breaks
+                turning = True if n_turn == nb else moving | breaks
+                s_all = _uniform(s) if n_turn == nb else 0.0
+                rows_valid = False
+        # gear branch of the turning rotors: the motor drives the bar when s*q + tau_b >= 0; the
+        # mode of every row, and its coefficients when a mode changed
         if s_all != 0.0 and not has_tau_b and (q.min() >= 0.0 if s_all > 0 else q.max() <= 0.0):
             fwd = True
+            new_cols = col_mode[FORWARD]
+            rows_valid = False
         else:
             np.multiply(s, q, out=d)
             if has_tau_b:
                 d += tau_b
-            fwd = d >= 0.0
-            n_fwd = int(np.count_nonzero(fwd))
-            fwd = True if n_fwd == nb else (False if n_fwd == 0 else fwd)
-        # mode of every row, and the coefficients of rows whose mode changed
-        if turning is True and not isinstance(fwd, np.ndarray):
-            target = FORWARD if fwd else REVERSE
-            if uniform != target:
-                C[...], Gu[...], Gc[...] = C_tab[target], Gu_tab[target], Gc_tab[target]
-                mode.fill(target)
-                uniform = target
-        else:
-            if isinstance(fwd, np.ndarray):
-                new_mode = np.where(fwd, FORWARD, REVERSE).astype(np.int8)
+            fwd = np.greater_equal(d, 0.0, out=fwd_new)
+            if rows_valid and not count(np.not_equal(fwd, fwd_rows, out=flips)):
+                new_cols = cols  # no row changed its mode
             else:
-                new_mode = np.full(nb, FORWARD if fwd else REVERSE, dtype=np.int8)
-            if turning is not True:
-                new_mode *= turning
-            changed = new_mode != mode
-            if np.count_nonzero(changed):
+                n_fwd = count(fwd)
+                if n_fwd == nb or n_fwd == 0:
+                    new_cols = col_mode[FORWARD] if n_fwd else col_mode[REVERSE]
+                else:
+                    new_cols = np.where(fwd, col_mode[FORWARD], col_mode[REVERSE])
+                if turning is not True:
+                    new_cols = np.where(turning, new_cols, col_mode[STUCK])
+                fwd_new, fwd_rows = fwd_rows, fwd_new
+                rows_valid = True
+        if new_cols is not cols:
+            changed = True if cols is None else new_cols != cols
+            n_changed = nb if cols is None else count(changed)
+            if nb <= 256 or 8 * n_changed > nb:  # gather every row's coefficients (cheaper when few)
+                C_tab.take(new_cols, axis=2, out=C)
+                Gu_tab.take(new_cols, axis=1, out=Gu)
+                if has_tau_b:
+                    Gc_tab.take(new_cols, axis=1, out=Gc)
+            elif n_changed:  # a few rows (a large batch whose rotors stall one by one)
                 idx = np.flatnonzero(changed)
-                m = new_mode[idx]
-                C[:, :, idx] = np.moveaxis(C_tab[m, :, :, idx], 0, -1)
-                Gu[:, idx] = Gu_tab[m, :, idx].T
-                Gc[:, idx] = Gc_tab[m, :, idx].T
-                mode[idx] = m
-                uniform = -1
+                sel = new_cols[idx]
+                C[:, :, idx] = C_tab[:, :, sel]
+                Gu[:, idx] = Gu_tab[:, sel]
+                if has_tau_b:
+                    Gc[:, idx] = Gc_tab[:, sel]
+        cols = new_cols
         # the step: one einsum for the state, the drive voltage from the predicted current
         np.einsum("rjb,jb->rb", C, X, out=Y)
         if has_tau_b:
             Y += Gc * (s * tau_b)
-        i_star, v_lim = drive.command(k, now)
-        np.subtract(i_star, Y[0], out=u)
+        i_star, v_lim = command(k, now)
+        np.subtract(i_star, y_i, out=u)
         u /= Gu[0]
         np.minimum(u, v_lim, out=u)
-        np.maximum(u, -v_lim, out=u)
-        np.multiply(Gu, u, out=Ru)
+        np.maximum(u, np.negative(v_lim, out=nv), out=u)
+        np.multiply(Gu, uu, out=Ru)
         Y += Ru
         # still turning the same way at the end of the step (stuck rows have s = 0)
         if s_all > 0.0:
-            keep = Y[1] > 0.0
+            keep = y_w > 0.0
         elif s_all < 0.0:
-            keep = Y[1] < 0.0
+            keep = y_w < 0.0
         else:
-            keep = s * Y[1] > 0.0
-        if turning is not True:
-            band_ok &= ~turning
+            keep = s * y_w > 0.0
+        n_keep = count(keep)
         if rec is not None:
             rec.u[k] = u
             rec.direction[k] = s
-            rec.forward[k] = (mode == FORWARD) if uniform < 0 else uniform == FORWARD
-            rec.stick_loss[k] = np.where(keep, 0.0, 0.5 * J * Y[1] * Y[1]) * turning
-        Y[1] *= keep
-        X, Y = Y, X
-        now.i, now.omega, now.q = X
-        moving = keep
-        all_moving = np.count_nonzero(keep) == nb
-        if all_moving and turning is True and np.count_nonzero(band_ok):
-            band_ok = np.zeros(nb, dtype=bool)
+            rec.forward[k] = np.logical_and(fwd, turning)
+            rec.stick_loss[k] = np.where(keep, 0.0, 0.5 * J * y_w * y_w) * turning
+        if n_keep < nb:
+            y_w *= keep
+        if n_keep < n_turn:
+            # rotors that stopped in the step: they rest at their new q from the next step on
+            stopped = ~keep if turning is True else turning & ~keep
+            rest_band(np.flatnonzero(stopped), y_q)
+            s[stopped] = 0.0
+            s_all = 0.0
+            rows_valid = False
+        X, Y, XV, YV = Y, X, YV, XV
+        now.i, now.omega, now.q = XV
+        moving, n_moving = keep, n_keep
         if rec is not None:
-            rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = X
-        drive.observe(k, now, u, turning)
+            rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = XV
+        observe(k, now, u, turning)
         if progress is not None and (k & 255) == 255:
             progress(k + 1)
     if progress is not None:

@@ -12,20 +12,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from asc_sizing.model.params import ActuatorParams
-from asc_sizing.model.scenarios import (
+from asc_sizing.model._bench import (
     _hold_batch,
-    _hold_result,
+    _hold_currents,
     _hold_rows,
     _hold_timeline,
+    _phase_lag,
     _run_rows,
-    _sine_result,
+    _sine_fourier,
     _sine_rows,
     _stall_time,
     _step_rows,
     crossing_frequency,
     sweep_grid,
 )
+from asc_sizing.model.params import ActuatorParams
 from asc_sizing.model.spec import SimulationSpec
 from asc_sizing.sheet import Check, Requirement, ge_word
 
@@ -103,9 +104,10 @@ def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: Simu
     torque = (p_step.n * fin.q[st])[na:]
     settled = fin.omega[st][na:] == 0.0
     at_limit = settled & (np.abs(fin.i[st][na:]) >= pf.I_max * (1.0 - 1e-9))
-    sine_res = _sine_result(ctrl, sl["sine"], sine, grid.shape)
-    f45 = crossing_frequency(grid, np.asarray(sine_res.phase_lag))
-    hold_res = _hold_result(ctrl, sl["hold"], hold, shape_h, None, record=False)
+    lag = _phase_lag(*_sine_fourier(ctrl, sl["sine"], M)).reshape(grid.shape)
+    f45 = crossing_frequency(grid, lag)
+    i_hold, slip = _hold_currents(ctrl, sl["hold"], shape_h)
+    p_eq18 = p_hold.take(np.arange(0, hold.size, 2))
     return ModelResults(
         axles=tuple(axles),
         test_voltage=np.asarray(pf.V_test),
@@ -115,10 +117,10 @@ def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: Simu
         at_current_limit=at_limit,
         torque_static=pf.n * (pf.eta_p * pf.K_t * pf.I_max - pf.tau_b),
         phase_45deg_frequency=np.atleast_1d(f45),
-        holding_current=np.atleast_2d(hold_res.holding_current),
-        holding_current_ratio=np.atleast_1d(hold_res.holding_current_ratio),
-        slip_current_ratio=np.atleast_1d(hold_res.slip_current_ratio),
-        eq18_ratio=np.atleast_1d(hold_res.eq18_ratio),
+        holding_current=np.atleast_2d(i_hold),
+        holding_current_ratio=np.atleast_1d((i_hold[..., 1] / i_hold[..., 0]).ravel()),
+        slip_current_ratio=np.atleast_1d(slip.ravel()),
+        eq18_ratio=np.atleast_1d(p_eq18.eta_p * p_eq18.eta_n),
         hold_torque=float(s.hold_torque),
         sine_amplitude=float(s.sine_amplitude),
         bandwidth=float(s.controller_bandwidth),

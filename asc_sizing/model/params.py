@@ -78,17 +78,17 @@ class ActuatorParams:
 
     def __post_init__(self) -> None:
         problems = []
-        for f in fields(self):
-            value = np.asarray(getattr(self, f.name), dtype=float)
-            strictly_positive = _DOC[f.name][1]
-            if not np.all(np.isfinite(value)):
-                problems.append(f"{f.name} must be finite")
-            elif strictly_positive and not np.all(value > 0):
-                problems.append(f"{f.name} must be > 0 ({_DOC[f.name][0]})")
-            elif not strictly_positive and not np.all(value >= 0):
-                problems.append(f"{f.name} must be >= 0 ({_DOC[f.name][0]})")
+        for name in _NAMES:
+            text, strictly_positive = _DOC[name]
+            value = np.asarray(getattr(self, name), dtype=float)
+            if not np.isfinite(value).all():
+                problems.append(f"{name} must be finite")
+            elif strictly_positive and not (value > 0).all():
+                problems.append(f"{name} must be > 0 ({text})")
+            elif not strictly_positive and not (value >= 0).all():
+                problems.append(f"{name} must be >= 0 ({text})")
         for name in ("eta_p", "eta_n"):
-            if np.any(np.asarray(getattr(self, name)) > 1):
+            if (np.asarray(getattr(self, name)) > 1).any():
                 problems.append(f"{name} must not exceed 1")
         if problems:
             raise ValueError("invalid actuator parameters: " + "; ".join(problems))
@@ -135,7 +135,17 @@ class ActuatorParams:
         if not items:
             raise ValueError("stack needs at least one parameter set")
         flat = [it.flat() for it in items]
-        return cls(**{f.name: np.concatenate([getattr(it, f.name) for it in flat]) for f in fields(cls)})
+        return cls._derived(**{name: np.concatenate([getattr(it, name) for it in flat]) for name in _NAMES})
+
+    @classmethod
+    def _derived(cls, **values) -> ActuatorParams:
+        """A parameter set whose values were taken from validated sets (broadcast, reshaped,
+        indexed or concatenated): the checks of ``__post_init__`` would find nothing, so they are
+        skipped (the batch helpers run many times per simulation)."""
+        obj = object.__new__(cls)
+        for name, value in values.items():
+            object.__setattr__(obj, name, value)
+        return obj
 
     def replace(self, **changes) -> ActuatorParams:
         """A copy with some fields changed (arrays allowed: ``p.replace(V=np.linspace(5, 20, 16))``)."""
@@ -145,14 +155,14 @@ class ActuatorParams:
     @property
     def batch_shape(self) -> tuple[int, ...]:
         """Common broadcast shape of all fields (``()`` for a single actuator)."""
-        return np.broadcast_shapes(*(np.shape(getattr(self, f.name)) for f in fields(self)))
+        return np.broadcast_shapes(*(np.shape(getattr(self, name)) for name in _NAMES))
 
     def broadcast(self, shape: tuple[int, ...]) -> ActuatorParams:
         """Every field as a float array of ``shape`` (which must be broadcast-compatible)."""
-        return ActuatorParams(
+        return ActuatorParams._derived(
             **{
-                f.name: np.ascontiguousarray(np.broadcast_to(np.asarray(getattr(self, f.name), float), shape))
-                for f in fields(self)
+                name: np.ascontiguousarray(np.broadcast_to(np.asarray(getattr(self, name), float), shape))
+                for name in _NAMES
             }
         )
 
@@ -163,12 +173,12 @@ class ActuatorParams:
         return self.broadcast(shape).reshape(size)
 
     def reshape(self, shape) -> ActuatorParams:
-        return ActuatorParams(**{f.name: np.reshape(getattr(self, f.name), shape) for f in fields(self)})
+        return ActuatorParams._derived(**{name: np.reshape(getattr(self, name), shape) for name in _NAMES})
 
     def take(self, index) -> ActuatorParams:
         """The parameter set(s) at ``index`` of the flattened batch."""
         flat = self.flat()
-        return ActuatorParams(**{f.name: getattr(flat, f.name)[index] for f in fields(self)})
+        return ActuatorParams._derived(**{name: getattr(flat, name)[index] for name in _NAMES})
 
     @property
     def kappa(self):
@@ -183,5 +193,7 @@ class ActuatorParams:
             out[f.name] = float(v) if v.ndim == 0 else v.tolist()
         return out
 
+
+_NAMES = tuple(f.name for f in fields(ActuatorParams))  # the fields, in order
 
 PARAMETER_DOC = {name: text for name, (text, _) in _DOC.items()}

@@ -4,8 +4,8 @@ Every field has a default, so a spec without the section is valid. The default s
 the convergence study of ``benchmarks/model_bench.py`` (docs/simulate.md).
 """
 
-from __future__ import annotations
-
+# No ``from __future__ import annotations``: pydantic would evaluate every field annotation from
+# its text again (a few ms of start-up for the Q(...) fields).
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from asc_sizing.spec.quantity import Q
@@ -57,7 +57,7 @@ class SimulationSpec(BaseModel):
     )
 
     @model_validator(mode="after")
-    def _ranges(self) -> SimulationSpec:
+    def _ranges(self) -> "SimulationSpec":
         if not self.sine_frequency_min < self.sine_frequency_max:
             raise ValueError(
                 f"sine_frequency_min ({self.sine_frequency_min:g} Hz) must be below sine_frequency_max "

@@ -4,8 +4,8 @@ All values are held in SI after validation (kg, m, s, A, V, ohm, H, rad, N*m, N*
 descriptions name the paper's symbol; README's config reference is generated from the same text.
 """
 
-from __future__ import annotations
-
+# No ``from __future__ import annotations``: pydantic would evaluate every field annotation from
+# its text again (a few ms of start-up for the Q(...) fields).
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
@@ -19,6 +19,12 @@ G0 = 9.80665  # standard gravity [m/s^2]
 
 class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _empty_list() -> list:
+    """Default factory of list fields. (With ``list`` itself pydantic reads the signature of a
+    builtin, which compiles the tokenizer's regular expressions: about 3 ms of start-up.)"""
+    return []
 
 
 # ---------------------------------------------------------------- vehicle (Table 1)
@@ -53,7 +59,7 @@ class VehicleSpec(_Model):
     )
 
     @model_validator(mode="after")
-    def _geometry(self) -> VehicleSpec:
+    def _geometry(self) -> "VehicleSpec":
         if abs(self.l_f + self.l_r - self.wheelbase) > 1e-3 * self.wheelbase:
             raise ValueError(
                 f"l_f + l_r = {self.l_f + self.l_r:.4g} m must equal the wheelbase "
@@ -106,7 +112,8 @@ class TargetSpec(_Model):
         description="beta: range of the front share of the load transfer (Eqs. 8-9) [-]"
     )
     beta_table: list[float] = Field(
-        default_factory=list, description="beta values to tabulate torque against lateral acceleration (Fig. 8) [-]"
+        default_factory=_empty_list,
+        description="beta values to tabulate torque against lateral acceleration (Fig. 8) [-]",
     )
     normal_use_lateral_acceleration: Q(
         "m/s^2", "lateral acceleration of normal use for the torque-rate requirement (Sec. 2.1.4 b)", gt=0
@@ -131,7 +138,7 @@ class TargetSpec(_Model):
         return v
 
     @model_validator(mode="after")
-    def _order(self) -> TargetSpec:
+    def _order(self) -> "TargetSpec":
         if not self.blend_start <= self.control_range_end <= self.limit_lateral_acceleration:
             raise ValueError(
                 "need blend_start <= control_range_end <= limit_lateral_acceleration, got "
