@@ -1,5 +1,6 @@
 # make run   : set up .venv on first use, then size the embedded reference vehicle
 # make test  : set up .venv on first use, then run the whole test suite
+# make bench : the benchmarks and accuracy studies (minutes; not part of the tests)
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
@@ -23,7 +24,9 @@ lint: $(STAMP)
 	$(BIN)/ruff check . && $(BIN)/ruff format --check .
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/model_bench.py
+	$(BIN)/python benchmarks/bench_identification.py
+	$(BIN)/python benchmarks/motor_study.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info
