@@ -38,7 +38,7 @@ Imports are lazy: ``import asc_sizing.bench`` loads nothing heavy until a name i
 
 from __future__ import annotations
 
-import importlib
+from asc_sizing._lazy import lazy_exports
 
 _EXPORTS = {
     "read_bench": "readers",
@@ -74,9 +74,4 @@ _EXPORTS = {
 }
 
 __all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str):
-    if name in _EXPORTS:
-        return getattr(importlib.import_module(f"asc_sizing.bench.{_EXPORTS[name]}"), name)
-    raise AttributeError(f"module 'asc_sizing.bench' has no attribute {name!r}")
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())

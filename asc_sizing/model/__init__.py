@@ -49,7 +49,7 @@ Imports are lazy: ``import asc_sizing.model`` costs nothing until a name is used
 
 from __future__ import annotations
 
-import importlib
+from asc_sizing._lazy import lazy_exports
 
 _EXPORTS = {
     "ActuatorParams": "params",
@@ -101,16 +101,4 @@ _EXPORTS = {
 }
 
 __all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str):
-    module = _EXPORTS.get(name)
-    if module is None:
-        raise AttributeError(f"module 'asc_sizing.model' has no attribute {name!r}")
-    value = getattr(importlib.import_module(f"asc_sizing.model.{module}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return __all__
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())

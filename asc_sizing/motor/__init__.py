@@ -13,7 +13,7 @@ public functions below load their module, and numpy, on first use.
 
 from __future__ import annotations
 
-import importlib
+from asc_sizing._lazy import lazy_exports
 
 _EXPORTS = {
     "MotorDesignSpec": "spec",
@@ -28,9 +28,4 @@ _EXPORTS = {
 }
 
 __all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str):
-    if name in _EXPORTS:
-        return getattr(importlib.import_module(f"asc_sizing.motor.{_EXPORTS[name]}"), name)
-    raise AttributeError(f"module 'asc_sizing.motor' has no attribute {name!r}")
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
