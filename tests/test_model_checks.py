@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from asc_sizing.model import ActuatorParams, model_checks, simulate_hold, simulate_step, sine_sweep
-from asc_sizing.model.checks import _results_for
+from asc_sizing.model.checks import config_model_results
 from asc_sizing.sheet import Requirement
 from asc_sizing.spec.loader import load_config
 
@@ -40,7 +40,7 @@ def test_checks_ids_levels_and_verdicts(cfg):
 
 
 def test_shared_batch_matches_the_stand_alone_scenarios(cfg):
-    res = _results_for(cfg)
+    res = config_model_results(cfg)
     assert res.axles == ("front", "rear")
     for j, axle in enumerate(res.axles):
         p = ActuatorParams.from_config(cfg, axle)
@@ -58,7 +58,7 @@ def test_rear_actuator_of_the_reference_config(cfg):
     """The rear bar (18 N*m/deg) with the front's motor and gear: the torque rate at 17 V is bounded
     by the no-load speed against the softer bar, k_out*V/(n*K_e)."""
     p = ActuatorParams.from_config(cfg, "rear")
-    res = _results_for(cfg)
+    res = config_model_results(cfg)
     bound = p.k_out * p.V_test / (p.n * p.K_e)
     assert 0.95 * bound < res.torque_rate[1] < bound
     assert math.isfinite(res.phase_45deg_frequency[1])

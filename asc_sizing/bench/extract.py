@@ -140,19 +140,22 @@ def baseline(t, x, i_step: int) -> tuple[float, float, int]:
     return float(sel.mean()), float(sel.std(ddof=1) / math.sqrt(sel.size)), int(sel.size)
 
 
+def _prefix_sums(t, x):
+    """Prefix sums of t, t^2, x and t*x (each shifted to its first sample for accuracy), so the
+    least-squares sums over any sample range [i, j) are differences of two entries."""
+    tc = t - t[0]
+    xc = x - x[0]
+    z = np.zeros(1)
+    return tuple(np.concatenate([z, np.cumsum(v)]) for v in (tc, tc * tc, xc, tc * xc))
+
+
 def _window_sums(t, x, w):
     """Least-squares line over every window [t_i, t_i + w] that lies inside the record.
 
     Returns (start index, end index (exclusive), slope, centre time, S_tt about the window mean).
     """
     n = t.size
-    tc = t - t[0]
-    xc = x - x[0]
-    z = np.zeros(1)
-    St = np.concatenate([z, np.cumsum(tc)])
-    Stt = np.concatenate([z, np.cumsum(tc * tc)])
-    Sx = np.concatenate([z, np.cumsum(xc)])
-    Stx = np.concatenate([z, np.cumsum(tc * xc)])
+    St, Stt, Sx, Stx = _prefix_sums(t, x)
     i = np.arange(n)
     j = np.searchsorted(t, t + w, side="right")
     inside = (t + w <= t[-1]) & (j - i >= 3)
@@ -181,13 +184,7 @@ def local_slope(t, x, w: float):
     """
     t = np.asarray(t, dtype=float)
     x = np.asarray(x, dtype=float)
-    tc = t - t[0]
-    xc = x - x[0]
-    z = np.zeros(1)
-    St = np.concatenate([z, np.cumsum(tc)])
-    Stt = np.concatenate([z, np.cumsum(tc * tc)])
-    Sx = np.concatenate([z, np.cumsum(xc)])
-    Stx = np.concatenate([z, np.cumsum(tc * xc)])
+    St, Stt, Sx, Stx = _prefix_sums(t, x)
     lo = np.searchsorted(t, t - w / 2, side="left")
     hi = np.searchsorted(t, t + w / 2, side="right")
     m = (hi - lo).astype(float)

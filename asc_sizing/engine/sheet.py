@@ -9,7 +9,7 @@ import numpy as np
 
 from asc_sizing.engine import holding, rate, stiffness
 from asc_sizing.engine.roll import G0, axle_roll_stiffness
-from asc_sizing.engine.torques import actuator_torques
+from asc_sizing.engine.torques import actuator_torques, roll_curve
 from asc_sizing.sheet import ActuatorSheet, BetaTable, Check, Requirement, Sheet, ge_word
 from asc_sizing.spec.models import AXLES, Config
 
@@ -49,11 +49,7 @@ def peak_active_torque(cfg: Config, axle: str) -> tuple[float, float, float]:
     return float(m_a[i, j]), float(beta[i]), float(mu[j])
 
 
-def _fmt(x: float, unit: str) -> str:
-    return f"{x:.4g} {unit}"
-
-
-def _axle_sheet(cfg: Config, axle: str) -> ActuatorSheet:
+def _axle_sheet(cfg: Config, axle: str, model_results) -> ActuatorSheet:
     v, t = cfg.vehicle, cfg.targets
     act = cfg.actuator(axle)
     axle_v = v.axle(axle)
@@ -257,7 +253,7 @@ def _axle_sheet(cfg: Config, axle: str) -> ActuatorSheet:
     from asc_sizing.model.checks import model_checks
     from asc_sizing.motor.checks import motor_checks
 
-    checks += model_checks(cfg, axle, by_id)
+    checks += model_checks(cfg, axle, by_id, model_results)
     checks += motor_checks(cfg, axle, by_id)
     for r in reqs:
         if r.override_is_weaker:
@@ -289,16 +285,17 @@ def _axle_sheet(cfg: Config, axle: str) -> ActuatorSheet:
 
 
 def _roll_deg(cfg: Config, mu: float) -> float:
-    from asc_sizing.engine.torques import roll_curve
-
     return float(roll_curve(cfg.vehicle, cfg.targets, mu)) / DEG
 
 
 def build_sheet(cfg: Config, config_path: str, raw: bytes, strict: bool = False) -> Sheet:
     """Requirement sheets of both actuators, with every check the engine can judge."""
+    from asc_sizing.model.checks import config_model_results
+
+    model_results = config_model_results(cfg)  # one transient-model batch for both axles
     return Sheet(
         config_path=config_path,
         config_sha256=hashlib.sha256(raw).hexdigest(),
-        actuators=tuple(_axle_sheet(cfg, axle) for axle in AXLES),
+        actuators=tuple(_axle_sheet(cfg, axle, model_results) for axle in AXLES),
         strict=strict,
     )

@@ -68,6 +68,7 @@ _EXPORTS = {
     "HoldResult": "scenarios",
     "Series": "scenarios",
     "model_checks": "checks",
+    "config_model_results": "checks",
     "model_results": "checks",
     "ModelResults": "checks",
     "torque_loss": "_gear",

@@ -130,35 +130,31 @@ def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: Simu
     )
 
 
-_CACHE: dict = {}
+def config_model_results(cfg) -> ModelResults:
+    """Model results of both axles of ``cfg`` in one batch (what :func:`model_checks` judges).
 
-
-def _results_for(cfg) -> ModelResults:
-    """Model results of both axles of ``cfg``, computed once per config object."""
-    key = id(cfg)
-    hit = _CACHE.get(key)
-    if hit is not None and hit[0] is cfg:
-        return hit[1]
+    The sheet builder calls this once per config and hands the result to each axle's
+    :func:`model_checks`.
+    """
     from asc_sizing.spec.models import AXLES
 
     settings = getattr(cfg, "simulation", None) or SimulationSpec()
     params = ActuatorParams.stack([ActuatorParams.from_config(cfg, a) for a in AXLES])
-    res = model_results(params, AXLES, settings)
-    _CACHE.clear()
-    _CACHE[key] = (cfg, res)
-    return res
+    return model_results(params, AXLES, settings)
 
 
 def _g(x: float) -> str:
     return "n/a" if x is None or not math.isfinite(x) else f"{x:.4g}"
 
 
-def model_checks(cfg, axle: str, requirements: dict[str, Requirement]) -> list[Check]:
+def model_checks(
+    cfg, axle: str, requirements: dict[str, Requirement], results: ModelResults | None = None
+) -> list[Check]:
     """The transient model's checks of one actuator for the requirement sheet.
 
     ``requirements`` maps requirement ids to rows; ``"torque"`` [N*m] and ``"torque_rate"``
-    [N*m/s] are used (their effective ``value``). Both axles are simulated in one batch on the
-    first call for ``cfg`` and reused for the other axle.
+    [N*m/s] are used (their effective ``value``). ``results`` is the batch of both axles from
+    :func:`config_model_results`; without it the batch is run here.
 
     Returns
     -------
@@ -166,7 +162,7 @@ def model_checks(cfg, axle: str, requirements: dict[str, Requirement]) -> list[C
         ``torque_rate_model`` and ``torque_model`` (required), ``response_45deg`` and
         ``holding_current_ratio`` (info).
     """
-    res = _results_for(cfg)
+    res = results if results is not None else config_model_results(cfg)
     j = res.axles.index(axle)
     checks: list[Check] = []
     rate_req = requirements["torque_rate"].value

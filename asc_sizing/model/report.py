@@ -147,22 +147,14 @@ def hold_summary(res: HoldResult, config: str, axle: str) -> dict:
         "eq18_ratio": num(res.eq18_ratio),
     }
     if res.energy is not None:
-        out["energy"] = {
-            "without_reduction": num(res.energy.electrical[0]),
-            "with_reduction": num(res.energy.electrical[1]),
-        }
-        out["hold_energy"] = {
-            "without_reduction": num(res.hold_energy.electrical[0]),
-            "with_reduction": num(res.hold_energy.electrical[1]),
-        }
-        out["copper_loss"] = {
-            "without_reduction": num(res.energy.copper[0]),
-            "with_reduction": num(res.energy.copper[1]),
-        }
-        out["regenerated_energy"] = {
-            "without_reduction": num(res.energy.regenerated[0]),
-            "with_reduction": num(res.energy.regenerated[1]),
-        }
+
+        def pair(values) -> dict:
+            return {"without_reduction": num(values[0]), "with_reduction": num(values[1])}
+
+        out["energy"] = pair(res.energy.electrical)
+        out["hold_energy"] = pair(res.hold_energy.electrical)
+        out["copper_loss"] = pair(res.energy.copper)
+        out["regenerated_energy"] = pair(res.energy.regenerated)
         out["energy_terms"] = {
             "without_reduction": _energy_dict(res.energy, 0),
             "with_reduction": _energy_dict(res.energy, 1),

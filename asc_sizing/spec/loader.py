@@ -218,8 +218,6 @@ def validation_problems(exc, data: Any, pos: Positions, file: str) -> list[Probl
     problems = []
     for err in exc.errors(include_url=False):
         loc = tuple(err["loc"])
-        # a union of (model | None) puts the branch name in the loc: drop non-field parts
-        loc = tuple(p for p in loc if not (isinstance(p, str) and p in ("function-after", "function-before")))
         probe = loc
         while probe and probe not in pos:
             probe = probe[:-1]
