@@ -1,0 +1,191 @@
+"""Dotted spec paths: what they point at, in which unit, within which limits, and how to put a
+value there.
+
+A path names a numeric field of the schema the way the YAML nests it, for instance
+``actuators.front.gear.ratio`` or ``vehicle.sprung_mass``. Values are SI floats (the unit of the
+field, :func:`field_ref`); :func:`parse_value` reads ``"0.16 N*m/A"`` or a bare number.
+"""
+
+from __future__ import annotations
+
+import math
+import types
+import typing
+from dataclasses import dataclass
+
+from pydantic import BaseModel
+
+from asc_sizing.units import UnitError, to_si
+
+
+class PathError(ValueError):
+    """A path that names no numeric field, or a value it cannot take (the CLI exits 2)."""
+
+
+@dataclass(frozen=True)
+class FieldRef:
+    """A numeric spec field.
+
+    Attributes
+    ----------
+    path : dotted path
+    unit : SI unit of the stored value (``"-"`` for a plain number)
+    description : the schema's description
+    lower, upper : limits of the field (``None``: unbounded)
+    lower_open, upper_open : the limit itself is excluded (``gt``/``lt``)
+    integer : the field holds an integer
+    """
+
+    path: str
+    unit: str
+    description: str
+    lower: float | None
+    upper: float | None
+    lower_open: bool
+    upper_open: bool
+    integer: bool
+
+    def admits(self, x: float) -> bool:
+        """True when the field accepts the SI value ``x``."""
+        if not math.isfinite(x):
+            return False
+        if self.lower is not None and (x < self.lower or (self.lower_open and x == self.lower)):
+            return False
+        if self.upper is not None and (x > self.upper or (self.upper_open and x == self.upper)):
+            return False
+        return True
+
+    def limits_text(self) -> str:
+        lo = "" if self.lower is None else f"{'>' if self.lower_open else '>='} {self.lower:g}"
+        hi = "" if self.upper is None else f"{'<' if self.upper_open else '<='} {self.upper:g}"
+        return " and ".join(s for s in (lo, hi) if s) or "any finite value"
+
+
+def _model_of(annotation) -> type[BaseModel] | None:
+    """The pydantic model inside ``annotation`` (``X`` or ``X | None``), else None."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    for arg in getattr(annotation, "__args__", ()) or ():
+        if isinstance(arg, type) and issubclass(arg, BaseModel):
+            return arg
+    return None
+
+
+def _number_parts(info) -> tuple[bool, bool, list, dict]:
+    """(numeric, integer, constraint metadata, json extra) of a field: ``float``, ``int``,
+    ``Q(...)`` or ``Q(...) | None``."""
+    annotation = info.annotation
+    union = typing.get_origin(annotation) in (typing.Union, types.UnionType)
+    members = [a for a in (typing.get_args(annotation) if union else (annotation,)) if a is not type(None)]
+    metadata = list(info.metadata)
+    extra = info.json_schema_extra if isinstance(info.json_schema_extra, dict) else {}
+    kinds = []
+    for a in members:
+        if hasattr(a, "__metadata__"):  # Annotated[float, ...] inside a union
+            for m in a.__metadata__:
+                metadata += list(getattr(m, "metadata", []))
+                if isinstance(getattr(m, "json_schema_extra", None), dict):
+                    extra = {**m.json_schema_extra, **extra}
+            a = a.__origin__
+        kinds.append(a)
+    if kinds and all(a in (float, int) for a in kinds):
+        return True, all(a is int for a in kinds), metadata, extra
+    return False, False, metadata, extra
+
+
+def field_ref(path: str) -> FieldRef:
+    """Resolve ``path`` against the spec schema; raises :class:`PathError` naming the bad part."""
+    from asc_sizing.spec.models import Config
+
+    parts = path.split(".")
+    model: type[BaseModel] = Config
+    for k, part in enumerate(parts):
+        fields = model.model_fields
+        if part not in fields:
+            where = ".".join(parts[:k]) or "the top level"
+            raise PathError(f"{path}: {where} has no field {part!r} (fields: {', '.join(fields)})")
+        info = fields[part]
+        last = k == len(parts) - 1
+        sub = _model_of(info.annotation)
+        if not last:
+            if sub is None:
+                raise PathError(f"{path}: {'.'.join(parts[: k + 1])} is a value, not a section")
+            model = sub
+            continue
+        numeric, integer, metadata, extra = _number_parts(info)
+        if not numeric:
+            raise PathError(f"{path}: not a numeric field (a section or a list); name one of its numbers")
+        lower = upper = None
+        lower_open = upper_open = False
+        for m in metadata:
+            for attr, is_lower, is_open in (("gt", True, True), ("ge", True, False), ("lt", False, True), ("le", False, False)):
+                v = getattr(m, attr, None)
+                if v is None:
+                    continue
+                if is_lower:
+                    lower, lower_open = float(v), is_open
+                else:
+                    upper, upper_open = float(v), is_open
+        return FieldRef(
+            path=path,
+            unit=str(extra.get("x-unit", "-")),
+            description=info.description or "",
+            lower=lower,
+            upper=upper,
+            lower_open=lower_open,
+            upper_open=upper_open,
+            integer=integer,
+        )
+    raise PathError(f"{path}: empty path")
+
+
+def get_value(cfg, path: str) -> float:
+    """The SI value at ``path`` in a validated spec; a derived default (``emf_constant`` unset)
+    reads as the value in effect (``K_e = K_t``)."""
+    obj = cfg
+    parts = path.split(".")
+    for part in parts:
+        parent, obj = obj, getattr(obj, part)
+    if obj is None and parts[-1] == "emf_constant":
+        return float(parent.K_e)
+    if obj is None:
+        raise PathError(f"{path}: not set in the spec (no value to vary around)")
+    return float(obj)
+
+
+def parse_value(text: str, ref: FieldRef) -> float:
+    """``"0.16 N*m/A"``, ``"150 deg/s"`` or a bare number (in the field's SI unit) as an SI float."""
+    try:
+        return to_si(text.strip(), ref.unit if ref.unit != "-" else "1")
+    except UnitError as exc:
+        raise PathError(f"{ref.path}: {exc}") from None
+
+
+def check_value(ref: FieldRef, x: float) -> None:
+    if not ref.admits(x):
+        raise PathError(f"{ref.path}: {x:.6g} {ref.unit} is outside the field's limits ({ref.limits_text()})")
+
+
+def apply(cfg, changes: dict[str, float]):
+    """A new validated spec with the SI values of ``changes`` put at their paths.
+
+    Raises :class:`PathError` when a value is outside its field's limits or the changed spec
+    fails validation (e.g. ``l_f + l_r`` no longer equals the wheelbase).
+    """
+    from pydantic import ValidationError
+
+    data = cfg.model_dump()
+    for path, x in changes.items():
+        ref = field_ref(path)
+        check_value(ref, float(x))
+        node = data
+        parts = path.split(".")
+        for part in parts[:-1]:
+            node = node[part]
+        node[parts[-1]] = int(round(x)) if ref.integer else float(x)
+    try:
+        return type(cfg).model_validate(data)
+    except ValidationError as exc:
+        first = exc.errors(include_url=False)[0]
+        where = ".".join(str(p) for p in first["loc"])
+        raise PathError(f"the changed spec is invalid at {where or 'the top level'}: {first['msg']}") from None
