@@ -1,0 +1,249 @@
+"""Hints: for a failing or marginal check, the range of one design parameter (the others held)
+over which every required check of that actuator passes.
+
+The range comes from the batched checks themselves (:func:`asc_sizing.design.batch.evaluate`),
+not from a linearisation: a scan of :data:`SCAN_POINTS` values spaced geometrically over
+``[current / SCAN_FACTOR, current * SCAN_FACTOR]`` (clipped to the field's limits) finds the
+feasible run, then :data:`REFINE_ROUNDS` rounds of multisection (:data:`REFINE_POINTS` interior
+points per bracket, all parameters and both ends in one batch) close each end in on the
+boundary. The reported bound is the last passing value found, so a design at the bound passes.
+
+When the current value passes, the run containing it is reported; otherwise the passing run
+nearest to it (in ``log`` distance). An end that reaches the scan edge is open (``None``): the
+design still passes there. No passing value in the scan gives an empty range.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.design.batch import BatchResult, evaluate
+from asc_sizing.design.paths import field_ref, get_value
+
+MARGINAL = 0.02
+"""A passing check is marginal when its margin is below this fraction of its limit."""
+
+SCAN_FACTOR = 4.0
+SCAN_POINTS = 48
+REFINE_POINTS = 7
+REFINE_ROUNDS = 4
+
+# the design parameters hinted at, under ``actuators.<axle>.``, with their sheet names
+PARAMETERS = (
+    ("gear.ratio", "gear ratio n"),
+    ("motor.torque_constant", "torque constant K_t (with K_e)"),
+    ("motor.resistance", "winding resistance R"),
+    ("circuit.supply_voltage", "supply voltage"),
+)
+
+
+@dataclass(frozen=True)
+class Hint:
+    """The passing range of one parameter for one failing or marginal check.
+
+    ``feasible`` is ``(lo, hi)`` in SI (``None`` for an end open up to the scan edge) or
+    ``None`` when no scanned value passes; ``limited_by`` names the checks that fail just
+    beyond each end; ``searched`` is the scanned range.
+    """
+
+    axle: str
+    check: str
+    parameter: str  # dotted spec path
+    label: str
+    unit: str
+    current: float
+    feasible: tuple[float | None, float | None] | None
+    limited_by: tuple[tuple[str, ...], tuple[str, ...]]
+    searched: tuple[float, float]
+
+    def as_dict(self) -> dict:
+        return {
+            "check": self.check,
+            "parameter": self.parameter,
+            "unit": self.unit,
+            "feasible": None if self.feasible is None else list(self.feasible),
+            "current": self.current,
+            "limited_by": [list(self.limited_by[0]), list(self.limited_by[1])],
+            "searched": list(self.searched),
+        }
+
+
+def needs_hint(passed: bool | None, relative_margin: float | None) -> bool:
+    """A required check gets hints when it fails or passes by less than :data:`MARGINAL`."""
+    if passed is None:
+        return False
+    if not passed:
+        return True
+    return relative_margin is not None and math.isfinite(relative_margin) and relative_margin < MARGINAL
+
+
+@dataclass(frozen=True)
+class _Axis:
+    path: str
+    label: str
+    unit: str
+    current: float
+    lo: float
+    hi: float
+    linked: tuple[str, float] | None  # (path, current) of a field scaled with this one
+
+
+def _axes(cfg, axle: str) -> list[_Axis]:
+    out = []
+    for suffix, label in PARAMETERS:
+        path = f"actuators.{axle}.{suffix}"
+        ref = field_ref(path)
+        x0 = get_value(cfg, path)
+        lo, hi = x0 / SCAN_FACTOR, x0 * SCAN_FACTOR
+        if ref.lower is not None:
+            lo = max(lo, ref.lower * (1 + 1e-9) if ref.lower_open else ref.lower) if ref.lower > 0 else lo
+        if ref.upper is not None:
+            hi = min(hi, ref.upper)
+        linked = None
+        if suffix == "motor.torque_constant" and cfg.actuator(axle).motor.emf_constant is not None:
+            p = f"actuators.{axle}.motor.emf_constant"
+            linked = (p, get_value(cfg, p))
+        out.append(_Axis(path, label, ref.unit, x0, lo, hi, linked))
+    return out
+
+
+def _batch(cfg, axle: str, axes: list[_Axis], blocks: list[np.ndarray]) -> tuple[BatchResult, list[slice]]:
+    """Evaluate ``blocks[i]`` (values of ``axes[i]``, the other parameters at their current
+    values) in one batch; returns the result and each block's slice."""
+    sizes = [b.size for b in blocks]
+    total = sum(sizes)
+    var: dict[str, np.ndarray] = {}
+    slices, start = [], 0
+    for a in axes:
+        var[a.path] = np.full(total, a.current)
+        if a.linked:
+            var[a.linked[0]] = np.full(total, a.linked[1])
+    for a, b in zip(axes, blocks):
+        sl = slice(start, start + b.size)
+        var[a.path][sl] = b
+        if a.linked:
+            var[a.linked[0]][sl] = b * (a.linked[1] / a.current)
+        slices.append(sl)
+        start += b.size
+    return evaluate(cfg, var, n=total), slices
+
+
+def _failing(res: BatchResult, axle: str, j: int) -> tuple[str, ...]:
+    return tuple(c.id for c in res.checks if c.axle == axle and not bool(c.passed[j]))
+
+
+def axle_ranges(cfg, axle: str) -> list[tuple[_Axis, tuple | None, tuple]]:
+    """For each hinted parameter of ``axle``: ``(axis, (lo, hi) or None, limited_by)``."""
+    axes = _axes(cfg, axle)
+    scans = [np.geomspace(a.lo, a.hi, SCAN_POINTS) for a in axes]
+    res, slices = _batch(cfg, axle, axes, scans)
+    ok_all = res.axle_passed(axle)
+    # per axis and end: bracket (inside = passing value, outside = failing value) or open end
+    runs = []
+    brackets = []  # (axis index, end 0/1, inside, outside)
+    for i, (a, x, sl) in enumerate(zip(axes, scans, slices)):
+        ok = np.asarray(ok_all[sl])
+        if not ok.any():
+            runs.append(None)
+            continue
+        idx = np.flatnonzero(ok)
+        # contiguous runs of passing scan points
+        cuts = np.flatnonzero(np.diff(idx) > 1)
+        starts = np.concatenate(([idx[0]], idx[cuts + 1]))
+        ends = np.concatenate((idx[cuts], [idx[-1]]))
+        dist = [0.0 if x[s] <= a.current <= x[e] else min(abs(math.log(x[s] / a.current)), abs(math.log(x[e] / a.current))) for s, e in zip(starts, ends)]
+        k = int(np.argmin(dist))
+        s, e = int(starts[k]), int(ends[k])
+        lo_lim = () if s == 0 else _failing(res, axle, sl.start + s - 1)
+        hi_lim = () if e == x.size - 1 else _failing(res, axle, sl.start + e + 1)
+        runs.append([x[s] if s > 0 else None, x[e] if e < x.size - 1 else None, lo_lim, hi_lim])
+        if s > 0:
+            brackets.append([i, 0, x[s], x[s - 1]])
+        if e < x.size - 1:
+            brackets.append([i, 1, x[e], x[e + 1]])
+    for _ in range(REFINE_ROUNDS):
+        if not brackets:
+            break
+        pts = [np.geomspace(b[2], b[3], REFINE_POINTS + 2)[1:-1] for b in brackets]
+        # one block per axis: the interior points of all its brackets
+        blocks = [np.concatenate([p for b, p in zip(brackets, pts) if b[0] == i] or [np.empty(0)]) for i in range(len(axes))]
+        res, slices = _batch(cfg, axle, axes, blocks)
+        ok_all = res.axle_passed(axle)
+        offset = {i: slices[i].start for i in range(len(axes))}
+        for b, p in zip(brackets, pts):
+            i = b[0]
+            ok = np.asarray(ok_all[offset[i] : offset[i] + p.size])
+            offset[i] += p.size
+            # walk from the passing end outwards: last passing point and first failing one
+            inside, outside, lim = b[2], b[3], None
+            for j, (xj, okj) in enumerate(zip(p, ok)):
+                if okj:
+                    inside = xj
+                else:
+                    outside = xj
+                    lim = _failing(res, axle, offset[i] - p.size + j)
+                    break
+            b[2], b[3] = inside, outside
+            runs[i][b[1]] = inside
+            if lim:
+                runs[i][2 + b[1]] = lim
+    out = []
+    for a, r in zip(axes, runs):
+        if r is None:
+            out.append((a, None, ((), ())))
+        else:
+            out.append((a, (_clean(r[0]), _clean(r[1])), (tuple(r[2]), tuple(r[3]))))
+    return out
+
+
+def _clean(x):
+    return None if x is None else float(x)
+
+
+def sheet_hints(cfg, sheet) -> dict[str, list[Hint]]:
+    """Hints of every failing or marginal required check of ``sheet``, by axle (empty when
+    every required check passes with a margin; then nothing is computed)."""
+    out: dict[str, list[Hint]] = {}
+    for a in sheet.actuators:
+        targets = [c for c in a.checks if c.level == "required" and needs_hint(c.passed, relative_margin(c, _tolerance(a, c)))]
+        if not targets:
+            continue
+        ranges = axle_ranges(cfg, a.axle)
+        searched = {ax.path: (ax.lo, ax.hi) for ax, _, _ in ranges}
+        out[a.axle] = [
+            Hint(a.axle, c.id, ax.path, ax.label, ax.unit, ax.current, feas, lim, searched[ax.path])
+            for c in targets
+            for ax, feas, lim in ranges
+        ]
+    return out
+
+
+def relative_margin(c, tolerance: float | None = None) -> float | None:
+    """Margin of a sheet check as a fraction of its limit (None without value or limit).
+
+    ``>=``: ``(value - limit)/|limit|``; ``<=``: ``(limit - value)/|limit|``; ``within``:
+    ``(tolerance - |value - limit|)/|limit|`` (``tolerance`` from the requirement row).
+    """
+    if c.value is None or c.limit is None or c.limit == 0:
+        return None
+    if c.op == ">=":
+        m = c.value - c.limit
+    elif c.op == "<=":
+        m = c.limit - c.value
+    elif tolerance is not None:
+        m = tolerance - abs(c.value - c.limit)
+    else:
+        return None
+    return m / abs(c.limit)
+
+
+# ``within`` checks and the requirement row that carries their tolerance
+WITHIN_TOLERANCE = {"total_stiffness_consistency": "total_stiffness"}
+
+
+def _tolerance(a, c) -> float | None:
+    rid = WITHIN_TOLERANCE.get(c.id)
+    return a.requirement(rid).tolerance if rid else None
