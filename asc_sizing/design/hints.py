@@ -58,11 +58,14 @@ class Hint:
     feasible: tuple[float | None, float | None] | None
     limited_by: tuple[tuple[str, ...], tuple[str, ...]]
     searched: tuple[float, float]
+    temperature: float | None = None  # [degC] the corner the range holds at (None: the spec's data)
 
     def as_dict(self) -> dict:
         return {
+            "temperature": self.temperature,
             "check": self.check,
             "parameter": self.parameter,
+            "label": self.label,
             "unit": self.unit,
             "feasible": None if self.feasible is None else list(self.feasible),
             "current": self.current,
@@ -203,21 +206,27 @@ def _clean(x):
     return None if x is None else float(x)
 
 
-def sheet_hints(cfg, sheet) -> dict[str, list[Hint]]:
+def sheet_hints(cfg, sheet, corner_specs: dict | None = None) -> dict[str, list[Hint]]:
     """Hints of every failing or marginal required check of ``sheet``, by axle (empty when
-    every required check passes with a margin; then nothing is computed)."""
+    every required check passes with a margin; then nothing is computed).
+
+    ``corner_specs`` maps ``(axle, check id)`` of a temperature check to ``(T [degC], spec at
+    T)``: its hints are the ranges at that corner.
+    """
+    corner_specs = corner_specs or {}
     out: dict[str, list[Hint]] = {}
     for a in sheet.actuators:
         targets = [c for c in a.checks if c.level == "required" and needs_hint(c.passed, relative_margin(c, _tolerance(a, c)))]
-        if not targets:
-            continue
-        ranges = axle_ranges(cfg, a.axle)
-        searched = {ax.path: (ax.lo, ax.hi) for ax, _, _ in ranges}
-        out[a.axle] = [
-            Hint(a.axle, c.id, ax.path, ax.label, ax.unit, ax.current, feas, lim, searched[ax.path])
-            for c in targets
-            for ax, feas, lim in ranges
-        ]
+        ranges = {}
+        hints = []
+        for c in targets:
+            T, spec = corner_specs.get((a.axle, c.id), (None, cfg))
+            if T not in ranges:
+                ranges[T] = axle_ranges(spec, a.axle)
+            for ax, feas, lim in ranges[T]:
+                hints.append(Hint(a.axle, c.id, ax.path, ax.label, ax.unit, ax.current, feas, lim, (ax.lo, ax.hi), T))
+        if hints:
+            out[a.axle] = hints
     return out
 
 

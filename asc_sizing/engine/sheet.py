@@ -292,10 +292,13 @@ def build_sheet(cfg: Config, config_path: str, raw: bytes, strict: bool = False)
     """Requirement sheets of both actuators, with every check the engine can judge."""
     from asc_sizing.model.checks import config_model_results
 
+    from asc_sizing.design.sheet_hook import annotate
+
     model_results = config_model_results(cfg)  # one transient-model batch for both axles
-    return Sheet(
+    sheet = Sheet(
         config_path=config_path,
         config_sha256=hashlib.sha256(raw).hexdigest(),
         actuators=tuple(_axle_sheet(cfg, axle, model_results) for axle in AXLES),
         strict=strict,
     )
+    return annotate(cfg, sheet)  # temperature corners and hints

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from asc_sizing.render.sheet_hints import hint_lines
 from asc_sizing.render.sheet_text import computed_text, requirement_text, status, verdict_line
 from asc_sizing.sheet import Sheet
 
@@ -26,4 +27,7 @@ def render(sheet: Sheet) -> str:
             out.append(f"| {c.id} | {status(c, sheet.strict)} | {v} | {lim} | {c.unit} | {_cell(c.detail)} |")
         out.append("")
     out += [f"**{verdict_line(sheet)}**", ""]
+    hints = hint_lines(sheet)
+    if hints:
+        out += [f"- {line.strip()}" for line in hints] + [""]
     return "\n".join(out)

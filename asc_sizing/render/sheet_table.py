@@ -4,6 +4,7 @@ source notes under it, then the checks, each with its equation and substituted n
 from __future__ import annotations
 
 from asc_sizing.render.numbers import fmt
+from asc_sizing.render.sheet_hints import hint_lines
 from asc_sizing.render.sheet_text import (
     basis_text,
     check_relation,
@@ -59,4 +60,5 @@ def render(sheet: Sheet):
             checks.append(f"\n     {c.detail}\n", style="dim")
         parts += [Text(""), t, Padding(notes, (0, 0, 0, 1)), Text("Checks", style="bold"), checks]
     parts += [Text(verdict_line(sheet), style="bold green" if sheet.passed else "bold red")]
+    parts += [Text(line, style="yellow") for line in hint_lines(sheet)]
     return Group(*parts)

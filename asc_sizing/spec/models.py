@@ -157,6 +157,18 @@ class GearSpec(_Model):
     eta_p: float = Field(gt=0, le=1, description="eta_p: forward (standard) efficiency [-]")
     eta_n: float = Field(gt=0, le=1, description="eta_n: reverse efficiency [-]")
     loss_constant: Q("N*m", "tau_b: constant torque loss at the wave generator (Table 5)", ge=0) = 0.0
+    eta_p_cold: float | None = Field(
+        default=None,
+        gt=0,
+        le=1,
+        description="eta_p at the minimum operating temperature [-]; default eta_p (no cold loss known)",
+    )
+    eta_n_cold: float | None = Field(
+        default=None,
+        gt=0,
+        le=1,
+        description="eta_n at the minimum operating temperature [-]; default eta_n",
+    )
 
 
 class MotorSpec(_Model):
@@ -249,6 +261,22 @@ class ActuatorsSpec(_Model):
     rear: ActuatorSpec
 
 
+class TemperatureSpec(_Model):
+    """How the motor data change with temperature (used with ``operating_temperature``)."""
+
+    reference: float = Field(
+        default=20.0, ge=-273.15, description="temperature at which the spec's R, K_t, K_e and eta hold [degC]"
+    )
+    resistance_coefficient: float = Field(
+        default=0.00393, ge=0, description="relative change of the winding resistance per kelvin (copper) [1/K]"
+    )
+    torque_constant_coefficient: float = Field(
+        default=-0.001,
+        le=0,
+        description="relative change of K_t and K_e per kelvin (NdFeB remanence, about -0.1 %/K) [1/K]",
+    )
+
+
 class Config(_Model):
     """A complete spec: vehicle, targets and the two actuators."""
 
@@ -256,6 +284,26 @@ class Config(_Model):
     targets: TargetSpec
     actuators: ActuatorsSpec
     simulation: SimulationSpec = SimulationSpec()
+    operating_temperature: tuple[float, float] | None = Field(
+        default=None,
+        description="[min, max] operating temperature of the actuator [degC]; every required check is "
+        "also judged at both ends (default: the reference temperature only)",
+    )
+    temperature: TemperatureSpec = TemperatureSpec()
+
+    @model_validator(mode="after")
+    def _temperature(self) -> "Config":
+        if self.operating_temperature is None:
+            return self
+        lo, hi = self.operating_temperature
+        if not -273.15 <= lo <= hi:
+            raise ValueError(f"operating_temperature must satisfy -273.15 <= min <= max degC, got [{lo:g}, {hi:g}]")
+        t = self.temperature
+        for name, coef in (("resistance", t.resistance_coefficient), ("torque constant", t.torque_constant_coefficient)):
+            for T in (lo, hi):
+                if 1.0 + coef * (T - t.reference) <= 0:
+                    raise ValueError(f"the {name} would not stay positive at {T:g} degC with {coef:g} /K")
+        return self
 
     def actuator(self, axle: str) -> ActuatorSpec:
         return self.actuators.front if axle == "front" else self.actuators.rear

@@ -1,0 +1,141 @@
+"""The required checks at the operating-temperature corners.
+
+With ``operating_temperature: [T_min, T_max]`` every required check of both axles is evaluated
+at ``T_min``, at the reference temperature and at ``T_max`` in one batch
+(:func:`asc_sizing.design.batch.evaluate`). The motor and gear data at a temperature ``T``
+[degC] are (``T_ref`` the reference temperature of the spec's values):
+
+* winding resistance ``R(T) = R (1 + alpha_R (T - T_ref))``, copper ``alpha_R = 0.393 %/K``
+  (the harness and driver resistance outside the motor is held);
+* torque and back-EMF constant ``K(T) = K (1 + alpha_K (T - T_ref))``, NdFeB remanence
+  ``alpha_K = -0.1 %/K`` (an unset ``emf_constant`` keeps following ``K_t``);
+* gear efficiencies ``eta_p_cold``/``eta_n_cold`` at ``T_min`` where the spec gives them, the
+  spec's values at and above the reference.
+
+The sheet shows, per check that changes with temperature, the corner with the smallest margin.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.design.batch import REQUIRED, BatchResult, evaluate
+from asc_sizing.spec.models import AXLES
+
+
+def resistance_at(R, T, T_ref, alpha_R):
+    """Copper winding resistance at temperature ``T``: ``R (1 + alpha_R (T - T_ref))``.
+
+    Parameters
+    ----------
+    R : resistance at ``T_ref`` [ohm];  T, T_ref : [degC];  alpha_R : [1/K]
+
+    Returns
+    -------
+    resistance at ``T`` [ohm]
+    """
+    return R * (1.0 + alpha_R * (T - T_ref))
+
+
+def torque_constant_at(K, T, T_ref, alpha_K):
+    """Torque (or back-EMF) constant at temperature ``T``: ``K (1 + alpha_K (T - T_ref))``;
+    the magnet remanence, and with it the flux linkage, falls as the magnets warm.
+
+    Parameters
+    ----------
+    K : constant at ``T_ref`` [N*m/A or V*s/rad];  T, T_ref : [degC];  alpha_K : [1/K]
+
+    Returns
+    -------
+    constant at ``T`` (the unit of ``K``)
+    """
+    return K * (1.0 + alpha_K * (T - T_ref))
+
+
+def corners(cfg) -> tuple[float, ...]:
+    """The temperatures judged: min, reference, max (ascending, distinct) [degC]."""
+    lo, hi = cfg.operating_temperature
+    return tuple(sorted({float(lo), float(cfg.temperature.reference), float(hi)}))
+
+
+def corner_values(cfg, T: float) -> dict[str, float]:
+    """The spec values (dotted path -> SI) of both actuators at temperature ``T`` [degC]."""
+    t = cfg.temperature
+    T_min = cfg.operating_temperature[0]
+    out = {}
+    for axle in AXLES:
+        act = cfg.actuator(axle)
+        p = f"actuators.{axle}"
+        out[f"{p}.motor.resistance"] = resistance_at(act.motor.resistance, T, t.reference, t.resistance_coefficient)
+        out[f"{p}.motor.torque_constant"] = torque_constant_at(
+            act.motor.torque_constant, T, t.reference, t.torque_constant_coefficient
+        )
+        if act.motor.emf_constant is not None:
+            out[f"{p}.motor.emf_constant"] = torque_constant_at(
+                act.motor.emf_constant, T, t.reference, t.torque_constant_coefficient
+            )
+        cold = T <= T_min and T < t.reference
+        g = act.gear
+        out[f"{p}.gear.eta_p"] = g.eta_p_cold if cold and g.eta_p_cold is not None else g.eta_p
+        out[f"{p}.gear.eta_n"] = g.eta_n_cold if cold and g.eta_n_cold is not None else g.eta_n
+    return out
+
+
+@dataclass(frozen=True)
+class CornerResult:
+    temperatures: tuple[float, ...]  # [degC]
+    values: tuple[dict[str, float], ...]  # the spec values at each corner
+    batch: BatchResult
+
+    def worst(self, axle: str, cid: str) -> int:
+        """Index of the corner with the smallest relative margin of the check."""
+        return int(np.argmin(self.batch.check(axle, cid).relative_margin))
+
+
+def evaluate_corners(cfg) -> CornerResult:
+    """Every required check of both axles at each temperature corner, one batch."""
+    temps = corners(cfg)
+    vals = tuple(corner_values(cfg, T) for T in temps)
+    var = {path: np.array([v[path] for v in vals]) for path in vals[0]}
+    return CornerResult(temps, vals, evaluate(cfg, var, n=len(temps)))
+
+
+def temperature_checks(cfg, axle: str, result: CornerResult) -> list:
+    """One required check per check of ``axle`` that changes with temperature: its worst corner.
+
+    Id ``<check>_temperature``; value, limit and verdict at that corner; the detail names the
+    corner's temperature and motor data and the margins at every corner.
+    """
+    from asc_sizing.sheet import Check
+
+    out = []
+    temps = result.temperatures
+    for cid in REQUIRED:
+        c = result.batch.check(axle, cid)
+        value, limit = np.asarray(c.value, float), np.asarray(c.limit, float)
+        if np.ptp(value) == 0 and np.ptp(limit) == 0:
+            continue
+        k = result.worst(axle, cid)
+        v = result.values[k]
+        p = f"actuators.{axle}"
+        K = v[f"{p}.motor.torque_constant"]
+        R = v[f"{p}.motor.resistance"]
+        margins = ", ".join(f"{T:g} degC {m * 100:+.1f} %" for T, m in zip(temps, c.relative_margin))
+        word = c.op if bool(c.passed[k]) else "fails"
+        out.append(
+            Check(
+                id=f"{cid}_temperature",
+                passed=bool(c.passed[k]),
+                value=float(value[k]),
+                limit=float(limit[k]),
+                unit=c.unit,
+                detail=f"{cid} at the worst of {' / '.join(f'{T:g}' for T in temps)} degC: {temps[k]:g} degC "
+                f"(R = {R:.4g} ohm, K_t = {K:.4g} N*m/A, eta_p = {v[f'{p}.gear.eta_p']:.3g}, "
+                f"eta_n = {v[f'{p}.gear.eta_n']:.3g}): {value[k]:.4g} {word} {limit[k]:.4g} {c.unit}; "
+                f"margin {margins}",
+                op=c.op,
+            )
+        )
+    return out
