@@ -248,7 +248,10 @@ def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = N
         def base(name, acts=acts, g=g):
             return np.array([_field(a, name) for a in acts])[g]
 
-        f = {name: (np.broadcast_to(local[name], (m,)) if name in local and varies else base(name)) for name in ARRAY_FIELDS}
+        f = {
+            name: (np.broadcast_to(local[name], (m,)) if name in local and varies else base(name))
+            for name in ARRAY_FIELDS
+        }
         if "motor.emf_constant" not in local:
             K_e = np.where(np.isnan(f["motor.emf_constant"]), f["motor.torque_constant"], f["motor.emf_constant"])
         else:
@@ -312,7 +315,9 @@ def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = N
         checks["torque_rate_model"] = CheckArrays(
             axle, "torque_rate_model", "N*m/s", ">=", rate[sl], r_rate, rate[sl] >= r_rate
         )
-        checks["torque_model"] = CheckArrays(axle, "torque_model", "N*m", ">=", torque[sl], r_torque, torque[sl] >= r_torque)
+        checks["torque_model"] = CheckArrays(
+            axle, "torque_model", "N*m", ">=", torque[sl], r_torque, torque[sl] >= r_torque
+        )
         for cid in REQUIRED:
             c = checks[cid]
             if m != size:

@@ -21,10 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from asc_sizing.design.batch import BatchResult, evaluate
+from asc_sizing.design.margins import needs_hint, relative_margin, within_tolerance
 from asc_sizing.design.paths import field_ref, get_value
-
-MARGINAL = 0.02
-"""A passing check is marginal when its margin is below this fraction of its limit."""
 
 SCAN_FACTOR = 4.0
 SCAN_POINTS = 48
@@ -72,15 +70,6 @@ class Hint:
             "limited_by": [list(self.limited_by[0]), list(self.limited_by[1])],
             "searched": list(self.searched),
         }
-
-
-def needs_hint(passed: bool | None, relative_margin: float | None) -> bool:
-    """A required check gets hints when it fails or passes by less than :data:`MARGINAL`."""
-    if passed is None:
-        return False
-    if not passed:
-        return True
-    return relative_margin is not None and math.isfinite(relative_margin) and relative_margin < MARGINAL
 
 
 @dataclass(frozen=True)
@@ -157,7 +146,10 @@ def axle_ranges(cfg, axle: str) -> list[tuple[_Axis, tuple | None, tuple]]:
         cuts = np.flatnonzero(np.diff(idx) > 1)
         starts = np.concatenate(([idx[0]], idx[cuts + 1]))
         ends = np.concatenate((idx[cuts], [idx[-1]]))
-        dist = [0.0 if x[s] <= a.current <= x[e] else min(abs(math.log(x[s] / a.current)), abs(math.log(x[e] / a.current))) for s, e in zip(starts, ends)]
+        dist = [
+            0.0 if x[s] <= a.current <= x[e] else min(abs(math.log(x[s] / a.current)), abs(math.log(x[e] / a.current)))
+            for s, e in zip(starts, ends)
+        ]
         k = int(np.argmin(dist))
         s, e = int(starts[k]), int(ends[k])
         lo_lim = () if s == 0 else _failing(res, axle, sl.start + s - 1)
@@ -172,7 +164,9 @@ def axle_ranges(cfg, axle: str) -> list[tuple[_Axis, tuple | None, tuple]]:
             break
         pts = [np.geomspace(b[2], b[3], REFINE_POINTS + 2)[1:-1] for b in brackets]
         # one block per axis: the interior points of all its brackets
-        blocks = [np.concatenate([p for b, p in zip(brackets, pts) if b[0] == i] or [np.empty(0)]) for i in range(len(axes))]
+        blocks = [
+            np.concatenate([p for b, p in zip(brackets, pts) if b[0] == i] or [np.empty(0)]) for i in range(len(axes))
+        ]
         res, slices = _batch(cfg, axle, axes, blocks)
         ok_all = res.axle_passed(axle)
         offset = {i: slices[i].start for i in range(len(axes))}
@@ -216,7 +210,11 @@ def sheet_hints(cfg, sheet, corner_specs: dict | None = None) -> dict[str, list[
     corner_specs = corner_specs or {}
     out: dict[str, list[Hint]] = {}
     for a in sheet.actuators:
-        targets = [c for c in a.checks if c.level == "required" and needs_hint(c.passed, relative_margin(c, _tolerance(a, c)))]
+        targets = [
+            c
+            for c in a.checks
+            if c.level == "required" and needs_hint(c.passed, relative_margin(c, within_tolerance(a, c)))
+        ]
         ranges = {}
         hints = []
         for c in targets:
@@ -228,31 +226,3 @@ def sheet_hints(cfg, sheet, corner_specs: dict | None = None) -> dict[str, list[
         if hints:
             out[a.axle] = hints
     return out
-
-
-def relative_margin(c, tolerance: float | None = None) -> float | None:
-    """Margin of a sheet check as a fraction of its limit (None without value or limit).
-
-    ``>=``: ``(value - limit)/|limit|``; ``<=``: ``(limit - value)/|limit|``; ``within``:
-    ``(tolerance - |value - limit|)/|limit|`` (``tolerance`` from the requirement row).
-    """
-    if c.value is None or c.limit is None or c.limit == 0:
-        return None
-    if c.op == ">=":
-        m = c.value - c.limit
-    elif c.op == "<=":
-        m = c.limit - c.value
-    elif tolerance is not None:
-        m = tolerance - abs(c.value - c.limit)
-    else:
-        return None
-    return m / abs(c.limit)
-
-
-# ``within`` checks and the requirement row that carries their tolerance
-WITHIN_TOLERANCE = {"total_stiffness_consistency": "total_stiffness"}
-
-
-def _tolerance(a, c) -> float | None:
-    rid = WITHIN_TOLERANCE.get(c.id)
-    return a.requirement(rid).tolerance if rid else None

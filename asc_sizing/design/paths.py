@@ -118,7 +118,12 @@ def field_ref(path: str) -> FieldRef:
         lower = upper = None
         lower_open = upper_open = False
         for m in metadata:
-            for attr, is_lower, is_open in (("gt", True, True), ("ge", True, False), ("lt", False, True), ("le", False, False)):
+            for attr, is_lower, is_open in (
+                ("gt", True, True),
+                ("ge", True, False),
+                ("lt", False, True),
+                ("le", False, False),
+            ):
                 v = getattr(m, attr, None)
                 if v is None:
                     continue

@@ -13,7 +13,7 @@ from dataclasses import replace
 def annotate(cfg, sheet):
     """``sheet`` with the temperature checks added (when the spec gives the range) and the
     hints in each actuator's ``extra["hints"]`` (when a required check fails or is marginal)."""
-    from asc_sizing.design.hints import MARGINAL, needs_hint, relative_margin, sheet_hints
+    from asc_sizing.design.margins import MARGINAL, needs_hint, relative_margin, within_tolerance
 
     corner_specs = {}
     actuators = sheet.actuators
@@ -29,6 +29,14 @@ def annotate(cfg, sheet):
                     k = res.worst(a.axle, c.id[: -len("_temperature")])
                     corner_specs[(a.axle, c.id)] = (res.temperatures[k], apply(cfg, res.values[k]))
         sheet = replace(sheet, actuators=actuators)
+    if not any(
+        c.level == "required" and needs_hint(c.passed, relative_margin(c, within_tolerance(a, c)))
+        for a in sheet.actuators
+        for c in a.checks
+    ):
+        return sheet
+    from asc_sizing.design.hints import sheet_hints
+
     hints = sheet_hints(cfg, sheet, corner_specs)
     if not hints:
         return sheet

@@ -290,9 +290,8 @@ def _roll_deg(cfg: Config, mu: float) -> float:
 
 def build_sheet(cfg: Config, config_path: str, raw: bytes, strict: bool = False) -> Sheet:
     """Requirement sheets of both actuators, with every check the engine can judge."""
-    from asc_sizing.model.checks import config_model_results
-
     from asc_sizing.design.sheet_hook import annotate
+    from asc_sizing.model.checks import config_model_results
 
     model_results = config_model_results(cfg)  # one transient-model batch for both axles
     sheet = Sheet(

@@ -37,7 +37,9 @@ def hint_lines(sheet: Sheet) -> list[str]:
         for T, by_param in blocks.items():
             checks = sorted({h["check"] for hs in by_param.values() for h in hs})
             at = "" if T is None else f" at {T:g} degC"
-            lines.append(f"Hints, {a.axle} actuator{at} ({', '.join(checks)}): one parameter at a time, the others held")
+            lines.append(
+                f"Hints, {a.axle} actuator{at} ({', '.join(checks)}): one parameter at a time, the others held"
+            )
             for hs in by_param.values():
                 h = hs[0]
                 unit = "" if h["unit"] == "-" else f" {h['unit']}"

@@ -299,7 +299,10 @@ class Config(_Model):
         if not -273.15 <= lo <= hi:
             raise ValueError(f"operating_temperature must satisfy -273.15 <= min <= max degC, got [{lo:g}, {hi:g}]")
         t = self.temperature
-        for name, coef in (("resistance", t.resistance_coefficient), ("torque constant", t.torque_constant_coefficient)):
+        for name, coef in (
+            ("resistance", t.resistance_coefficient),
+            ("torque constant", t.torque_constant_coefficient),
+        ):
             for T in (lo, hi):
                 if 1.0 + coef * (T - t.reference) <= 0:
                     raise ValueError(f"the {name} would not stay positive at {T:g} degC with {coef:g} /K")
