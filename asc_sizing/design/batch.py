@@ -14,7 +14,10 @@ axle, with the same equations and the same transient model:
   chain (Eqs. 1-19) runs once for it;
 * ``motor_fit`` sizes the motor candidates at each distinct motor torque; above
   :data:`MOTOR_EXACT_LIMIT` distinct torques the smallest housing diameter is interpolated
-  (linear in ``log tau_m``) between exactly sized nodes spanning the batch.
+  (linear in ``log tau_m``) between exactly sized nodes spanning the batch, at most
+  :data:`MOTOR_NODE_SPACING` apart in ``log tau_m`` (up to 129 nodes; the error is measured by
+  ``benchmarks/design_bench.py``: below 0.001 mm at that spacing, 0.01 mm with 129 nodes over a
+  16:1 torque range).
 
 An axle whose fields do not vary is evaluated once and broadcast.
 """
@@ -41,7 +44,8 @@ REQUIRED = (
 """The checks of each axle that decide the verdict (level ``required``)."""
 
 MOTOR_EXACT_LIMIT = 128  # distinct motor torques sized exactly; more are interpolated
-MOTOR_NODES = 129  # exactly sized nodes of the interpolation
+MOTOR_NODE_SPACING = 0.01  # largest step of the interpolation nodes in log(tau_m)
+MOTOR_NODES = (9, 129)  # fewest and most interpolation nodes
 
 # actuator fields carried as arrays (the part of the path after ``actuators.<axle>.``)
 ARRAY_FIELDS = (
@@ -305,7 +309,7 @@ def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = N
         per_axle[axle] = (m, params, checks, r_torque, r_rate)
 
     # the transient model: one batch of voltage-step rows for every variant of both axles
-    rate, torque = step_figures(ActuatorParams.stack([per_axle[a][1] for a in AXLES]), settings)
+    rate, torque = model_figures(ActuatorParams.stack([per_axle[a][1] for a in AXLES]), settings)
     out = []
     start = 0
     for axle in AXLES:
@@ -331,6 +335,26 @@ def _broadcast(c: CheckArrays, size: int) -> CheckArrays:
         return None if x is None else np.broadcast_to(np.asarray(x), (size,))
 
     return CheckArrays(c.axle, c.id, c.unit, c.op, b(c.value), b(c.limit), b(c.passed), b(c.tolerance))
+
+
+STEP_CHUNK = 4096  # parameter sets per integrator call (larger batches run slower: cache)
+
+
+def model_figures(params, settings) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`step_figures` of the flat batch ``params``, each distinct parameter set run once,
+    in chunks of :data:`STEP_CHUNK`."""
+    from asc_sizing.model.params import _NAMES
+
+    table = np.stack([np.asarray(getattr(params, name), float) for name in _NAMES], axis=1)
+    uniq, inv = np.unique(table, axis=0, return_inverse=True)
+    inv = inv.ravel()
+    rate = np.empty(uniq.shape[0])
+    torque = np.empty(uniq.shape[0])
+    for start in range(0, uniq.shape[0], STEP_CHUNK):
+        block = uniq[start : start + STEP_CHUNK]
+        p = params._derived(**{name: np.ascontiguousarray(block[:, i]) for i, name in enumerate(_NAMES)})
+        rate[start : start + block.shape[0]], torque[start : start + block.shape[0]] = step_figures(p, settings)
+    return rate[inv], torque[inv]
 
 
 def step_figures(params, settings) -> tuple[np.ndarray, np.ndarray]:
@@ -384,7 +408,8 @@ def _motor_housing(designs, group, T_req, n, eta_p, tau_b) -> np.ndarray:
         if uniq.size <= MOTOR_EXACT_LIMIT:
             vals = np.array([_min_housing(d, float(x)) for x in uniq])[inv.ravel()]
         else:
-            nodes = np.geomspace(uniq[0], uniq[-1], MOTOR_NODES)
+            k = int(np.clip(math.ceil(math.log(uniq[-1] / uniq[0]) / MOTOR_NODE_SPACING) + 1, *MOTOR_NODES))
+            nodes = np.geomspace(uniq[0], uniq[-1], k)
             h = np.array([_min_housing(d, float(x)) for x in nodes])
             vals = np.interp(np.log(t[ok]), np.log(nodes), h)
         res = np.full(t.shape, np.nan)

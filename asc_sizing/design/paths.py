@@ -194,3 +194,72 @@ def apply(cfg, changes: dict[str, float]):
         first = exc.errors(include_url=False)[0]
         where = ".".join(str(p) for p in first["loc"])
         raise PathError(f"the changed spec is invalid at {where or 'the top level'}: {first['msg']}") from None
+
+
+@dataclass(frozen=True)
+class Toleranced:
+    """One toleranced spec value, resolved to SI.
+
+    ``scale`` is the standard deviation (normal) or the half-width (uniform, triangular);
+    ``lo``/``hi`` the bounds used for the worst-case corners and the tornado: nominal -/+ 3 sd
+    (normal) or -/+ the half-width.
+    """
+
+    path: str
+    distribution: str
+    nominal: float
+    scale: float
+    unit: str
+
+    @property
+    def k(self) -> float:
+        return 3.0 if self.distribution == "normal" else 1.0
+
+    @property
+    def lo(self) -> float:
+        return self.nominal - self.k * self.scale
+
+    @property
+    def hi(self) -> float:
+        return self.nominal + self.k * self.scale
+
+
+def _spread(text, ref: FieldRef, nominal: float) -> float:
+    if isinstance(text, str) and text.strip().endswith("%"):
+        try:
+            return abs(nominal) * float(text.strip()[:-1]) / 100.0
+        except ValueError:
+            raise PathError(f"{ref.path}: expected a percentage like '2 %', got {text!r}") from None
+    if isinstance(text, str):
+        return parse_value(text, ref)
+    return float(text)
+
+
+def resolve_tolerances(cfg) -> tuple[Toleranced, ...]:
+    """The ``tolerances`` section of ``cfg`` in SI, in the order written; raises ValueError
+    (a bad path, a spread that is not positive, or bounds outside the field's limits)."""
+    out = []
+    for path, tol in cfg.tolerances.items():
+        if path.startswith("simulation."):
+            raise PathError(f"tolerances.{path}: simulation settings are not design parameters")
+        try:
+            ref = field_ref(path)
+        except PathError as exc:
+            raise PathError(f"tolerances: {exc}") from None
+        if ref.integer:
+            raise PathError(f"tolerances.{path}: an integer field cannot carry a tolerance")
+        x0 = get_value(cfg, path)
+        raw = tol.sd if tol.distribution == "normal" else tol.plus_minus
+        scale = _spread(raw, ref, x0)
+        if not scale > 0:
+            raise PathError(f"tolerances.{path}: the spread must be positive, got {raw!r}")
+        t = Toleranced(path, tol.distribution, x0, scale, ref.unit)
+        for x in (t.lo, t.hi):
+            if not ref.admits(x):
+                what = "nominal -/+ 3 sd" if tol.distribution == "normal" else "nominal -/+ plus_minus"
+                raise PathError(
+                    f"tolerances.{path}: {what} reaches {x:.6g} {ref.unit}, outside the field's limits "
+                    f"({ref.limits_text()})"
+                )
+        out.append(t)
+    return tuple(out)

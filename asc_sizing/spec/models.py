@@ -277,6 +277,30 @@ class TemperatureSpec(_Model):
     )
 
 
+class ToleranceSpec(_Model):
+    """The spread of one spec value in production (``asc tolerance``)."""
+
+    distribution: Literal["normal", "uniform", "triangular"] = Field(
+        description="normal (give sd), uniform or symmetric triangular (give plus_minus) around the spec value"
+    )
+    sd: float | str | None = Field(
+        default=None, description="standard deviation of a normal tolerance: a quantity in the field's unit or '2 %'"
+    )
+    plus_minus: float | str | None = Field(
+        default=None, description="half-width of a uniform or triangular tolerance: a quantity or '2 %'"
+    )
+
+    @model_validator(mode="after")
+    def _spread(self) -> "ToleranceSpec":
+        want = "sd" if self.distribution == "normal" else "plus_minus"
+        other = "plus_minus" if want == "sd" else "sd"
+        if getattr(self, want) is None:
+            raise ValueError(f"a {self.distribution} tolerance needs {want}")
+        if getattr(self, other) is not None:
+            raise ValueError(f"a {self.distribution} tolerance takes {want}, not {other}")
+        return self
+
+
 class Config(_Model):
     """A complete spec: vehicle, targets and the two actuators."""
 
@@ -290,6 +314,18 @@ class Config(_Model):
         "also judged at both ends (default: the reference temperature only)",
     )
     temperature: TemperatureSpec = TemperatureSpec()
+    tolerances: dict[str, ToleranceSpec] = Field(
+        default_factory=dict,
+        description="production spread of spec values, keyed by dotted path (e.g. actuators.front.gear.eta_p)",
+    )
+
+    @model_validator(mode="after")
+    def _tolerances(self) -> "Config":
+        if self.tolerances:
+            from asc_sizing.design.paths import resolve_tolerances
+
+            resolve_tolerances(self)  # raises ValueError naming the path
+        return self
 
     @model_validator(mode="after")
     def _temperature(self) -> "Config":

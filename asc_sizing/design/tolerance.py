@@ -1,0 +1,236 @@
+"""Tolerance analysis of a spec: worst-case corners, quasi-random Monte Carlo, Sobol indices and
+a tornado table, all through the batched checks (:func:`asc_sizing.design.batch.evaluate`).
+
+Every toleranced value (the spec's ``tolerances`` section, :func:`~asc_sizing.design.paths.
+resolve_tolerances`) is an independent random variable around its spec value. One batch holds
+
+1. the worst-case corners: every combination of the values' bounds (nominal -/+ 3 sd for a
+   normal tolerance, -/+ the half-width otherwise), up to :data:`MAX_CORNER_PARAMETERS` values;
+2. the tornado: one value at a time at its lower and at its upper bound;
+3. the Monte Carlo sample: ``samples`` points of a scrambled Sobol sequence (``scipy.stats.qmc``,
+   seeded) mapped through each distribution's inverse CDF;
+4. the Saltelli design of the Sobol indices: matrices A and B (the two halves of a
+   ``2d``-dimensional scrambled Sobol sequence) and the ``d`` matrices ``AB_i`` (A with column
+   ``i`` from B), ``sobol_base * (d + 2)`` points; the first- and total-order indices of each
+   check's margin are the Saltelli (2010) estimators of ``scipy.stats.sobol_indices``.
+
+The pass probability of a check is the passing fraction of the Monte Carlo sample with a 95 %
+Clopper-Pearson interval (``scipy.stats.binomtest(...).proportion_ci(method="exact")``).
+scipy is imported here only (the ``design`` extra).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.design.batch import REQUIRED, _admits, evaluate
+from asc_sizing.design.paths import PathError, Toleranced, field_ref, resolve_tolerances
+
+MAX_CORNER_PARAMETERS = 12  # 2^12 = 4096 corners at most
+CONFIDENCE = 0.95
+
+
+def distribution(t: Toleranced):
+    """The frozen ``scipy.stats`` distribution of a toleranced value (SI)."""
+    from scipy import stats
+
+    if t.distribution == "normal":
+        return stats.norm(loc=t.nominal, scale=t.scale)
+    if t.distribution == "uniform":
+        return stats.uniform(loc=t.nominal - t.scale, scale=2 * t.scale)
+    return stats.triang(c=0.5, loc=t.nominal - t.scale, scale=2 * t.scale)
+
+
+def clopper_pearson(k: int, n: int, confidence: float = CONFIDENCE) -> tuple[float, float]:
+    """Exact (Clopper-Pearson) interval of a binomial proportion ``k/n``."""
+    from scipy import stats
+
+    ci = stats.binomtest(int(k), int(n)).proportion_ci(confidence_level=confidence, method="exact")
+    return float(ci.low), float(ci.high)
+
+
+def default_sobol_base(samples: int, d: int) -> int:
+    """Largest power of two ``n`` with ``n (d + 2) <= samples`` (at least 16): the Sobol design
+    costs about as many model runs as the Monte Carlo sample."""
+    return max(16, 2 ** int(math.floor(math.log2(max(samples / (d + 2), 1.0)))))
+
+
+@dataclass(frozen=True)
+class ToleranceResult:
+    parameters: tuple[Toleranced, ...]
+    samples: int
+    seed: int
+    sobol_base: int
+    corners: np.ndarray | None  # (C, d) corner values, None above MAX_CORNER_PARAMETERS
+    checks: tuple[dict, ...]  # one dict per check (JSON-ready)
+    sheet_pass_probability: float
+    sheet_ci95: tuple[float, float]
+    worst_case_pass: bool | None  # every check passes at every corner
+
+
+def _percentiles(x: np.ndarray) -> dict:
+    x = x[np.isfinite(x)]
+    if x.size == 0:
+        return {"p5": None, "p50": None, "p95": None}
+    p5, p50, p95 = np.percentile(x, [5, 50, 95])
+    return {"p5": float(p5), "p50": float(p50), "p95": float(p95)}
+
+
+def _sobol(params, f_A, f_B, f_AB, n):
+    """First- and total-order indices per parameter of each output row (None where the output
+    does not vary)."""
+    from scipy import stats
+
+    out = []
+    var = np.var(np.concatenate([f_A, f_B], axis=1), axis=1)
+    ok = var > 1e-24 * (1.0 + np.mean(np.abs(f_A), axis=1) ** 2)
+    if ok.any():
+        res = stats.sobol_indices(func={"f_A": f_A[ok], "f_B": f_B[ok], "f_AB": f_AB[:, ok]}, n=n)
+        first = np.atleast_2d(res.first_order)
+        total = np.atleast_2d(res.total_order)
+        if first.shape[0] != ok.sum():  # a single output: squeezed to (d,)
+            first, total = first.reshape(ok.sum(), -1), total.reshape(ok.sum(), -1)
+    j = 0
+    for row_ok in ok:
+        if row_ok:
+            out.append(
+                {p.path: {"first": float(first[j, i]), "total": float(total[j, i])} for i, p in enumerate(params)}
+            )
+            j += 1
+        else:
+            out.append(None)
+    return out
+
+
+def run(cfg, samples: int = 10_000, seed: int = 0, sobol_base: int | None = None) -> ToleranceResult:
+    """The tolerance analysis of ``cfg`` (which must have a ``tolerances`` section).
+
+    Raises
+    ------
+    PathError  no tolerances, or a sampled value outside its field's limits
+    """
+    from scipy.stats import qmc
+
+    params = resolve_tolerances(cfg)
+    if not params:
+        raise PathError("the spec has no tolerances section (asc tolerance needs one)")
+    d = len(params)
+    if samples < 1:
+        raise PathError("--samples must be at least 1")
+    n_sob = sobol_base if sobol_base is not None else default_sobol_base(samples, d)
+    if n_sob < 2 or n_sob & (n_sob - 1):
+        raise PathError(f"the Sobol base must be a power of two, got {n_sob}")
+    dists = [distribution(p) for p in params]
+    nominal = np.array([p.nominal for p in params])
+    lo = np.array([p.lo for p in params])
+    hi = np.array([p.hi for p in params])
+
+    blocks = {}
+    corners = None
+    if d <= MAX_CORNER_PARAMETERS:
+        corners = np.array(list(itertools.product(*zip(lo, hi))))
+        blocks["corners"] = corners
+    tornado = np.repeat(nominal[None, :], 2 * d, axis=0)
+    for i in range(d):
+        tornado[2 * i, i], tornado[2 * i + 1, i] = lo[i], hi[i]
+    blocks["tornado"] = tornado
+
+    def mapped(u):
+        return np.column_stack([dist.ppf(u[:, i]) for i, dist in enumerate(dists)])
+
+    with warnings.catch_warnings():  # a sample size that is not a power of two is allowed
+        warnings.simplefilter("ignore", UserWarning)
+        u = qmc.Sobol(d=d, scramble=True, rng=np.random.default_rng(seed)).random(samples)
+    blocks["mc"] = mapped(u)
+    ab = qmc.Sobol(d=2 * d, scramble=True, rng=np.random.default_rng([seed, 1])).random(n_sob)
+    A, B = mapped(ab[:, :d]), mapped(ab[:, d:])
+    AB = np.repeat(A[None, :, :], d, axis=0)
+    for i in range(d):
+        AB[i, :, i] = B[:, i]
+    blocks["A"], blocks["B"], blocks["AB"] = A, B, AB.reshape(d * n_sob, d)
+
+    X = np.concatenate(list(blocks.values()), axis=0)
+    for i, p in enumerate(params):
+        ref = field_ref(p.path)
+        bad = ~_admits(ref, X[:, i])
+        if bad.any():
+            raise PathError(
+                f"tolerances.{p.path}: {int(bad.sum())} sampled value(s) fall outside the field's limits "
+                f"({ref.limits_text()}), e.g. {X[np.argmax(bad), i]:.6g} {ref.unit}; narrow the tolerance"
+            )
+    res = evaluate(cfg, {p.path: X[:, i] for i, p in enumerate(params)}, n=X.shape[0])
+    sl, start = {}, 0
+    for name, b in blocks.items():
+        sl[name] = slice(start, start + b.shape[0])
+        start += b.shape[0]
+
+    checks = []
+    margins_A, margins_B, margins_AB = [], [], []
+    for c in res.checks:
+        rel = c.relative_margin
+        margins_A.append(rel[sl["A"]])
+        margins_B.append(rel[sl["B"]])
+        margins_AB.append(rel[sl["AB"]].reshape(d, n_sob))
+    sob = _sobol(params, np.array(margins_A), np.array(margins_B), np.stack(margins_AB, axis=1), n_sob)
+    for c, s in zip(res.checks, sob):
+        mc = sl["mc"]
+        passed = np.asarray(c.passed[mc], bool)
+        k = int(passed.sum())
+        value = np.asarray(c.value[mc], float)
+        margin = np.asarray(c.margin[mc], float)
+        entry = {
+            "id": c.id,
+            "axle": c.axle,
+            "unit": c.unit,
+            "op": c.op,
+            "pass_probability": k / samples,
+            "ci95": list(clopper_pearson(k, samples)),
+            "percentiles": _percentiles(value),
+            "margin_percentiles": _percentiles(margin),
+            "limit_percentiles": _percentiles(np.asarray(c.limit[mc], float)),
+            "sobol": s,
+            "tornado": [
+                {
+                    "path": p.path,
+                    "low": float(c.value[sl["tornado"]][2 * i]),
+                    "high": float(c.value[sl["tornado"]][2 * i + 1]),
+                    "margin_low": float(c.margin[sl["tornado"]][2 * i]),
+                    "margin_high": float(c.margin[sl["tornado"]][2 * i + 1]),
+                }
+                for i, p in enumerate(params)
+            ],
+        }
+        if corners is not None:
+            cm = np.asarray(c.margin[sl["corners"]], float)
+            w = int(np.nanargmin(np.where(np.isnan(cm), -np.inf, cm)))
+            entry["worst_case"] = {
+                "passed": bool(np.all(c.passed[sl["corners"]])),
+                "value": float(c.value[sl["corners"]][w]),
+                "margin": float(cm[w]),
+                "corner": {p.path: float(corners[w, i]) for i, p in enumerate(params)},
+            }
+        checks.append(entry)
+    all_pass = np.asarray(res.passed[sl["mc"]], bool)
+    k_all = int(all_pass.sum())
+    worst_ok = None if corners is None else bool(np.all(res.passed[sl["corners"]]))
+    return ToleranceResult(
+        parameters=params,
+        samples=samples,
+        seed=seed,
+        sobol_base=n_sob,
+        corners=corners,
+        checks=tuple(_order(checks)),
+        sheet_pass_probability=k_all / samples,
+        sheet_ci95=clopper_pearson(k_all, samples),
+        worst_case_pass=worst_ok,
+    )
+
+
+def _order(checks: list[dict]) -> list[dict]:
+    rank = {cid: i for i, cid in enumerate(REQUIRED)}
+    return sorted(checks, key=lambda e: (e["axle"] != "front", rank[e["id"]]))
