@@ -122,6 +122,18 @@ class BatchResult:
         """All required checks of ``axle`` pass, per variant."""
         return np.logical_and.reduce([c.passed for c in self.checks if c.axle == axle])
 
+    def take(self, index) -> BatchResult:
+        """The variants at ``index`` (a slice or an index array)."""
+
+        def t(x):
+            return None if x is None else np.asarray(x)[index]
+
+        checks = tuple(
+            CheckArrays(c.axle, c.id, c.unit, c.op, t(c.value), t(c.limit), t(c.passed), t(c.tolerance))
+            for c in self.checks
+        )
+        return BatchResult(n=int(np.asarray(checks[0].value).shape[0]), checks=checks)
+
     @property
     def passed(self) -> np.ndarray:
         """All required checks of both axles pass, per variant."""

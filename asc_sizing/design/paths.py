@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from pydantic import BaseModel
 
-from asc_sizing.units import UnitError, to_si
+from asc_sizing.units import to_si
 
 
 class PathError(ValueError):
@@ -160,9 +160,12 @@ def get_value(cfg, path: str) -> float:
 
 def parse_value(text: str, ref: FieldRef) -> float:
     """``"0.16 N*m/A"``, ``"150 deg/s"`` or a bare number (in the field's SI unit) as an SI float."""
+    text = text.strip()
     try:
-        return to_si(text.strip(), ref.unit if ref.unit != "-" else "1")
-    except UnitError as exc:
+        if ref.unit == "-":
+            return float(text[:-1]) / 100.0 if text.endswith("%") else float(text)
+        return to_si(text, ref.unit)
+    except ValueError as exc:  # UnitError is a ValueError
         raise PathError(f"{ref.path}: {exc}") from None
 
 

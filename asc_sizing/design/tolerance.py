@@ -71,6 +71,7 @@ class ToleranceResult:
     sheet_pass_probability: float
     sheet_ci95: tuple[float, float]
     worst_case_pass: bool | None  # every check passes at every corner
+    values: dict  # (axle, check id) -> computed value of each Monte Carlo sample (not in JSON)
 
 
 def _percentiles(x: np.ndarray) -> dict:
@@ -170,6 +171,7 @@ def run(cfg, samples: int = 10_000, seed: int = 0, sobol_base: int | None = None
         start += b.shape[0]
 
     checks = []
+    values = {}
     margins_A, margins_B, margins_AB = [], [], []
     for c in res.checks:
         rel = c.relative_margin
@@ -182,6 +184,7 @@ def run(cfg, samples: int = 10_000, seed: int = 0, sobol_base: int | None = None
         passed = np.asarray(c.passed[mc], bool)
         k = int(passed.sum())
         value = np.asarray(c.value[mc], float)
+        values[(c.axle, c.id)] = value
         margin = np.asarray(c.margin[mc], float)
         entry = {
             "id": c.id,
@@ -228,6 +231,7 @@ def run(cfg, samples: int = 10_000, seed: int = 0, sobol_base: int | None = None
         sheet_pass_probability=k_all / samples,
         sheet_ci95=clopper_pearson(k_all, samples),
         worst_case_pass=worst_ok,
+        values=values,
     )
 
 

@@ -1,0 +1,73 @@
+"""``asc explore``: every required check over a grid of one or two spec paths."""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import typer
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error, usage_error
+from asc_sizing.spec.loader import InputError
+
+
+@app.command("explore")
+def explore(
+    config: Path = typer.Argument(
+        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+    ),
+    vary: list[str] = typer.Option(
+        ...,
+        "--vary",
+        help="PATH=LO:HI, a dotted spec path and its range (quantities or SI numbers), e.g. "
+        "actuators.front.gear.ratio=120:300. Once or twice.",
+    ),
+    points: int = typer.Option(41, "--points", help="Grid points per path (sobol: points^paths samples)."),
+    sample: str = typer.Option("grid", "--sample", help="grid, or sobol (quasi-random; needs scipy)."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the sobol sample."),
+    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
+    plot: Path = typer.Option(
+        None, "--plot", help="Also draw the feasible region into FILE.png or FILE.svg (needs matplotlib)."
+    ),
+) -> None:
+    """Evaluate every required check of both actuators over one or two spec paths and report the
+    feasible region (exit 0 some point passes, 1 none does, 2 bad input)."""
+    from asc_sizing.design.explore import parse_vary, run
+    from asc_sizing.design.paths import PathError
+    from asc_sizing.spec.loader import load_config
+
+    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
+        usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+    if sample not in ("grid", "sobol"):
+        usage_error(f"--sample takes grid or sobol, got {sample!r}")
+    if not 2 <= points <= 401:
+        usage_error(f"--points must lie in 2..401, got {points}")
+    try:
+        cfg, path, raw = load_config(config)
+    except InputError as err:
+        input_error(err)
+    try:
+        result = run(cfg, [parse_vary(cfg, v) for v in vary], points=points, sample=sample, seed=seed)
+    except PathError as exc:
+        usage_error(str(exc))
+    except ImportError:
+        usage_error("--sample sobol needs scipy: pip install 'asc-sizing[design]'")
+    sha = hashlib.sha256(raw).hexdigest()
+    if plot is not None:
+        from asc_sizing.render.design_plot import PlotError, save_explore_plot
+
+        try:
+            save_explore_plot(result, plot)
+        except PlotError as exc:
+            usage_error(str(exc))
+    from asc_sizing.render import explore_out
+
+    renderers = {
+        "table": explore_out.render_table,
+        "json": lambda r: explore_out.render_json(r, path, sha),
+        "markdown": explore_out.render_markdown,
+    }
+    emit(result, fmt, output, renderers)
+    raise typer.Exit(EXIT_PASS if result.feasible.any() else EXIT_FAIL)

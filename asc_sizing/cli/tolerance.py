@@ -1,0 +1,86 @@
+"""``asc tolerance``: worst-case corners, Monte Carlo pass probabilities and Sobol indices of
+every required check under the spec's ``tolerances``."""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import typer
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error, usage_error
+from asc_sizing.spec.loader import InputError
+
+
+@app.command("tolerance")
+def tolerance(
+    config: Path = typer.Argument(
+        None,
+        help="Spec YAML with a tolerances section. Omitted: the embedded reference (which has none).",
+        show_default=False,
+    ),
+    samples: int = typer.Option(10_000, "--samples", help="Monte Carlo samples (scrambled Sobol points)."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the Sobol scrambling (recorded in the output)."),
+    sobol_base: int = typer.Option(
+        None,
+        "--sobol-base",
+        help="Base sample n of the Sobol indices, a power of two (runs n*(d+2)). "
+        "Default: the largest with n*(d+2) <= samples.",
+    ),
+    min_probability: float = typer.Option(
+        None,
+        "--min-probability",
+        help="Pass (exit 0) when the lower 95 % bound of P(every check passes) reaches this; "
+        "default: pass when every worst-case corner passes.",
+    ),
+    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
+    plot: Path = typer.Option(
+        None, "--plot", help="Also draw the tornado and the histograms into FILE.png or FILE.svg (needs matplotlib)."
+    ),
+) -> None:
+    """Tolerance analysis of every required check of both actuators (exit 0 pass, 1 fail, 2 bad input)."""
+    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
+        usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+    if not 1 <= samples <= 1_000_000:
+        usage_error(f"--samples must lie in 1..1000000, got {samples}")
+    if min_probability is not None and not 0 <= min_probability <= 1:
+        usage_error(f"--min-probability must lie in [0, 1], got {min_probability}")
+    try:
+        import scipy.stats  # noqa: F401  (the design extra)
+    except ImportError:
+        usage_error("asc tolerance needs scipy: pip install 'asc-sizing[design]'")
+    from asc_sizing.design import tolerance as tol
+    from asc_sizing.design.paths import PathError
+    from asc_sizing.spec.loader import load_config
+
+    try:
+        cfg, path, raw = load_config(config)
+    except InputError as err:
+        input_error(err)
+    try:
+        result = tol.run(cfg, samples=samples, seed=seed, sobol_base=sobol_base)
+    except PathError as exc:
+        usage_error(str(exc))
+    if plot is not None:
+        from asc_sizing.render.design_plot import PlotError, save_tolerance_plot
+
+        try:
+            save_tolerance_plot(result, plot)
+        except PlotError as exc:
+            usage_error(str(exc))
+    from asc_sizing.render import tolerance_out
+
+    sha = hashlib.sha256(raw).hexdigest()
+    renderers = {
+        "table": tolerance_out.render_table,
+        "json": lambda r: tolerance_out.render_json(r, path, sha),
+        "markdown": tolerance_out.render_markdown,
+    }
+    emit(result, fmt, output, renderers)
+    if min_probability is not None:
+        ok = result.sheet_ci95[0] >= min_probability
+    else:
+        ok = result.worst_case_pass if result.worst_case_pass is not None else result.sheet_pass_probability == 1.0
+    raise typer.Exit(EXIT_PASS if ok else EXIT_FAIL)

@@ -1,0 +1,136 @@
+"""Figures of the design-space and tolerance studies: the feasible region of ``asc explore``
+with each check's boundary, and the tornado and histograms of ``asc tolerance``. matplotlib is
+an optional extra (``plot``), imported here only."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+FORMATS = (".png", ".svg")
+
+
+class PlotError(Exception):
+    """The plot cannot be made (matplotlib missing, unknown format, unwritable file)."""
+
+
+def _pyplot(path: Path, salt: str):
+    if path.suffix.lower() not in FORMATS:
+        raise PlotError(f"--plot takes a .png or .svg file name, got {str(path)!r}")
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise PlotError("--plot needs matplotlib: pip install 'asc-sizing[plot]'") from None
+    matplotlib.rcParams["svg.hashsalt"] = salt  # stable element ids in SVG output
+    return plt
+
+
+def _save(fig, plt, path: Path) -> None:
+    directory = path.parent if str(path.parent) else Path(".")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{path.name}.", suffix=path.suffix)
+        os.close(fd)
+        meta = {"Date": None} if path.suffix.lower() == ".svg" else {"Software": None}
+        fig.savefig(tmp, dpi=120, metadata=meta)
+        os.replace(tmp, path)
+    except OSError as exc:
+        raise PlotError(f"cannot write {path}: {exc.strerror or exc}") from None
+    finally:
+        plt.close(fig)
+        if "tmp" in locals() and os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def save_explore_plot(r, path: Path) -> None:
+    """Feasible region (shaded) of a two-path grid with the zero-margin line of every check that
+    fails somewhere, labelled, and the spec's point; one path: each check's margin along it."""
+    path = Path(path)
+    plt = _pyplot(path, "asc-explore")
+    fig, ax = plt.subplots(figsize=(7.5, 5.5), layout="constrained")
+    if r.grid is None:
+        raise PlotError("--plot needs the grid sample (--sample grid)")
+    varying = [c for c in r.batch.checks if not np.all(c.passed) and np.ptp(np.asarray(c.relative_margin)) > 0]
+    if len(r.axes) == 2:
+        g0, g1 = r.grid
+        X, Y = np.meshgrid(g0, g1, indexing="ij")
+        ok = r.feasible.reshape(X.shape)
+        ax.contourf(X, Y, ok.astype(float), levels=[0.5, 1.5], colors=["#cfe8cf"])
+        for k, c in enumerate(varying):
+            m = np.asarray(c.relative_margin, float).reshape(X.shape)
+            cs = ax.contour(X, Y, m, levels=[0.0], colors=[f"C{k % 10}"], linewidths=1.5)
+            ax.clabel(cs, fmt={0.0: f"{c.axle}.{c.id}"}, fontsize=8)
+        a0, a1 = r.axes
+        ax.plot([a0.current], [a1.current], marker="*", ms=14, color="k", ls="none", label="spec")
+        ax.set_xlabel(f"{a0.path} [{a0.ref.unit}]")
+        ax.set_ylabel(f"{a1.path} [{a1.ref.unit}]")
+        ax.set_title("Feasible region (shaded): every required check passes")
+    else:
+        (a0,) = r.axes
+        x = r.grid[0]
+        for k, c in enumerate(varying):
+            ax.plot(x, np.asarray(c.relative_margin, float) * 100, color=f"C{k % 10}", label=f"{c.axle}.{c.id}")
+        ax.axhline(0.0, color="k", lw=0.8)
+        ax.axvline(a0.current, color="k", ls=":", label="spec")
+        ax.set_xlabel(f"{a0.path} [{a0.ref.unit}]")
+        ax.set_ylabel("margin to the limit [%]")
+        ax.set_title("Margin of each check that fails somewhere in the range")
+    ax.legend(loc="best", fontsize=8)
+    _save(fig, plt, path)
+
+
+def save_tolerance_plot(r, path: Path) -> None:
+    """Tornado of the checks' margins (left) and, per check that varies, the histogram of its
+    computed value (P5 and P95 dotted) against its requirement (right grid)."""
+    path = Path(path)
+    plt = _pyplot(path, "asc-tolerance")
+    checks = [c for c in r.checks if any(t["margin_low"] != t["margin_high"] for t in c["tornado"])]
+    if not checks:
+        raise PlotError("no check varies with the tolerances: nothing to draw")
+    n = len(checks)
+    cols = 3
+    rows = -(-n // cols)
+    fig = plt.figure(figsize=(13, 3.0 + 2.4 * rows), layout="constrained")
+    sub = fig.subfigures(1, 2, width_ratios=[1, 1.6])
+    ax = sub[0].subplots()
+    labels, lows, highs = [], [], []
+    for c in checks:
+        for t in c["tornado"]:
+            if t["margin_low"] == t["margin_high"]:
+                continue
+            ref = c["margin_percentiles"]["p50"] or 0.0
+            scale = abs(ref) if ref else 1.0
+            labels.append(f"{c['axle']}.{c['id']} / {t['path'].removeprefix('actuators.')}")
+            lows.append((t["margin_low"] - ref) / scale * 100)
+            highs.append((t["margin_high"] - ref) / scale * 100)
+    order = np.argsort([-abs(h - lo) for lo, h in zip(lows, highs)])[:20][::-1]
+    y = np.arange(order.size)
+    ax.barh(y, [lows[i] for i in order], color="tab:blue", label="at the lower bound")
+    ax.barh(y, [highs[i] for i in order], color="tab:orange", label="at the upper bound")
+    ax.set_yticks(y, [labels[i] for i in order], fontsize=7)
+    ax.axvline(0, color="k", lw=0.8)
+    ax.set_xlabel("change of the margin against its median [%]")
+    ax.set_title("Tornado (20 largest swings)")
+    ax.legend(fontsize=7)
+    axes = np.atleast_1d(sub[1].subplots(rows, cols)).ravel()
+    for a, c in zip(axes, checks):
+        p = c["percentiles"]
+        lim = c["limit_percentiles"]["p50"]
+        a.set_title(f"{c['axle']}.{c['id']}: P(pass) {c['pass_probability'] * 100:.1f} %", fontsize=8)
+        x = r.values[(c["axle"], c["id"])]
+        a.hist(x[np.isfinite(x)], bins=40, color="tab:blue", alpha=0.7, label="samples")
+        for q in ("p5", "p95"):
+            a.axvline(p[q], color="tab:blue", ls=":", lw=0.8)
+        if lim is not None:
+            a.axvline(lim, color="tab:red", ls="--", label="requirement")
+        a.set_xlabel(c["unit"], fontsize=8)
+        a.tick_params(labelsize=7)
+    for a in axes[n:]:
+        a.set_visible(False)
+    axes[0].legend(fontsize=6)
+    _save(fig, plt, path)
