@@ -1,24 +1,52 @@
-"""Lazy re-exports for the subpackages: their public names load the defining module (and
-numpy) on first use, so importing a package, e.g. for its spec schema, stays cheap."""
+"""Lazy re-exports for the subpackages, declared as ordinary imports.
+
+A package lists its public names as real import statements inside ``if TYPE_CHECKING:`` and
+in a literal ``__all__``, so readers, editors and ``ruff`` follow them (ruff reports an import
+missing from ``__all__`` and a name in ``__all__`` that nothing imports). At run time the
+package's ``__getattr__`` (from :func:`lazy_exports`) reads that block once, on the first
+attribute access, and imports the defining module of the name asked for. Importing the package
+itself, e.g. for its spec schema, stays cheap.
+"""
 
 from __future__ import annotations
 
 import importlib
 
 
-def lazy_exports(package: str, exports: dict[str, str], namespace: dict):
-    """``__getattr__`` and ``__dir__`` for ``package`` whose name ``N`` lives in
-    ``package.exports[N]``; a loaded name is cached in the package ``namespace``."""
+def _type_checking_imports(path: str) -> dict[str, str]:
+    """``{name: module}`` of the ``from X import a as a`` statements under ``if TYPE_CHECKING:``."""
+    import ast
+
+    with open(path, encoding="utf-8") as fh:
+        tree = ast.parse(fh.read(), path)
+    out: dict[str, str] = {}
+    for node in tree.body:
+        if isinstance(node, ast.If) and isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING":
+            for stmt in node.body:
+                if isinstance(stmt, ast.ImportFrom) and stmt.module and stmt.level == 0:
+                    for alias in stmt.names:
+                        out[alias.asname or alias.name] = stmt.module
+    return out
+
+
+def lazy_exports(package: str, init_file: str, namespace: dict):
+    """``__getattr__`` and ``__dir__`` for ``package`` whose public names are imported under
+    ``if TYPE_CHECKING:`` in ``init_file``; a loaded name is cached in the package ``namespace``."""
+    table: dict[str, str] = {}
 
     def __getattr__(name: str):  # noqa: N807 (the module protocol name)
-        module = exports.get(name)
+        if not table:
+            table.update(_type_checking_imports(init_file))
+        module = table.get(name)
         if module is None:
             raise AttributeError(f"module {package!r} has no attribute {name!r}")
-        value = getattr(importlib.import_module(f"{package}.{module}"), name)
+        value = getattr(importlib.import_module(module), name)
         namespace[name] = value
         return value
 
     def __dir__():  # noqa: N807
-        return sorted(set(namespace) | set(exports))
+        if not table:
+            table.update(_type_checking_imports(init_file))
+        return sorted(set(namespace) | set(table))
 
     return __getattr__, __dir__

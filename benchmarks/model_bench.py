@@ -83,7 +83,7 @@ def startup(repeat: int) -> None:
     checks_code = (
         "import time; t=time.perf_counter();"
         "from asc_sizing.spec.loader import load_config;"
-        "from asc_sizing.model.checks import model_results;"
+        "from asc_sizing.model.batch import model_results;"
         "from asc_sizing.model.params import ActuatorParams;"
         "cfg=load_config(None)[0];"
         "import numpy;"

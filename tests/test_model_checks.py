@@ -8,14 +8,15 @@ import math
 import numpy as np
 import pytest
 
-from asc_sizing.model import ActuatorParams, model_checks, simulate_hold, simulate_step, sine_sweep
-from asc_sizing.model.checks import config_model_results
+from asc_sizing.model import ActuatorParams, simulate_hold, simulate_step, sine_sweep
+from asc_sizing.model.batch import config_model_results
 from asc_sizing.sheet import Requirement
+from asc_sizing.sheet.checks import AxleContext, model_checks
 from asc_sizing.spec.loader import load_config
 
 
 def _req(rid: str, value: float, unit: str) -> Requirement:
-    return Requirement(rid, rid, "min", value, value, unit, "", "", {})
+    return Requirement(rid, rid, "min", value, value, unit, None, "", {})
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +26,7 @@ def cfg():
 
 def test_checks_ids_levels_and_verdicts(cfg):
     reqs = {"torque": _req("torque", 585.0, "N*m"), "torque_rate": _req("torque_rate", 1400.0, "N*m/s")}
-    checks = {c.id: c for c in model_checks(cfg, "front", reqs)}
+    checks = {c.id: c for c in model_checks(AxleContext.of(cfg, "front", reqs))}
     assert list(checks) == ["torque_rate_model", "torque_model", "response_45deg", "holding_current_ratio"]
     assert checks["torque_rate_model"].level == "required" and checks["torque_rate_model"].passed
     assert checks["torque_model"].level == "required" and checks["torque_model"].passed
@@ -35,7 +36,7 @@ def test_checks_ids_levels_and_verdicts(cfg):
     assert checks["response_45deg"].unit == "Hz" and 1.0 < checks["response_45deg"].value < 5.0
     # a requirement above the model's figure fails the check
     strict = {"torque": _req("torque", 950.0, "N*m"), "torque_rate": _req("torque_rate", 1600.0, "N*m/s")}
-    failed = {c.id: c for c in model_checks(cfg, "front", strict)}
+    failed = {c.id: c for c in model_checks(AxleContext.of(cfg, "front", strict))}
     assert failed["torque_rate_model"].passed is False and failed["torque_model"].passed is False
 
 

@@ -6,8 +6,8 @@ import time
 
 import pytest
 
-from asc_sizing.engine.sheet import build_sheet
-from asc_sizing.motor.checks import motor_checks
+from asc_sizing.sheet.build import build_sheet
+from asc_sizing.sheet.checks import AxleContext, motor_fit
 from asc_sizing.spec.loader import load_config
 
 
@@ -20,7 +20,7 @@ def reference():
 
 def test_motor_fit_passes_for_the_reference_and_names_the_selection(reference):
     cfg, reqs = reference
-    (check,) = motor_checks(cfg, "front", reqs["front"])
+    (check,) = motor_fit(AxleContext.of(cfg, "front", reqs["front"]))
     assert check.id == "motor_fit" and check.passed is True and check.level == "required"
     assert check.op == "<=" and check.unit == "mm" and check.limit == 103.0
     assert check.value <= check.limit
@@ -32,7 +32,7 @@ def test_motor_fit_fails_when_the_packaging_is_too_small(reference, write_config
     written = write_config({"      max_diameter: 103 mm": "      max_diameter: 80 mm"})
     cfg, path, raw = load_config(written.path)
     reqs = {r.id: r for r in build_sheet(cfg, path, raw).actuator("front").requirements}
-    (check,) = motor_checks(cfg, "front", reqs)
+    (check,) = motor_fit(AxleContext.of(cfg, "front", reqs))
     assert check.passed is False and check.limit == 80.0
     assert check.value > 80.0
     assert "no candidate fits" in check.detail
@@ -40,18 +40,18 @@ def test_motor_fit_fails_when_the_packaging_is_too_small(reference, write_config
 
 def test_motor_fit_follows_the_torque_requirement(reference):
     cfg, reqs = reference
-    (front,) = motor_checks(cfg, "front", reqs["front"])
-    (rear,) = motor_checks(cfg, "rear", reqs["rear"])
+    (front,) = motor_fit(AxleContext.of(cfg, "front", reqs["front"]))
+    (rear,) = motor_fit(AxleContext.of(cfg, "rear", reqs["rear"]))
     assert reqs["rear"]["torque"].value < reqs["front"]["torque"].value
     assert rear.value < front.value  # a smaller torque needs a smaller motor
 
 
 def test_motor_checks_are_fast(reference):
     cfg, reqs = reference
-    motor_checks(cfg, "front", reqs["front"])
+    motor_fit(AxleContext.of(cfg, "front", reqs["front"]))
     runs = []
     for _ in range(7):
         t = time.perf_counter()
-        motor_checks(cfg, "front", reqs["front"])
+        motor_fit(AxleContext.of(cfg, "front", reqs["front"]))
         runs.append(time.perf_counter() - t)
     assert sorted(runs)[3] < 0.010  # median below 10 ms

@@ -107,3 +107,24 @@ def test_two_pole_spec_motor_gets_no_arc_study(run_cli, write_config):
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
     assert doc["magnet_arc"] is None and "at least 4 poles" in doc["notes"][0]
+
+
+def test_motor_runs_no_transient_simulation():
+    """``asc motor`` reads the torque row from the engine alone: the transient model is never imported."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from asc_sizing.cli import app\n"
+        "try:\n"
+        "    app(['motor', '-f', 'json'])\n"
+        "except SystemExit as e:\n"
+        "    assert e.code == 0, e.code\n"
+        "loaded = [m for m in sys.modules if m.startswith('asc_sizing.model.')]\n"
+        "loaded = sorted(m for m in loaded if m != 'asc_sizing.model.spec')\n"
+        "print(loaded, file=sys.stderr)\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.strip() == "[]"

@@ -9,9 +9,10 @@ import math
 import numpy as np
 import pytest
 
+from asc_sizing import gear
 from asc_sizing.engine import holding, rate, roll, stiffness
-from asc_sizing.engine.sheet import build_sheet
 from asc_sizing.engine.torques import actuator_torques, torques_at
+from asc_sizing.sheet.build import build_sheet
 from asc_sizing.spec.loader import load_config
 
 DEG = math.pi / 180
@@ -57,7 +58,7 @@ def test_eq19_paper_right_hand_side():
 
 
 def test_eq16_and_eq18():
-    assert holding.active_torque_from_motor(0.73, 200, 5.0) == pytest.approx(730.0)
+    assert gear.active_torque_from_motor(0.73, 200, 5.0) == pytest.approx(730.0)
     assert holding.reduced_holding_motor_torque(0.73, 0.51, 6.0) == pytest.approx(6.0 / 2.686, rel=1e-3)
 
 

@@ -1,4 +1,4 @@
-"""Bench data against the requirement sheet: readers, extraction, identification, verdict, gate.
+"""Bench data: readers, extraction and parameter identification.
 
 Paper Sec. 2.2.4 (Table 4, Figs. 14-16) and Sec. 3.3; file formats in docs/bench-data.md, the CI
 gate in docs/ci.md. Everything is SI.
@@ -27,51 +27,66 @@ Identification
   torque, current, voltage)``, ``fit_motor_electrical(voltage, current, omega, di_dt, L)``; each
   ``fit_*`` returns ``Fit(values, se, fixed, rms, ...)``.
 
-Verdict and gate
-
-* ``run_check(cfg, path, raw, bench, strict=False, model=True)`` -> ``CheckReport``;
-  ``evaluate(sheet, cfg, measurements)``, ``judge(requirement, measurement, condition)``;
-* ``run_diff(base, new, bench=None, strict=False)`` -> ``DiffReport`` (``REV:path`` through git).
+The package reads and extracts; judging the data against the requirement sheet (``asc check``)
+and the spec-change gate (``asc diff``) belong to the sheet layer.
 
 Imports are lazy: ``import asc_sizing.bench`` loads nothing heavy until a name is used.
 """
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from asc_sizing._lazy import lazy_exports
 
-_EXPORTS = {
-    "read_bench": "readers",
-    "read_summary": "readers",
-    "read_trace": "readers",
-    "Measurement": "types",
-    "Trace": "types",
-    "load_bench": "check",
-    "run_check": "check",
-    "BenchData": "check",
-    "Extracted": "extract",
-    "torque_rate_max": "extract",
-    "torque_at_current_limit": "extract",
-    "fit_stiffness": "extract",
-    "sine_response": "extract",
-    "frequency_at_phase_lag": "extract",
-    "noise_sigma": "extract",
-    "step_index": "extract",
-    "baseline": "extract",
-    "local_slope": "extract",
-    "Fit": "identify",
-    "StepRecord": "identify",
-    "fit_gear_loss": "identify",
-    "fit_gear_loss_model": "identify",
-    "gear_loss_for_torque": "identify",
-    "fit_motor_electrical": "identify",
-    "CheckReport": "verdict",
-    "RequirementCheck": "verdict",
-    "evaluate": "verdict",
-    "judge": "verdict",
-    "DiffReport": "diff",
-    "run_diff": "diff",
-}
+if TYPE_CHECKING:
+    from asc_sizing.bench.check import BenchData as BenchData
+    from asc_sizing.bench.check import load_bench as load_bench
+    from asc_sizing.bench.extract import Extracted as Extracted
+    from asc_sizing.bench.extract import baseline as baseline
+    from asc_sizing.bench.extract import fit_stiffness as fit_stiffness
+    from asc_sizing.bench.extract import frequency_at_phase_lag as frequency_at_phase_lag
+    from asc_sizing.bench.extract import local_slope as local_slope
+    from asc_sizing.bench.extract import noise_sigma as noise_sigma
+    from asc_sizing.bench.extract import sine_response as sine_response
+    from asc_sizing.bench.extract import step_index as step_index
+    from asc_sizing.bench.extract import torque_at_current_limit as torque_at_current_limit
+    from asc_sizing.bench.extract import torque_rate_max as torque_rate_max
+    from asc_sizing.bench.identify import Fit as Fit
+    from asc_sizing.bench.identify import StepRecord as StepRecord
+    from asc_sizing.bench.identify import fit_gear_loss as fit_gear_loss
+    from asc_sizing.bench.identify import fit_gear_loss_model as fit_gear_loss_model
+    from asc_sizing.bench.identify import fit_motor_electrical as fit_motor_electrical
+    from asc_sizing.bench.identify import gear_loss_for_torque as gear_loss_for_torque
+    from asc_sizing.bench.readers import read_bench as read_bench
+    from asc_sizing.bench.readers import read_summary as read_summary
+    from asc_sizing.bench.readers import read_trace as read_trace
+    from asc_sizing.bench.types import Measurement as Measurement
+    from asc_sizing.bench.types import Trace as Trace
 
-__all__ = sorted(_EXPORTS)
-__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
+__all__ = [
+    "BenchData",
+    "Extracted",
+    "Fit",
+    "Measurement",
+    "StepRecord",
+    "Trace",
+    "baseline",
+    "fit_gear_loss",
+    "fit_gear_loss_model",
+    "fit_motor_electrical",
+    "fit_stiffness",
+    "frequency_at_phase_lag",
+    "gear_loss_for_torque",
+    "load_bench",
+    "local_slope",
+    "noise_sigma",
+    "read_bench",
+    "read_summary",
+    "read_trace",
+    "sine_response",
+    "step_index",
+    "torque_at_current_limit",
+    "torque_rate_max",
+]
+__getattr__, __dir__ = lazy_exports(__name__, __file__, globals())

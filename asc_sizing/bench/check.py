@@ -1,4 +1,7 @@
-"""``asc check`` as a function: read bench files, extract, judge against the sheet."""
+"""Bench files of one ``asc check`` run: read, expand, analyse traces, pool the sine points.
+
+Judging against the requirement sheet belongs to the sheet layer (``asc check``).
+"""
 
 from __future__ import annotations
 
@@ -8,7 +11,6 @@ from pathlib import Path
 
 from asc_sizing.bench.traces import SinePoint, TraceReport, analyse_trace
 from asc_sizing.bench.types import Measurement, Trace
-from asc_sizing.bench.verdict import CheckReport, evaluate
 from asc_sizing.spec.loader import InputError, Problem
 
 PHASE_LAG_TARGET = 45.0  # Fig. 16: response frequency at 45 deg phase lag [deg]
@@ -97,30 +99,3 @@ def response_summaries(reports) -> tuple[ResponseSummary, ...]:
         f45, note = frequency_at_phase_lag([p.frequency for p in ok], [p.lag for p in ok], PHASE_LAG_TARGET)
         out.append(ResponseSummary(actuator, tuple(points), f45, note))
     return tuple(out)
-
-
-def run_check(
-    cfg, config_path: str, raw: bytes, bench: BenchData, strict: bool = False, model: bool = True
-) -> CheckReport:
-    """Build the sheet of ``cfg`` and judge ``bench`` against it; with ``model``, also identify
-    the gear (and motor) constants and compare the transient model with the records
-    (:mod:`asc_sizing.bench.model_check`)."""
-    from asc_sizing.engine.sheet import build_sheet
-
-    sheet = build_sheet(cfg, config_path, raw, strict=strict)
-    rows = evaluate(sheet, cfg, list(bench.measurements))
-    identification = None
-    if model:
-        from asc_sizing.bench.model_check import identify_all
-
-        identification = identify_all(cfg, bench) or None
-    return CheckReport(
-        config_path=sheet.config_path,
-        config_sha256=sheet.config_sha256,
-        bench_files=tuple(Path(f).as_posix() for f in bench.files),
-        rows=tuple(rows),
-        strict=strict,
-        traces=bench.reports,
-        response=response_summaries(bench.reports),
-        identification=identification,
-    )

@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.gear import loss_constant_from_drive
+
 
 @dataclass(frozen=True)
 class Fit:
@@ -47,7 +49,7 @@ def fit_gear_loss(current, torque, n, K_t, eta_p=None, torque_se=None) -> Fit:
     """Gear loss constant (and forward efficiency) from output torques at known motor currents.
 
     With the gear turning forward and the motor driving (Table 5, first row) Eq. (28) gives the
-    output torque ``T = n*(eta_p*K_t*i - tau_b)`` (:func:`asc_sizing.model._gear.push_threshold`
+    output torque ``T = n*(eta_p*K_t*i - tau_b)`` (:func:`asc_sizing.gear.output_torque_from_motor`
     solved for ``tau_f``). With currents spread over a range both ``eta_p`` and ``tau_b`` follow
     from a straight line of ``T/n`` against ``K_t*i``; with one current, or when ``eta_p`` is
     given, only ``tau_b``. The relation is quasi-static: rotor inertia and the kinetic energy a
@@ -86,7 +88,7 @@ def fit_gear_loss(current, torque, n, K_t, eta_p=None, torque_se=None) -> Fit:
     else:
         if eta_p is None:
             raise ValueError("one motor current identifies tau_b only: give eta_p, or points at two currents or more")
-        tb = eta_p * x - y
+        tb = loss_constant_from_drive(x, T, n, eta_p)
         values = {"eta_p": float(eta_p), "tau_b": float(tb.mean())}
         if tb.size > 1:
             s = float(tb.std(ddof=1) / math.sqrt(tb.size))

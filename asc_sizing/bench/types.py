@@ -8,18 +8,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from asc_sizing.requirements import REQUIREMENTS
+
 # requirement id -> SI unit of the measured value (the sheet's ids, Table 2)
-MEASURED_UNITS: dict[str, str] = {
-    "torque": "N*m",
-    "torque_rate": "N*m/s",
-    "total_stiffness": "N*m/rad",
-    "diameter": "m",
-    "length": "m",
-}
+MEASURED_UNITS: dict[str, str] = {d.id: d.si_unit for d in REQUIREMENTS.values()}
 # requirement id -> (SI unit, name) of its numeric test condition
 CONDITION_UNITS: dict[str, tuple[str, str]] = {
-    "torque": ("A", "current"),
-    "torque_rate": ("V", "voltage"),
+    d.id: (d.condition_unit, d.condition) for d in REQUIREMENTS.values() if d.condition is not None
 }
 ACTUATORS = ("front", "rear")
 

@@ -2,32 +2,16 @@
 
 from __future__ import annotations
 
-from enum import Enum
 from pathlib import Path
 
 import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
-
-class ReportFormat(str, Enum):
-    table = "table"
-    json = "json"
-    markdown = "markdown"
-    junit = "junit"
-
-
-def _renderers():
-    from asc_sizing.render import bench_check, junit
-
-    return {
-        "table": bench_check.render_table,
-        "json": bench_check.render_json,
-        "markdown": bench_check.render_markdown,
-        "junit": junit.render_check,
-    }
+CheckFormat = format_enum("check", "CheckFormat")
 
 
 def trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude) -> dict[str, str]:
@@ -50,7 +34,7 @@ TEST_HELP = "Test kind of traces that do not state it: voltage_step, current_lim
 def check(
     bench: list[Path] = typer.Argument(..., help="Bench files: Table 4 style summaries and/or recorded traces (CSV)."),
     config: Path = typer.Option(None, "--config", "-c", help="Spec YAML. Omitted: the embedded reference vehicle."),
-    fmt: ReportFormat = typer.Option(ReportFormat.table, "--format", "-f", help="Output format."),
+    fmt: CheckFormat = typer.Option(CheckFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(False, "--strict", help="A requirement without bench evidence fails."),
     test: str = typer.Option(None, "--test", help=TEST_HELP),
@@ -64,7 +48,8 @@ def check(
     ),
 ) -> None:
     """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
-    from asc_sizing.bench.check import load_bench, run_check
+    from asc_sizing.bench.check import load_bench
+    from asc_sizing.sheet.check import run_check
     from asc_sizing.spec.loader import load_config
 
     defaults = trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude)
@@ -74,5 +59,5 @@ def check(
     except InputError as err:
         input_error(err)
     report = run_check(cfg, path, raw, data, strict=strict, model=model)
-    emit(report, fmt, output, _renderers())
+    emit("check", report, fmt, output)
     raise typer.Exit(EXIT_PASS if report.passed else EXIT_FAIL)

@@ -12,15 +12,17 @@ from typing import NoReturn
 
 import typer
 
+from asc_sizing.render.registry import render
 from asc_sizing.spec.loader import InputError
 
 EXIT_PASS, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
 
 
-class Format(str, Enum):
-    table = "table"
-    json = "json"
-    markdown = "markdown"
+class Axle(str, Enum):
+    """The ``--axle`` choices of the commands."""
+
+    front = "front"
+    rear = "rear"
 
 
 def input_error(err: InputError) -> NoReturn:
@@ -76,10 +78,10 @@ def print_rich(renderable) -> None:
     Console().print(renderable)
 
 
-def emit(result, fmt: Format, output: Path | None, renderers) -> None:
-    """Render ``result`` with ``renderers[fmt]`` and write it. A ``table`` renderer returns a rich
-    renderable; the others return text."""
-    produced = renderers[fmt.value](result)
+def emit(kind: str, result, fmt: Enum, output: Path | None) -> None:
+    """Render ``result`` (a result of ``kind``, see :mod:`asc_sizing.render.registry`) in ``fmt``
+    and write it. A ``table`` renderer returns a rich renderable; the others return text."""
+    produced = render(kind, fmt.value, result)
     if isinstance(produced, str):
         write_output(produced, output)
     elif output is None or str(output) == "-":

@@ -7,20 +7,11 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.check import ReportFormat
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
-
-def _renderers():
-    from asc_sizing.render import bench_diff, junit
-
-    return {
-        "table": bench_diff.render_table,
-        "json": bench_diff.render_json,
-        "markdown": bench_diff.render_markdown,
-        "junit": junit.render_diff,
-    }
+DiffFormat = format_enum("diff", "DiffFormat")
 
 
 @app.command("diff")
@@ -32,7 +23,7 @@ def diff(
     bench: list[Path] = typer.Option(
         None, "--bench", "-b", help="Bench file whose evidence must still cover the spec."
     ),
-    fmt: ReportFormat = typer.Option(ReportFormat.table, "--format", "-f", help="Output format."),
+    fmt: DiffFormat = typer.Option(DiffFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(
         False, "--strict", help="Warnings fail the new spec; a tightened requirement needs evidence."
@@ -44,12 +35,12 @@ def diff(
     covered by the bench evidence given with --bench.
     """
     from asc_sizing.bench.check import load_bench
-    from asc_sizing.bench.diff import run_diff
+    from asc_sizing.sheet.diff import run_diff
 
     try:
         data = load_bench(bench) if bench else None
         report = run_diff(base, new, data, strict=strict)
     except InputError as err:
         input_error(err)
-    emit(report, fmt, output, _renderers())
+    emit("diff", report, fmt, output)
     raise typer.Exit(EXIT_PASS if report.passed else EXIT_FAIL)

@@ -3,25 +3,16 @@
 from __future__ import annotations
 
 import hashlib
-from enum import Enum
 from pathlib import Path
 
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error, usage_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Axle, emit, input_error, usage_error
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
-
-class Axle(str, Enum):
-    front = "front"
-    rear = "rear"
-
-
-def _renderers():
-    from asc_sizing.render import motor_json, motor_markdown, motor_table
-
-    return {"table": motor_table.render, "json": motor_json.render, "markdown": motor_markdown.render}
+MotorFormat = format_enum("motor", "MotorFormat")
 
 
 @app.command("motor")
@@ -33,7 +24,7 @@ def motor(
     poles: int = typer.Option(
         None, "--poles", help="Magnet poles of the magnet-arc study. Default: the spec motor's 2 x pole_pairs."
     ),
-    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    fmt: MotorFormat = typer.Option(MotorFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
     plot: Path = typer.Option(
         None, "--plot", help="Also draw Figs. 12 and 13 into FILE.png or FILE.svg (needs matplotlib)."
@@ -45,16 +36,15 @@ def motor(
         usage_error(f"--poles must be an even number >= 4, got {poles}")
     if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
         usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
-    from asc_sizing.engine.sheet import build_sheet
     from asc_sizing.motor.study import motor_study
+    from asc_sizing.sheet.build import torque_requirement
     from asc_sizing.spec.loader import load_config
 
     try:
         cfg, path, raw = load_config(config)
     except InputError as err:
         input_error(err)
-    sheet = build_sheet(cfg, path, raw)
-    T_a = sheet.actuator(axle.value).requirement("torque").value
+    T_a = torque_requirement(cfg, axle.value).value  # the engine's torque row: no transient model
     study = motor_study(
         cfg, axle.value, T_a, config_path=path, config_sha256=hashlib.sha256(raw).hexdigest(), study_poles=poles
     )
@@ -65,5 +55,5 @@ def motor(
             save_plot(study, plot)
         except PlotError as exc:
             usage_error(str(exc))
-    emit(study, fmt, output, _renderers())
+    emit("motor", study, fmt, output)
     raise typer.Exit(EXIT_PASS if study.passed else EXIT_FAIL)

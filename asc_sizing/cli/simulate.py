@@ -11,7 +11,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_PASS, input_error, print_rich, render_rich, usage_error, write_output
+from asc_sizing.cli.common import EXIT_PASS, Axle, input_error, print_rich, render_rich, usage_error, write_output
 from asc_sizing.spec.loader import InputError
 
 
@@ -19,11 +19,6 @@ class Scenario(str, Enum):
     step = "step"
     sine = "sine"
     hold = "hold"
-
-
-class Axle(str, Enum):
-    front = "front"
-    rear = "rear"
 
 
 class SummaryFormat(str, Enum):
@@ -130,8 +125,8 @@ def simulate(
 
     import numpy as np
 
-    from asc_sizing.model import report
     from asc_sizing.model.params import ActuatorParams
+    from asc_sizing.render import simulate as report
 
     params = ActuatorParams.from_config(cfg, axle.value)
     s = cfg.simulation

@@ -7,14 +7,11 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
-
-def _renderers():
-    from asc_sizing.render import sheet_json, sheet_markdown, sheet_table
-
-    return {"table": sheet_table.render, "json": sheet_json.render, "markdown": sheet_markdown.render}
+SheetFormat = format_enum("sheet", "SheetFormat")
 
 
 @app.command("size")
@@ -22,14 +19,14 @@ def size(
     config: Path = typer.Argument(
         None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
     ),
-    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    fmt: SheetFormat = typer.Option(SheetFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
-    from asc_sizing.engine.sheet import build_sheet
+    from asc_sizing.sheet.build import build_sheet
     from asc_sizing.spec.loader import load_config
 
     try:
@@ -37,5 +34,5 @@ def size(
     except InputError as err:
         input_error(err)
     sheet = build_sheet(cfg, path, raw, strict=strict)
-    emit(sheet, fmt, output, _renderers())
+    emit("sheet", sheet, fmt, output)
     raise typer.Exit(EXIT_PASS if sheet.passed else EXIT_FAIL)

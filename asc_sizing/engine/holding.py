@@ -1,20 +1,9 @@
-"""Holding torque from the gear's reverse efficiency: Eqs. (16)-(19), Sec. 2.1.3-2.1.4."""
+"""Holding torque from the gear's reverse efficiency: Eqs. (17)-(19), Sec. 2.1.3-2.1.4.
+
+Eq. (16), the forward drive, is :func:`asc_sizing.gear.active_torque_from_motor`.
+"""
 
 from __future__ import annotations
-
-
-def active_torque_from_motor(eta_p, n, tau_m):
-    """Actuator torque the motor drives forward: Eq. (16), ``m_af1 = eta_p*n*tau_m``.
-
-    Parameters
-    ----------
-    eta_p : forward gear efficiency [-];  n : reduction ratio [-];  tau_m : motor torque [N*m]
-
-    Returns
-    -------
-    m_af1 : actuator torque [N*m]
-    """
-    return eta_p * n * tau_m
 
 
 def holding_torque_magnification(eta_p, eta_n):

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-G0 = 9.80665  # standard gravity [m/s^2]
+from asc_sizing.constants import G0
 
 
 def passive_roll_gradient(W_s, h_s, K_phi_f, K_phi_r, g=G0):

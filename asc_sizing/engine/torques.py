@@ -6,8 +6,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.constants import G0
 from asc_sizing.engine import roll
-from asc_sizing.spec.models import G0, TargetSpec, VehicleSpec
+from asc_sizing.spec.models import TargetSpec, VehicleSpec
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ and ``q = tau_f/n = k_out*theta/n**2`` [N*m], the bar torque referred to the mot
 ``theta = q/kappa``, ``kappa = k_out/n**2``; output angle ``theta/n``; output torque ``n*q``).
 Over one step of length ``dt`` the drive voltage ``u`` is held constant (the drive is sampled,
 like a digital controller). While the rotor turns in direction ``s`` the gear's load on the
-motor is the threshold of that direction (:func:`~asc_sizing.model._gear.turning_threshold`),
+motor is the threshold of that direction (:func:`~asc_sizing.gear.turning_threshold`),
 which is linear in ``q`` on each branch of Table 5:
 ``tau_w = g*(q + s*tau_b)`` with ``g = 1/eta_p`` while the motor drives the bar
 (``s*q + tau_b >= 0``) and ``g = eta_n`` while the bar drives the motor. On a branch the model
@@ -23,7 +23,7 @@ step size is therefore set only by the events the step cannot resolve: changes o
 and of stick/slip, the current limit, and the sampling of the controller. The default steps
 come from the convergence study in ``benchmarks/model_bench.py`` (docs/simulate.md).
 
-Gear modes (Table 5 with the stuck band of :mod:`asc_sizing.model._gear`):
+Gear modes (Table 5 with the stuck band of :mod:`asc_sizing.gear`):
 
 * turning (``omega != 0``): branch and direction as above, taken at the start of the step;
 * stuck (``omega == 0``): the rotor stays put while the motor torque ``K_t*i`` lies inside
@@ -52,7 +52,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from asc_sizing.model._gear import turning_threshold
+from asc_sizing.gear import turning_threshold
 from asc_sizing.model._motor import rotor_frame_system
 from asc_sizing.model.params import ActuatorParams
 

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.gear import backdrive_threshold, push_threshold
 from asc_sizing.model._bench import (
     _flat_batch,
     _hold_batch,
@@ -37,7 +38,6 @@ from asc_sizing.model._bench import (
     sweep_grid,
 )
 from asc_sizing.model._control import BenchController, VoltageStep
-from asc_sizing.model._gear import backdrive_threshold, push_threshold
 from asc_sizing.model._integrator import Energy, Run, discretize, energy, integrate, step_energies
 from asc_sizing.model._motor import commutated_currents
 from asc_sizing.model.params import ActuatorParams

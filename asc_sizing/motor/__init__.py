@@ -4,8 +4,8 @@ Modules: :mod:`~asc_sizing.motor.spec` (design assumptions of the config),
 :mod:`~asc_sizing.motor.winding` (slot/pole rules, winding factor), :mod:`~asc_sizing.motor.field`
 (magnet field, Carter coefficient, slot permeance), :mod:`~asc_sizing.motor.sizing` (candidate
 sizing and selection, Fig. 12), :mod:`~asc_sizing.motor.inertia`, :mod:`~asc_sizing.motor.cogging`
-(Fig. 13), :mod:`~asc_sizing.motor.study` (everything for one actuator) and
-:mod:`~asc_sizing.motor.checks` (the ``motor_fit`` check of the requirement sheet).
+(Fig. 13) and :mod:`~asc_sizing.motor.study` (everything for one actuator). The
+requirement sheet's ``motor_fit`` check is built on :mod:`~asc_sizing.motor.sizing`.
 
 The package import stays light (the spec schema imports :mod:`~asc_sizing.motor.spec`); the
 public functions below load their module, and numpy, on first use.
@@ -13,19 +13,28 @@ public functions below load their module, and numpy, on first use.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from asc_sizing._lazy import lazy_exports
 
-_EXPORTS = {
-    "MotorDesignSpec": "spec",
-    "motor_checks": "checks",
-    "motor_study": "study",
-    "MotorStudy": "study",
-    "size_candidates": "sizing",
-    "select_candidate": "sizing",
-    "motor_torque_required": "sizing",
-    "torque_constant_required": "sizing",
-    "MotorCandidate": "sizing",
-}
+if TYPE_CHECKING:
+    from asc_sizing.motor.sizing import MotorCandidate as MotorCandidate
+    from asc_sizing.motor.sizing import motor_torque_required as motor_torque_required
+    from asc_sizing.motor.sizing import select_candidate as select_candidate
+    from asc_sizing.motor.sizing import size_candidates as size_candidates
+    from asc_sizing.motor.sizing import torque_constant_required as torque_constant_required
+    from asc_sizing.motor.spec import MotorDesignSpec as MotorDesignSpec
+    from asc_sizing.motor.study import MotorStudy as MotorStudy
+    from asc_sizing.motor.study import motor_study as motor_study
 
-__all__ = sorted(_EXPORTS)
-__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
+__all__ = [
+    "MotorCandidate",
+    "MotorDesignSpec",
+    "MotorStudy",
+    "motor_study",
+    "motor_torque_required",
+    "select_candidate",
+    "size_candidates",
+    "torque_constant_required",
+]
+__getattr__, __dir__ = lazy_exports(__name__, __file__, globals())

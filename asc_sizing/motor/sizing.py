@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.gear import motor_torque_for_output
 from asc_sizing.motor import field, winding
 from asc_sizing.motor.inertia import rotor_inertia
 from asc_sizing.motor.spec import MotorDesignSpec
@@ -53,7 +54,7 @@ def motor_torque_required(T_a, n, eta_p, tau_b=0.0):
     -------
     tau_m : float  required motor torque [N*m] (4.007 N*m for 585 N*m, n = 200, eta_p = 0.73)
     """
-    return (T_a / n + tau_b) / eta_p
+    return motor_torque_for_output(T_a, n, eta_p, tau_b)
 
 
 def torque_constant_required(tau_m, I_max):

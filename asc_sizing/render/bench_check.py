@@ -8,9 +8,9 @@ from __future__ import annotations
 import json
 
 from asc_sizing import __version__
-from asc_sizing.bench.verdict import CheckReport, Evidence, RequirementCheck
 from asc_sizing.render.numbers import fmt, jsonable
 from asc_sizing.render.sheet_text import requirement_text
+from asc_sizing.sheet.verdict import CheckReport, Evidence, RequirementCheck
 
 STATUS_WORD = {"pass": "PASS", "fail": "FAIL", "not_verified": "not verified", "unusable": "unusable"}
 STATUS_MARK = {"pass": "✅ pass", "fail": "❌ fail", "not_verified": "⚠️ not verified", "unusable": "unusable"}
@@ -50,7 +50,7 @@ def row_status(r: RequirementCheck, strict: bool) -> str:
 def required_text(q) -> str:
     """``Min. 585 N*m at 40 A``: the effective requirement with its unit and numeric condition."""
     text = f"{requirement_text(q)} {q.unit}"
-    return f"{text} {q.condition}" if q.condition.startswith("at ") else text
+    return f"{text} {q.condition.text}" if q.condition is not None else text
 
 
 def margin_text(mg: float | None, pct: float | None, unit: str) -> str:
@@ -116,7 +116,7 @@ def _row_dict(r: RequirementCheck, strict: bool) -> dict:
         "required": q.value,
         "tolerance": q.tolerance,
         "unit": q.unit,
-        "condition": q.condition,
+        "condition": q.condition_text,
         "status": row_status(r, strict),
         "measured": r.measured,
         "uncertainty": r.decisive.uncertainty if r.decisive else None,
@@ -235,7 +235,7 @@ def render_markdown(report: CheckReport) -> str:
     for r in report.rows:
         q = r.requirement
         out.append(
-            f"| {r.actuator} | {q.label} | {requirement_text(q)} {q.unit} | {_md(q.condition)} | "
+            f"| {r.actuator} | {q.label} | {requirement_text(q)} {q.unit} | {_md(q.condition_text)} | "
             f"{measured_text(r.decisive, q.unit)} | {margin_text(r.margin, r.margin_pct, q.unit)} | "
             f"{STATUS_MARK[row_status(r, report.strict)]} |"
         )

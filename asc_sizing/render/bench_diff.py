@@ -8,9 +8,10 @@ from __future__ import annotations
 import json
 
 from asc_sizing import __version__
-from asc_sizing.bench.diff import DiffReport, RequirementChange, coverage_text, requirement_text
 from asc_sizing.render.bench_check import plain
 from asc_sizing.render.numbers import fmt, jsonable
+from asc_sizing.sheet.diff import DiffReport, RequirementChange, coverage_text
+from asc_sizing.sheet.wording import requirement_line
 
 _DIR_STYLE = {"tightened": "bold yellow", "loosened": "cyan", "added": "bold yellow", "removed": "cyan"}
 
@@ -18,7 +19,7 @@ _DIR_STYLE = {"tightened": "bold yellow", "loosened": "cyan", "added": "bold yel
 def _req_dict(r) -> dict | None:
     if r is None:
         return None
-    return {"value": r.value, "tolerance": r.tolerance, "kind": r.kind, "unit": r.unit, "condition": r.condition}
+    return {"value": r.value, "tolerance": r.tolerance, "kind": r.kind, "unit": r.unit, "condition": r.condition_text}
 
 
 def _cov_dict(cov) -> dict | None:
@@ -78,7 +79,7 @@ def render_json(report: DiffReport) -> str:
 
 
 def _old_new(c: RequirementChange) -> tuple[str, str]:
-    return (requirement_text(c.old) if c.old else "-", requirement_text(c.new) if c.new else "-")
+    return (requirement_line(c.old) if c.old else "-", requirement_line(c.new) if c.new else "-")
 
 
 def _delta(c: RequirementChange) -> str:

@@ -65,7 +65,7 @@ def _check_case(r, strict: bool, prefix: str) -> Case:
     from asc_sizing.render.bench_check import margin_text, measured_text, row_status
 
     q = r.requirement
-    required = f"{requirement_text(q)} {q.unit} ({q.condition})"
+    required = f"{requirement_text(q)} {q.unit} ({q.condition_text})"
     st = row_status(r, strict)
     lines = [f"required {required}"]
     if r.decisive is not None:
@@ -89,7 +89,7 @@ def _check_case(r, strict: bool, prefix: str) -> Case:
 
 
 def render_check(report) -> str:
-    """JUnit XML of an ``asc check`` report (:class:`~asc_sizing.bench.verdict.CheckReport`)."""
+    """JUnit XML of an ``asc check`` report (:class:`~asc_sizing.sheet.verdict.CheckReport`)."""
     suites = []
     for actuator in dict.fromkeys(r.actuator for r in report.rows):
         cases = [_check_case(r, report.strict, "asc.check") for r in report.rows if r.actuator == actuator]
@@ -99,7 +99,7 @@ def render_check(report) -> str:
 
 
 def render_diff(report) -> str:
-    """JUnit XML of an ``asc diff`` report (:class:`~asc_sizing.bench.diff.DiffReport`): one case
+    """JUnit XML of an ``asc diff`` report (:class:`~asc_sizing.sheet.diff.DiffReport`): one case
     per requirement, plus one per actuator for the new spec's own checks."""
     suites = []
     for actuator in dict.fromkeys(c.actuator for c in report.changes):

@@ -7,11 +7,11 @@ import json
 import math
 
 from asc_sizing import __version__
+from asc_sizing.constants import DEG_PER_RAD
 from asc_sizing.motor.study import MotorStudy
 from asc_sizing.render.numbers import jsonable
 
 MM = 1e3
-DEG = 180.0 / math.pi
 
 
 def _num(x: float | None, scale: float = 1.0) -> float | None:
@@ -51,7 +51,7 @@ def candidate_dict(c, selected: bool) -> dict:
 
 
 def arc_dict(a) -> dict:
-    pitch = a.pole_pitch * DEG
+    pitch = a.pole_pitch * DEG_PER_RAD
     return {
         "slots": a.slots,
         "poles": a.poles,

@@ -3,14 +3,13 @@ torque against magnet arc (Fig. 13). matplotlib is an optional extra, imported h
 
 from __future__ import annotations
 
-import math
 import os
 import tempfile
 from pathlib import Path
 
+from asc_sizing.constants import DEG_PER_RAD
 from asc_sizing.motor.study import MotorStudy
 
-DEG = 180.0 / math.pi
 FORMATS = (".png", ".svg")
 
 
@@ -57,7 +56,7 @@ def save_plot(s: MotorStudy, path: Path) -> None:
 
     a = s.arc_study
     if a is not None:
-        pitch = a.pole_pitch * DEG
+        pitch = a.pole_pitch * DEG_PER_RAD
         ax2.plot([r * pitch for r in a.ratios], a.peak_cogging, "-", label="peak cogging torque")
         ax2.plot(
             [a.optimum_ratio * pitch],

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import math
 
+from asc_sizing.constants import DEG_PER_RAD
 from asc_sizing.motor.study import MotorStudy
 from asc_sizing.render.numbers import fmt
-
-DEG = 180.0 / math.pi
 
 # (heading, unit, getter) of the two candidate tables: the data of Fig. 12
 STATOR_COLUMNS = (
@@ -100,7 +99,7 @@ def summary_lines(s: MotorStudy) -> list[str]:
     if a is None:
         out.append(s.arc_study_note)
         return out
-    deg = a.pole_pitch * DEG
+    deg = a.pole_pitch * DEG_PER_RAD
     line = (
         f"Magnet arc ({a.slots}/{a.poles}, h_m = {a.magnet_thickness * 1e3:.3g} mm, {a.cogging_periods} cogging "
         f"periods/rev): least peak cogging {fmt(a.optimum_cogging)} N*m at {a.optimum_ratio * deg:.2f} deg "

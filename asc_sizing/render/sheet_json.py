@@ -21,7 +21,7 @@ def actuator_dict(a: ActuatorSheet) -> dict:
                 "value": r.value,
                 "unit": r.unit,
                 "tolerance": r.tolerance,
-                "condition": r.condition,
+                "condition": r.condition_text,
                 "source": r.source,
                 "basis": r.basis,
                 "override": r.override,

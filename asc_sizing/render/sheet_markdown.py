@@ -18,7 +18,9 @@ def render(sheet: Sheet) -> str:
         for r in a.requirements:
             req = requirement_text(r) + (" (override)" if r.override else "")
             src = r.source + (f"; override: {r.override_reason}" if r.override else "")
-            out.append(f"| {r.label} | {req} | {computed_text(r)} | {r.unit} | {_cell(r.condition)} | {_cell(src)} |")
+            out.append(
+                f"| {r.label} | {req} | {computed_text(r)} | {r.unit} | {_cell(r.condition_text)} | {_cell(src)} |"
+            )
         out += ["", "| Check | Result | Value | Limit | Unit | Detail |", "|---|---|---:|---:|---|---|"]
         for c in a.checks:
             v = "-" if c.value is None else f"{c.value:.4g}"

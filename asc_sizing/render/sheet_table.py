@@ -38,7 +38,7 @@ def render(sheet: Sheet):
         notes = Text()
         for k, r in enumerate(a.requirements, start=1):
             req = requirement_text(r) + (" ⚑" if r.override else "")
-            t.add_row(r.label, req, computed_text(r), r.unit, r.condition, f"[{k}]")
+            t.add_row(r.label, req, computed_text(r), r.unit, r.condition_text, f"[{k}]")
             notes.append(f"[{k}] ", style="bold")
             notes.append(r.source)
             b = basis_text(r)

@@ -10,11 +10,10 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from asc_sizing.constants import G0
 from asc_sizing.model.spec import SimulationSpec
 from asc_sizing.motor.spec import MotorDesignSpec
 from asc_sizing.spec.quantity import Q
-
-G0 = 9.80665  # standard gravity [m/s^2]
 
 
 class _Model(BaseModel):

@@ -1,17 +1,18 @@
-"""Model checks for the requirement sheet (``asc size``): the transient model's torque rate,
-torque at the current limit, 45-degree response frequency and holding-current ratio.
+"""The transient model's figures for the requirement sheet, from one batch run of both axles.
 
-All four come from one batch run of both axles (voltage steps, a sine sweep and the hold
-scenario share the run, :func:`model_results`), so the default ``asc size`` stays fast.
+Torque rate, torque at the current limit, 45-degree response frequency and holding-current
+ratio: voltage steps, a sine sweep and the hold scenario share one run (:func:`model_results`),
+so the default ``asc size`` stays fast. The sheet layer judges them; this module knows
+nothing of the sheet.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.gear import output_torque_from_motor
 from asc_sizing.model._bench import (
     _hold_batch,
     _hold_currents,
@@ -28,7 +29,6 @@ from asc_sizing.model._bench import (
 )
 from asc_sizing.model.params import ActuatorParams
 from asc_sizing.model.spec import SimulationSpec
-from asc_sizing.sheet import Check, Requirement, ge_word
 
 
 @dataclass(frozen=True)
@@ -115,7 +115,7 @@ def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: Simu
         torque_rate=rate,
         torque=torque,
         at_current_limit=at_limit,
-        torque_static=pf.n * (pf.eta_p * pf.K_t * pf.I_max - pf.tau_b),
+        torque_static=output_torque_from_motor(pf.K_t * pf.I_max, pf.n, pf.eta_p, pf.tau_b),
         phase_45deg_frequency=np.atleast_1d(f45),
         holding_current=np.atleast_2d(i_hold),
         holding_current_ratio=np.atleast_1d((i_hold[..., 1] / i_hold[..., 0]).ravel()),
@@ -131,102 +131,12 @@ def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: Simu
 
 
 def config_model_results(cfg) -> ModelResults:
-    """Model results of both axles of ``cfg`` in one batch (what :func:`model_checks` judges).
+    """Model results of both axles of ``cfg`` in one batch (what the sheet's model checks judge).
 
-    The sheet builder calls this once per config and hands the result to each axle's
-    :func:`model_checks`.
+    The sheet builder calls this once per config and hands the result to each axle's checks.
     """
     from asc_sizing.spec.models import AXLES
 
     settings = getattr(cfg, "simulation", None) or SimulationSpec()
     params = ActuatorParams.stack([ActuatorParams.from_config(cfg, a) for a in AXLES])
     return model_results(params, AXLES, settings)
-
-
-def _g(x: float) -> str:
-    return "n/a" if x is None or not math.isfinite(x) else f"{x:.4g}"
-
-
-def model_checks(
-    cfg, axle: str, requirements: dict[str, Requirement], results: ModelResults | None = None
-) -> list[Check]:
-    """The transient model's checks of one actuator for the requirement sheet.
-
-    ``requirements`` maps requirement ids to rows; ``"torque"`` [N*m] and ``"torque_rate"``
-    [N*m/s] are used (their effective ``value``). ``results`` is the batch of both axles from
-    :func:`config_model_results`; without it the batch is run here.
-
-    Returns
-    -------
-    list of Check
-        ``torque_rate_model`` and ``torque_model`` (required), ``response_45deg`` and
-        ``holding_current_ratio`` (info).
-    """
-    res = results if results is not None else config_model_results(cfg)
-    j = res.axles.index(axle)
-    checks: list[Check] = []
-    rate_req = requirements["torque_rate"].value
-    rate = float(res.torque_rate[j])
-    checks.append(
-        Check(
-            id="torque_rate_model",
-            passed=rate >= rate_req,
-            value=rate,
-            limit=rate_req,
-            unit="N*m/s",
-            detail=f"transient model, {_g(res.test_voltage[j])} V step with both bar ends fixed (Fig. 15): largest "
-            f"k_out*omega/n = {_g(rate)} N*m/s {ge_word(rate >= rate_req)} torque-rate requirement "
-            f"{_g(rate_req)} N*m/s",
-        )
-    )
-    T_req = requirements["torque"].value
-    T = float(res.torque[j])
-    where = (
-        "stalled at the current limit"
-        if bool(res.at_current_limit[j])
-        else "did not stall at the current limit (the supply voltage limits the current)"
-    )
-    checks.append(
-        Check(
-            id="torque_model",
-            passed=T >= T_req,
-            value=T,
-            limit=T_req,
-            unit="N*m",
-            detail=f"transient model, {_g(res.supply_voltage[j])} V step, {where}: output torque {_g(T)} N*m "
-            f"{ge_word(T >= T_req)} "
-            f"torque requirement {_g(T_req)} N*m (quasi-static n*(eta_p*K_t*I_max - tau_b) = "
-            f"{_g(res.torque_static[j])} N*m)",
-        )
-    )
-    f45 = float(res.phase_45deg_frequency[j])
-    checks.append(
-        Check(
-            id="response_45deg",
-            passed=None,
-            value=f45 if math.isfinite(f45) else None,
-            limit=None,
-            unit="Hz",
-            detail=f"transient model, +/-{_g(res.sine_amplitude)} N*m sine through the PID angle controller "
-            f"(poles at {_g(res.bandwidth)} Hz), voltage and current limits active (Fig. 16): the torque lags "
-            + (f"45 deg at {_g(f45)} Hz" if math.isfinite(f45) else "45 deg outside the swept frequency range"),
-            level="info",
-        )
-    )
-    i0, i1 = (float(x) for x in res.holding_current[j])
-    ratio = float(res.holding_current_ratio[j])
-    checks.append(
-        Check(
-            id="holding_current_ratio",
-            passed=None,
-            value=ratio if math.isfinite(ratio) else None,
-            limit=None,
-            unit="-",
-            detail=f"transient model, holding {_g(res.hold_torque)} N*m: {_g(i0)} A without and {_g(i1)} A with the "
-            f"current reduction (Sec. 3.5), ratio {_g(ratio)}; the bar began to slip at "
-            f"{_g(res.slip_current_ratio[j])} of the holding current, Eq. (18) gives eta_p*eta_n = "
-            f"{_g(res.eq18_ratio[j])}",
-            level="info",
-        )
-    )
-    return checks

@@ -1,4 +1,13 @@
-"""Strain-wave gear: torque transmission and direction-dependent loss (Sec. 3.3, Eqs. 28-31, Table 5).
+"""Strain-wave gear relations, one home for each: Eq. (16) and Sec. 3.3 (Eqs. 28-31, Table 5).
+
+The sizing engine, the transient model, the motor study and the bench identification all use
+these functions; none of them writes a gear relation of its own. Quasi-static forward drive
+(motor drives the load, Eq. 30 with Table 5 row 1):
+
+* :func:`active_torque_from_motor` - Eq. (16) without the loss constant, ``eta_p*n*tau_m``;
+* :func:`output_torque_from_motor` - with it, ``n*(eta_p*tau_w - tau_b)``;
+* :func:`motor_torque_for_output` - its inverse, ``(tau_f/n + tau_b)/eta_p``;
+* :func:`loss_constant_from_drive` - solved for the loss constant, ``eta_p*tau_w - tau_f/n``.
 
 Notation as in the paper: ``w`` wave generator (on the motor shaft), ``f`` flexspline (output,
 bar No. 1), ``c`` circular spline (housing, bar No. 2); ``omega_wc`` is the speed of the wave
@@ -248,3 +257,98 @@ def holds(tau_w, tau_f, n, eta_p, eta_n, tau_b):
     return (tau_w <= push_threshold(tau_f, n, eta_p, eta_n, tau_b)) & (
         tau_w >= backdrive_threshold(tau_f, n, eta_p, eta_n, tau_b)
     )
+
+
+def active_torque_from_motor(eta_p, n, tau_m):
+    """Actuator torque the motor drives forward: Eq. (16), ``m_af1 = eta_p*n*tau_m``.
+
+    Parameters
+    ----------
+    eta_p : array_like
+        Forward gear efficiency [-].
+    n : array_like
+        Reduction ratio [-].
+    tau_m : array_like
+        Motor torque [N*m].
+
+    Returns
+    -------
+    array_like
+        Actuator torque ``m_af1`` [N*m].
+    """
+    return eta_p * n * tau_m
+
+
+def output_torque_from_motor(tau_w, n, eta_p, tau_b):
+    """Output torque a forward-driving motor holds at rest: ``tau_f = n*(eta_p*tau_w - tau_b)``.
+
+    Eq. (30) with the forward row of Table 5 (Eq. 16 with the loss constant); with
+    ``tau_w = K_t*I_max`` it is the torque at the current limit.
+
+    Parameters
+    ----------
+    tau_w : array_like
+        Motor (wave-generator) torque [N*m].
+    n : array_like
+        Reduction ratio [-].
+    eta_p : array_like
+        Forward efficiency [-].
+    tau_b : array_like
+        Loss constant at the wave generator [N*m].
+
+    Returns
+    -------
+    array_like
+        Flexspline (output) torque [N*m].
+    """
+    return n * (eta_p * tau_w - tau_b)
+
+
+def motor_torque_for_output(tau_f, n, eta_p, tau_b=0.0):
+    """Motor torque that drives the output torque ``tau_f`` forward: ``(tau_f/n + tau_b)/eta_p``.
+
+    The inverse of :func:`output_torque_from_motor`; equal to :func:`push_threshold` while the
+    motor drives the load (``tau_f/n + tau_b >= 0``). With ``tau_b = 0`` it inverts Eq. (16).
+
+    Parameters
+    ----------
+    tau_f : array_like
+        Output (flexspline) torque [N*m].
+    n : array_like
+        Reduction ratio [-].
+    eta_p : array_like
+        Forward efficiency [-].
+    tau_b : array_like
+        Loss constant at the wave generator [N*m].
+
+    Returns
+    -------
+    array_like
+        Motor (wave-generator) torque [N*m] (4.007 N*m for 585 N*m, n = 200, eta_p = 0.73).
+    """
+    return (tau_f / n + tau_b) / eta_p
+
+
+def loss_constant_from_drive(tau_w, tau_f, n, eta_p):
+    """Loss constant that makes a forward drive of ``tau_w`` hold ``tau_f``: ``eta_p*tau_w - tau_f/n``.
+
+    :func:`output_torque_from_motor` solved for ``tau_b`` (Eq. 28, Table 5 row 1), as the bench
+    identification uses it.
+
+    Parameters
+    ----------
+    tau_w : array_like
+        Motor torque ``K_t*i`` [N*m].
+    tau_f : array_like
+        Measured output torque [N*m].
+    n : array_like
+        Reduction ratio [-].
+    eta_p : array_like
+        Forward efficiency [-].
+
+    Returns
+    -------
+    array_like
+        Loss constant ``tau_b`` [N*m].
+    """
+    return eta_p * tau_w - tau_f / n

@@ -17,8 +17,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from asc_sizing.bench.types import CONDITION_UNITS, Measurement
-from asc_sizing.sheet import Requirement, Sheet
-from asc_sizing.spec.models import Config
+from asc_sizing.sheet.types import Requirement, Sheet
 from asc_sizing.units import parse_unit
 
 CONDITION_RTOL = 0.02  # a stated condition within 2 % of the sheet's counts as the same
@@ -95,11 +94,10 @@ class CheckReport:
         raise KeyError((actuator, rid))
 
 
-def sheet_condition(cfg: Config, actuator: str, rid: str) -> float | None:
-    """The numeric condition a requirement is stated at: current limit [A] for ``torque``, test
-    voltage [V] for ``torque_rate``, None otherwise."""
-    c = cfg.actuator(actuator).circuit
-    return {"torque": c.current_limit, "torque_rate": c.test_voltage}.get(rid)
+def sheet_condition(req: Requirement) -> float | None:
+    """The numeric condition a requirement is stated at (SI: [A] for ``torque``, [V] for
+    ``torque_rate``), None when it has none."""
+    return req.condition.value if req.condition is not None else None
 
 
 def margin(req: Requirement, measured: float) -> float:
@@ -151,11 +149,11 @@ def check_requirement(req: Requirement, actuator: str, condition: float | None, 
     return RequirementCheck(actuator, req, condition, status, evidence, decisive)
 
 
-def evaluate(sheet: Sheet, cfg: Config, measurements: list[Measurement]) -> list[RequirementCheck]:
+def evaluate(sheet: Sheet, measurements: list[Measurement]) -> list[RequirementCheck]:
     """Judge every requirement of every actuator of ``sheet`` with the matching measurements."""
     rows = []
     for a in sheet.actuators:
         for req in a.requirements:
             items = [m for m in measurements if m.actuator == a.axle and m.id == req.id]
-            rows.append(check_requirement(req, a.axle, sheet_condition(cfg, a.axle, req.id), items))
+            rows.append(check_requirement(req, a.axle, sheet_condition(req), items))
     return rows

@@ -19,8 +19,9 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Literal
 
-from asc_sizing.bench.verdict import RequirementCheck, check_requirement, sheet_condition
-from asc_sizing.sheet import Requirement, Sheet
+from asc_sizing.sheet.types import Requirement, Sheet
+from asc_sizing.sheet.verdict import RequirementCheck, check_requirement, sheet_condition
+from asc_sizing.sheet.wording import requirement_line
 from asc_sizing.spec.loader import InputError, Problem
 
 REL_EPS = 1e-9  # relative change below which two requirement values are the same
@@ -101,7 +102,7 @@ def direction(old: Requirement, new: Requirement, old_cond: float | None, new_co
             what.append("condition")
             tight = tight or new_cond < old_cond
             loose = loose or new_cond > old_cond
-    elif old.condition != new.condition:
+    elif old.condition_text != new.condition_text:
         what.append("condition")
         tight = True
     if tight:
@@ -111,24 +112,15 @@ def direction(old: Requirement, new: Requirement, old_cond: float | None, new_co
     return "unchanged", tuple(what)
 
 
-def requirement_text(r: Requirement) -> str:
-    """``min. 585 N*m at 40 A``, ``49 ± 4.9 N*m/deg``, ``max. 103 mm``."""
-    if r.kind == "nominal":
-        text = f"{r.value:.4g} ± {r.tolerance or 0.0:.3g} {r.unit}"
-    else:
-        text = f"{r.kind}. {r.value:.4g} {r.unit}"
-    return f"{text} {r.condition}" if r.condition.startswith("at ") else text
-
-
 def move_text(ch: RequirementChange) -> str:
     """``min. 585 N*m at 40 A -> min. 700 N*m at 40 A (+115 N*m, +19.66 %)``."""
     if ch.old is None:
-        return f"new: {requirement_text(ch.new)}"
+        return f"new: {requirement_line(ch.new)}"
     if ch.new is None:
-        return f"removed: {requirement_text(ch.old)}"
+        return f"removed: {requirement_line(ch.old)}"
     if not ch.what:
-        return requirement_text(ch.new)
-    text = f"{requirement_text(ch.old)} -> {requirement_text(ch.new)}"
+        return requirement_line(ch.new)
+    text = f"{requirement_line(ch.old)} -> {requirement_line(ch.new)}"
     if "value" in ch.what and ch.delta_pct is not None:
         text += f" ({ch.delta:+.4g} {ch.new.unit}, {ch.delta_pct:+.4g} %)"
     return text
@@ -264,9 +256,7 @@ def _gate_failure(ch: RequirementChange, strict: bool) -> str:
     return ""
 
 
-def compare(
-    base: Sheet, new: Sheet, base_cfg, new_cfg, measurements=None, bench_files=(), strict: bool = False
-) -> DiffReport:
+def compare(base: Sheet, new: Sheet, measurements=None, bench_files=(), strict: bool = False) -> DiffReport:
     """Compare two sheets; with ``measurements`` judge the evidence against both."""
     changes: list[RequirementChange] = []
     for a_new in new.actuators:
@@ -275,8 +265,8 @@ def compare(
         new_by_id = {r.id: r for r in a_new.requirements}
         for rid in dict.fromkeys([*new_by_id, *old_by_id]):
             o, n = old_by_id.get(rid), new_by_id.get(rid)
-            oc = sheet_condition(base_cfg, axle, rid)
-            nc = sheet_condition(new_cfg, axle, rid)
+            oc = sheet_condition(o) if o is not None else None
+            nc = sheet_condition(n) if n is not None else None
             if o is None:
                 d, what = "added", ("requirement",)
             elif n is None:
@@ -322,7 +312,7 @@ def run_diff(base_arg: str, new_arg: str, bench=None, strict: bool = False, cwd=
 
     ``bench`` is a :class:`~asc_sizing.bench.check.BenchData` or None.
     """
-    from asc_sizing.engine.sheet import build_sheet
+    from asc_sizing.sheet.build import build_sheet
 
     problems = []
     loaded = []
@@ -338,4 +328,4 @@ def run_diff(base_arg: str, new_arg: str, bench=None, strict: bool = False, cwd=
     new = build_sheet(ncfg, npath, nraw, strict=strict)
     measurements = list(bench.measurements) if bench is not None else None
     files = bench.files if bench is not None else ()
-    return compare(base, new, bcfg, ncfg, measurements, files, strict)
+    return compare(base, new, measurements, files, strict)

@@ -1,0 +1,84 @@
+"""Typed registries of the sheet: requirement ids (:data:`REQUIREMENTS`) and check ids (:data:`CHECKS`).
+
+:data:`REQUIREMENTS` lives in :mod:`asc_sizing.requirements` (the bench readers use it without
+the sheet) and is re-exported here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from asc_sizing.requirements import REQUIREMENTS, RequirementDef, requirement_def
+from asc_sizing.sheet.types import Level, Op
+
+__all__ = ["CHECKS", "CheckDef", "REQUIREMENTS", "RequirementDef", "check_def", "requirement_def"]
+
+
+@dataclass(frozen=True)
+class CheckDef:
+    """What a check id stands for.
+
+    Attributes
+    ----------
+    id : str
+        The check id of sheets and reports.
+    title : str
+        Short human name.
+    level : {"required", "warning", "info"}
+        Whether it decides the verdict.
+    op : {">=", "<=", "within"}
+        How its value is judged against its limit.
+    eq : str
+        Equation/figure reference of the relation.
+    source : str
+        What computes it: ``"engine"`` (Eqs. 1-19), ``"model"`` (the transient model, Eqs. 20-31),
+        ``"motor"`` (Sec. 2.2.2) or ``"spec"``.
+    """
+
+    id: str
+    title: str
+    level: Level
+    op: Op
+    eq: str
+    source: str
+
+
+CHECKS: dict[str, CheckDef] = {
+    d.id: d
+    for d in (
+        CheckDef("holding_torque", "Holding torque at the vehicle limit", "required", ">=", "Eq. (19)", "engine"),
+        CheckDef(
+            "torque_at_current_limit",
+            "Torque at the current limit",
+            "required",
+            ">=",
+            "Eq. (16) with Table 5",
+            "engine",
+        ),
+        CheckDef("holding_magnification", "Holding torque magnification", "info", ">=", "Eq. (17)", "engine"),
+        CheckDef("current_reduction_ratio", "Holding current reduction", "info", ">=", "Eq. (18)", "engine"),
+        CheckDef(
+            "total_stiffness_consistency",
+            "Total stiffness against the bar rates",
+            "required",
+            "within",
+            "Eq. (15) with Eq. (12)",
+            "engine",
+        ),
+        CheckDef("roll_stiffness_split", "Roll stiffness split", "info", ">=", "Eq. (2)", "engine"),
+        CheckDef("torque_rate_model", "Torque rate (transient model)", "required", ">=", "Fig. 15", "model"),
+        CheckDef("torque_model", "Torque at the current limit (transient model)", "required", ">=", "Fig. 15", "model"),
+        CheckDef("response_45deg", "45 deg response frequency (transient model)", "info", ">=", "Fig. 16", "model"),
+        CheckDef("holding_current_ratio", "Holding current ratio (transient model)", "info", ">=", "Sec. 3.5", "model"),
+        CheckDef("motor_fit", "Motor fits the packaging diameter", "required", "<=", "Sec. 2.2.2 a", "motor"),
+        CheckDef("override", "Override weaker than computed", "warning", ">=", "", "spec"),
+    )
+}
+"""Check id -> :class:`CheckDef`. ``override_<requirement id>`` checks share the ``override`` entry."""
+
+
+def check_def(cid: str) -> CheckDef:
+    """The definition of check ``cid`` (``override_*`` ids map to ``"override"``)."""
+    if cid.startswith("override_"):
+        return CHECKS["override"]
+    return CHECKS[cid]
