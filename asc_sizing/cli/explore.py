@@ -8,8 +8,11 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error, usage_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error, usage_error
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
+
+ExploreFormat = format_enum("explore", "ExploreFormat")
 
 
 @app.command("explore")
@@ -26,7 +29,7 @@ def explore(
     points: int = typer.Option(41, "--points", help="Grid points per path (sobol: points^paths samples)."),
     sample: str = typer.Option("grid", "--sample", help="grid, or sobol (quasi-random; needs scipy)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the sobol sample."),
-    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    fmt: ExploreFormat = typer.Option(ExploreFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
     plot: Path = typer.Option(
         None, "--plot", help="Also draw the feasible region into FILE.png or FILE.svg (needs matplotlib)."
@@ -49,12 +52,19 @@ def explore(
     except InputError as err:
         input_error(err)
     try:
-        result = run(cfg, [parse_vary(cfg, v) for v in vary], points=points, sample=sample, seed=seed)
+        result = run(
+            cfg,
+            [parse_vary(cfg, v) for v in vary],
+            points=points,
+            sample=sample,
+            seed=seed,
+            config_path=path,
+            config_sha256=hashlib.sha256(raw).hexdigest(),
+        )
     except PathError as exc:
         usage_error(str(exc))
     except ImportError:
         usage_error("--sample sobol needs scipy: pip install 'asc-sizing[design]'")
-    sha = hashlib.sha256(raw).hexdigest()
     if plot is not None:
         from asc_sizing.render.design_plot import PlotError, save_explore_plot
 
@@ -62,12 +72,5 @@ def explore(
             save_explore_plot(result, plot)
         except PlotError as exc:
             usage_error(str(exc))
-    from asc_sizing.render import explore_out
-
-    renderers = {
-        "table": explore_out.render_table,
-        "json": lambda r: explore_out.render_json(r, path, sha),
-        "markdown": explore_out.render_markdown,
-    }
-    emit(result, fmt, output, renderers)
+    emit("explore", result, fmt, output)
     raise typer.Exit(EXIT_PASS if result.feasible.any() else EXIT_FAIL)

@@ -9,8 +9,11 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error, usage_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error, usage_error
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
+
+ToleranceFormat = format_enum("tolerance", "ToleranceFormat")
 
 
 @app.command("tolerance")
@@ -34,7 +37,7 @@ def tolerance(
         help="Pass (exit 0) when the lower 95 % bound of P(every check passes) reaches this; "
         "default: pass when every worst-case corner passes.",
     ),
-    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    fmt: ToleranceFormat = typer.Option(ToleranceFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
     plot: Path = typer.Option(
         None, "--plot", help="Also draw the tornado and the histograms into FILE.png or FILE.svg (needs matplotlib)."
@@ -60,7 +63,14 @@ def tolerance(
     except InputError as err:
         input_error(err)
     try:
-        result = tol.run(cfg, samples=samples, seed=seed, sobol_base=sobol_base)
+        result = tol.run(
+            cfg,
+            samples=samples,
+            seed=seed,
+            sobol_base=sobol_base,
+            config_path=path,
+            config_sha256=hashlib.sha256(raw).hexdigest(),
+        )
     except PathError as exc:
         usage_error(str(exc))
     if plot is not None:
@@ -70,15 +80,7 @@ def tolerance(
             save_tolerance_plot(result, plot)
         except PlotError as exc:
             usage_error(str(exc))
-    from asc_sizing.render import tolerance_out
-
-    sha = hashlib.sha256(raw).hexdigest()
-    renderers = {
-        "table": tolerance_out.render_table,
-        "json": lambda r: tolerance_out.render_json(r, path, sha),
-        "markdown": tolerance_out.render_markdown,
-    }
-    emit(result, fmt, output, renderers)
+    emit("tolerance", result, fmt, output)
     if min_probability is not None:
         ok = result.sheet_ci95[0] >= min_probability
     else:

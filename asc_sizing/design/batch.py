@@ -189,8 +189,8 @@ class _AxleRequirements:
 def axle_requirements(cfg, axle: str) -> _AxleRequirements:
     """The requirement values the sheet judges ``axle``'s checks against (Eqs. 1-15, 19)."""
     from asc_sizing.engine import rate, stiffness
-    from asc_sizing.engine.sheet import _grids, peak_active_torque
     from asc_sizing.engine.torques import actuator_torques
+    from asc_sizing.sheet.build import peak_active_torque, search_grids
 
     v, t = cfg.vehicle, cfg.targets
     act = cfg.actuator(axle)
@@ -200,7 +200,7 @@ def axle_requirements(cfg, axle: str) -> _AxleRequirements:
     m_n = float(actuator_torques(v, t, mu_n, beta_pk).axle(axle).m_a)
     jerk = rate.lateral_jerk(t.design_steering_rate, t.jerk_relation.steering_rate, t.jerk_relation.jerk)
     rate_req = rate.required_torque_rate(jerk, m_n, mu_n)
-    T_lim = np.atleast_1d(actuator_torques(v, t, t.limit_lateral_acceleration, _grids(cfg)[1]).axle(axle).T_a)
+    T_lim = np.atleast_1d(actuator_torques(v, t, t.limit_lateral_acceleration, search_grids(cfg)[1]).axle(axle).T_a)
     axle_v = v.axle(axle)
     return _AxleRequirements(
         torque=ov.torque.value if ov.torque else m_peak,
@@ -236,6 +236,7 @@ def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = N
     ------
     PathError  a bad path, a value outside its field's limits, or a variant the schema rejects
     """
+    from asc_sizing import gear
     from asc_sizing.design.paths import apply
     from asc_sizing.engine import holding
     from asc_sizing.model.params import ActuatorParams
@@ -297,7 +298,7 @@ def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = N
         checks = {}
         need = holding.min_active_torque_for_holding(eta_p, eta_n, T_lim)
         checks["holding_torque"] = CheckArrays(axle, "holding_torque", "N*m", ">=", r_torque, need, r_torque >= need)
-        m_drive = holding.active_torque_from_motor(eta_p, n_, params.K_t * params.I_max) - n_ * tau_b
+        m_drive = gear.output_torque_from_motor(params.K_t * params.I_max, n_, eta_p, tau_b)
         checks["torque_at_current_limit"] = CheckArrays(
             axle, "torque_at_current_limit", "N*m", ">=", m_drive, r_torque, m_drive >= r_torque
         )
@@ -374,7 +375,7 @@ def step_figures(params, settings) -> tuple[np.ndarray, np.ndarray]:
     step [N*m] of each parameter set of the flat batch ``params``.
 
     The same voltage-step rows, step lengths and step count as the sheet's model checks
-    (:func:`asc_sizing.model.checks.model_results`), without the sine and hold rows, which
+    (:func:`asc_sizing.model.batch.model_results`), without the sine and hold rows, which
     decide no check.
     """
     from asc_sizing.model._bench import _run_rows, _stall_time, _step_rows
@@ -407,9 +408,9 @@ def _min_housing(design, tau_m: float) -> float:
 
 def _motor_housing(designs, group, T_req, n, eta_p, tau_b) -> np.ndarray:
     """Smallest housing diameter [m] for each variant's motor torque (Eq. 16 with Table 5)."""
-    from asc_sizing.motor import sizing
+    from asc_sizing.gear import motor_torque_for_output
 
-    tau_m = np.asarray(sizing.motor_torque_required(T_req, n, eta_p, tau_b), dtype=float)
+    tau_m = np.asarray(motor_torque_for_output(T_req, n, eta_p, tau_b), dtype=float)
     out = np.full(tau_m.shape, np.nan)
     for gi in np.unique(group):
         sel = group == gi

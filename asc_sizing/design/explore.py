@@ -55,6 +55,8 @@ class ExploreResult:
     grid: tuple[np.ndarray, ...] | None  # the grid values of each axis (grid sampling)
     batch: BatchResult
     spec_batch: BatchResult  # the spec's own point
+    config_path: str = ""
+    config_sha256: str = ""
 
     @property
     def feasible(self) -> np.ndarray:
@@ -88,7 +90,15 @@ def _runs(x: np.ndarray, ok: np.ndarray) -> list[list[float]]:
     return out
 
 
-def run(cfg, axes: list[Axis], points: int = 41, sample: str = "grid", seed: int = 0) -> ExploreResult:
+def run(
+    cfg,
+    axes: list[Axis],
+    points: int = 41,
+    sample: str = "grid",
+    seed: int = 0,
+    config_path: str = "",
+    config_sha256: str = "",
+) -> ExploreResult:
     """Evaluate the design space of ``axes`` (one or two) around ``cfg``."""
     if not 1 <= len(axes) <= 2:
         raise PathError("asc explore takes one or two --vary options")
@@ -122,4 +132,14 @@ def run(cfg, axes: list[Axis], points: int = 41, sample: str = "grid", seed: int
     var = {a.path: np.append(X[:, i], a.current) for i, a in enumerate(axes)}
     both = evaluate(cfg, var, n=X.shape[0] + 1)
     n = X.shape[0]
-    return ExploreResult(tuple(axes), sample, seed, X, grid, both.take(slice(0, n)), both.take(slice(n, n + 1)))
+    return ExploreResult(
+        tuple(axes),
+        sample,
+        seed,
+        X,
+        grid,
+        both.take(slice(0, n)),
+        both.take(slice(n, n + 1)),
+        config_path,
+        config_sha256,
+    )

@@ -105,13 +105,15 @@ def evaluate_corners(cfg) -> CornerResult:
 def temperature_checks(cfg, axle: str, result: CornerResult) -> list:
     """One required check per check of ``axle`` that changes with temperature: its worst corner.
 
-    Id ``<check>_temperature``; value, limit and verdict at that corner; the detail names the
-    corner's temperature and motor data and the margins at every corner.
+    Id ``<check>_temperature``; value, limit and verdict at that corner; the terms give the
+    corner's temperature and motor data, the notes the margin at every corner.
     """
-    from asc_sizing.sheet import Check
+    from asc_sizing.sheet.checks import make_check
+    from asc_sizing.sheet.types import Term
 
     out = []
     temps = result.temperatures
+    p = f"actuators.{axle}"
     for cid in REQUIRED:
         c = result.batch.check(axle, cid)
         value, limit = np.asarray(c.value, float), np.asarray(c.limit, float)
@@ -119,23 +121,24 @@ def temperature_checks(cfg, axle: str, result: CornerResult) -> list:
             continue
         k = result.worst(axle, cid)
         v = result.values[k]
-        p = f"actuators.{axle}"
-        K = v[f"{p}.motor.torque_constant"]
-        R = v[f"{p}.motor.resistance"]
+        terms = (
+            Term("T", temps[k], "degC"),
+            Term("R", v[f"{p}.motor.resistance"], "ohm"),
+            Term("K_t", v[f"{p}.motor.torque_constant"], "N*m/A"),
+            Term("eta_p", v[f"{p}.gear.eta_p"]),
+            Term("eta_n", v[f"{p}.gear.eta_n"]),
+        )
         margins = ", ".join(f"{T:g} degC {m * 100:+.1f} %" for T, m in zip(temps, c.relative_margin))
-        word = c.op if bool(c.passed[k]) else "fails"
         out.append(
-            Check(
-                id=f"{cid}_temperature",
-                passed=bool(c.passed[k]),
-                value=float(value[k]),
-                limit=float(limit[k]),
-                unit=c.unit,
-                detail=f"{cid} at the worst of {' / '.join(f'{T:g}' for T in temps)} degC: {temps[k]:g} degC "
-                f"(R = {R:.4g} ohm, K_t = {K:.4g} N*m/A, eta_p = {v[f'{p}.gear.eta_p']:.3g}, "
-                f"eta_n = {v[f'{p}.gear.eta_n']:.3g}): {value[k]:.4g} {word} {limit[k]:.4g} {c.unit}; "
-                f"margin {margins}",
-                op=c.op,
+            make_check(
+                f"{cid}_temperature",
+                bool(c.passed[k]),
+                float(value[k]),
+                float(limit[k]),
+                c.unit,
+                f"{cid} at the worst of {' / '.join(f'{T:g}' for T in temps)} degC",
+                terms,
+                (f"margin to the limit: {margins}",),
             )
         )
     return out

@@ -72,6 +72,8 @@ class ToleranceResult:
     sheet_ci95: tuple[float, float]
     worst_case_pass: bool | None  # every check passes at every corner
     values: dict  # (axle, check id) -> computed value of each Monte Carlo sample (not in JSON)
+    config_path: str = ""
+    config_sha256: str = ""
 
 
 def _percentiles(x: np.ndarray) -> dict:
@@ -108,7 +110,14 @@ def _sobol(params, f_A, f_B, f_AB, n):
     return out
 
 
-def run(cfg, samples: int = 10_000, seed: int = 0, sobol_base: int | None = None) -> ToleranceResult:
+def run(
+    cfg,
+    samples: int = 10_000,
+    seed: int = 0,
+    sobol_base: int | None = None,
+    config_path: str = "",
+    config_sha256: str = "",
+) -> ToleranceResult:
     """The tolerance analysis of ``cfg`` (which must have a ``tolerances`` section).
 
     Raises
@@ -232,6 +241,8 @@ def run(cfg, samples: int = 10_000, seed: int = 0, sobol_base: int | None = None
         sheet_ci95=clopper_pearson(k_all, samples),
         worst_case_pass=worst_ok,
         values=values,
+        config_path=config_path,
+        config_sha256=config_sha256,
     )
 
 

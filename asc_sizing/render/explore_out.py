@@ -8,12 +8,12 @@ from asc_sizing import __version__
 from asc_sizing.render.numbers import fmt, jsonable
 
 
-def explore_dict(r, config_path: str, config_sha256: str) -> dict:
+def explore_dict(r) -> dict:
     spec = r.spec_batch
     return jsonable(
         {
             "tool": {"name": "asc-sizing", "version": __version__},
-            "config": {"path": config_path, "sha256": config_sha256},
+            "config": {"path": r.config_path, "sha256": r.config_sha256},
             "vary": [
                 {"path": a.path, "unit": a.ref.unit, "lo": a.lo, "hi": a.hi, "current": a.current} for a in r.axes
             ],
@@ -35,8 +35,8 @@ def explore_dict(r, config_path: str, config_sha256: str) -> dict:
     )
 
 
-def render_json(r, config_path: str, config_sha256: str) -> str:
-    return json.dumps(explore_dict(r, config_path, config_sha256), indent=2, ensure_ascii=False) + "\n"
+def render_json(r) -> str:
+    return json.dumps(explore_dict(r), indent=2, ensure_ascii=False) + "\n"
 
 
 def _unit(a) -> str:

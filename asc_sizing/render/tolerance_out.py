@@ -8,11 +8,11 @@ from asc_sizing import __version__
 from asc_sizing.render.numbers import fmt, jsonable
 
 
-def tolerance_dict(r, config_path: str, config_sha256: str) -> dict:
+def tolerance_dict(r) -> dict:
     return jsonable(
         {
             "tool": {"name": "asc-sizing", "version": __version__},
-            "config": {"path": config_path, "sha256": config_sha256},
+            "config": {"path": r.config_path, "sha256": r.config_sha256},
             "samples": r.samples,
             "seed": r.seed,
             "sampler": "scrambled Sobol (scipy.stats.qmc), inverse-CDF mapped",
@@ -38,8 +38,8 @@ def tolerance_dict(r, config_path: str, config_sha256: str) -> dict:
     )
 
 
-def render_json(r, config_path: str, config_sha256: str) -> str:
-    return json.dumps(tolerance_dict(r, config_path, config_sha256), indent=2, ensure_ascii=False) + "\n"
+def render_json(r) -> str:
+    return json.dumps(tolerance_dict(r), indent=2, ensure_ascii=False) + "\n"
 
 
 def _pct(x: float) -> str:
