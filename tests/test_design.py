@@ -1,0 +1,275 @@
+"""Design space, temperature corners and tolerances: verified against hand calculations and
+analytic cases (the batch against the sheet is a consistency check, named as such)."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from asc_sizing.design.batch import REQUIRED, evaluate
+from asc_sizing.design.paths import PathError, apply, field_ref, get_value, parse_value
+from asc_sizing.sheet.build import actuator_sheet, build_sheet
+from asc_sizing.spec.loader import load_config
+
+FRONT = "actuators.front"
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return load_config(None)[0]
+
+
+def _phi(x: float) -> float:
+    """Standard normal CDF, written out here (independent of scipy)."""
+    return 0.5 * (1.0 + math.erf(x / math.sqrt(2.0)))
+
+
+# ---------------------------------------------------------------- paths
+def test_paths_resolve_units_limits_and_reject_bad_names(cfg):
+    ref = field_ref(f"{FRONT}.motor.torque_constant")
+    assert (ref.unit, ref.lower, ref.lower_open) == ("N*m/A", 0.0, True)
+    assert field_ref(f"{FRONT}.gear.eta_p").upper == 1.0
+    assert parse_value("160 mN*m/A", ref) == pytest.approx(0.16, rel=1e-12)
+    assert get_value(cfg, f"{FRONT}.motor.emf_constant") == 0.15  # unset: K_e follows K_t
+    for bad, words in (
+        ("actuators.front.gear", "not a numeric field"),
+        ("actuators.middle.gear.ratio", "no field 'middle'"),
+        ("targets.beta_range", "not a numeric field"),
+    ):
+        with pytest.raises(PathError, match=words):
+            field_ref(bad)
+    with pytest.raises(PathError, match="outside the field's limits"):
+        apply(cfg, {f"{FRONT}.gear.eta_p": 1.2})
+    with pytest.raises(PathError, match="vehicle"):  # l_f + l_r no longer equals the wheelbase
+        apply(cfg, {"vehicle.l_f": 1.5})
+
+
+# ---------------------------------------------------------------- batch (consistency)
+def test_batch_equals_the_sheet_for_each_variant(cfg):
+    """Regression of consistency: every required check of a batch of variants (array paths and a
+    vehicle path) equals the sheet built from the changed spec, to rounding."""
+    var = {
+        f"{FRONT}.gear.ratio": [150.0, 260.0],
+        f"{FRONT}.motor.torque_constant": [0.12, 0.2],
+        "vehicle.sprung_mass": [1700.0, 1900.0],
+    }
+    res = evaluate(cfg, var)
+    for j in range(2):
+        changed = apply(cfg, {k: v[j] for k, v in var.items()})
+        for a in (actuator_sheet(changed, "front"), actuator_sheet(changed, "rear")):
+            for c in a.checks:
+                if c.id in REQUIRED:
+                    b = res.check(a.axle, c.id)
+                    assert b.value[j] == pytest.approx(c.value, rel=1e-10), (a.axle, c.id)
+                    assert b.limit[j] == pytest.approx(c.limit, rel=1e-10), (a.axle, c.id)
+                    assert bool(b.passed[j]) == c.passed, (a.axle, c.id)
+
+
+# ---------------------------------------------------------------- hints
+def test_hint_bounds_land_on_the_boundary(cfg):
+    """n = 300 fails the front torque rate. The gear-ratio hint's lower end is the hand
+    calculation n = T_req / (eta_p K_t I_max) (torque at the current limit); at each bound the
+    design passes, 1 % beyond it fails."""
+    from asc_sizing.design.hints import axle_ranges
+
+    failing = apply(cfg, {f"{FRONT}.gear.ratio": 300.0})
+    ranges = {ax.path: (feas, lim) for ax, feas, lim in axle_ranges(failing, "front")}
+    (lo, hi), (lim_lo, lim_hi) = ranges[f"{FRONT}.gear.ratio"]
+    assert lo == pytest.approx(585.0 / (0.73 * 0.15 * 40.0), rel=1e-4)  # 133.56
+    assert lim_lo == ("torque_at_current_limit",) and lim_hi == ("torque_rate_model",)
+    assert 200.0 < hi < 300.0
+    (k_lo, k_hi), _ = ranges[f"{FRONT}.motor.torque_constant"]
+    assert k_lo == pytest.approx(585.0 / (300.0 * 0.73 * 40.0), rel=1e-4)
+    trial = {
+        f"{FRONT}.gear.ratio": [lo, lo * 0.99, hi, hi * 1.01, 300.0, 300.0, 300.0, 300.0],
+        f"{FRONT}.motor.torque_constant": [0.15] * 4 + [k_lo, k_lo * 0.99, k_hi, k_hi * 1.01],
+    }
+    ok = evaluate(failing, trial).axle_passed("front")
+    assert ok.tolist() == [True, False, True, False, True, False, True, False]
+    assert ranges[f"{FRONT}.motor.resistance"][0] is None  # no resistance alone fixes it
+
+
+def test_hints_only_for_failing_or_marginal_checks(cfg, run_cli):
+    from asc_sizing.cli.common import render_rich
+    from asc_sizing.design.margins import MARGINAL, needs_hint
+    from asc_sizing.render.registry import render
+    from asc_sizing.render.sheet_hints import hint_lines
+
+    assert needs_hint(False, 0.5) and needs_hint(True, MARGINAL / 2) and not needs_hint(True, MARGINAL * 2)
+    assert not needs_hint(None, None)
+    res = run_cli(["size", "--format", "json"])
+    assert res.exit_code == 0
+    assert all("hints" not in a for a in json.loads(res.stdout)["actuators"])
+    sheet = build_sheet(apply(cfg, {f"{FRONT}.gear.ratio": 300.0}), "x", b"")
+    assert not sheet.passed
+    doc = json.loads(render("sheet", "json", sheet))
+    front = doc["actuators"][0]
+    h = {x["parameter"]: x for x in front["hints"]}[f"{FRONT}.gear.ratio"]
+    assert h["check"] == "torque_rate_model" and h["current"] == 300.0
+    assert h["feasible"][0] == pytest.approx(133.56, abs=0.01)
+    assert "hints" not in doc["actuators"][1]  # the rear passes with a margin
+    lines = hint_lines(sheet)
+    assert lines[0].startswith("Hints, front actuator (torque_rate_model)")
+    assert any(
+        line.strip().startswith("gear ratio n passes with 133.6–") and "the spec has 300" in line for line in lines
+    )
+    assert "Hints, front actuator" in render_rich(render("sheet", "table", sheet))
+
+
+# ---------------------------------------------------------------- temperature
+def test_worst_temperature_corner_equals_a_direct_run(cfg):
+    from asc_sizing.design.temperature import evaluate_corners, resistance_at, temperature_checks
+
+    hot_cold = cfg.model_copy(update={"operating_temperature": (-40.0, 85.0)})
+    hot_cold = apply(hot_cold, {f"{FRONT}.gear.eta_p_cold": 0.65})
+    # hand calculation: copper +0.393 %/K from 20 degC
+    assert resistance_at(0.204, 85.0, 20.0, 0.00393) == pytest.approx(0.204 * (1 + 0.00393 * 65), rel=1e-15)
+    res = evaluate_corners(hot_cold)
+    assert res.temperatures == (-40.0, 20.0, 85.0)
+    cold = res.values[0]
+    assert cold[f"{FRONT}.motor.resistance"] == pytest.approx(0.204 * (1 - 0.00393 * 60), rel=1e-12)
+    assert cold[f"{FRONT}.motor.torque_constant"] == pytest.approx(0.15 * (1 + 0.001 * 60), rel=1e-12)
+    assert cold[f"{FRONT}.gear.eta_p"] == 0.65 and res.values[2][f"{FRONT}.gear.eta_p"] == 0.73
+    checks = {c.id: c for c in temperature_checks(hot_cold, "front", res)}
+    # n eta_p K_t I_max by hand: cold 200*0.65*(0.15*1.06)*40 = 826.8, hot 200*0.73*(0.15*0.935)*40
+    # = 819.0 N*m: the hot corner is the worst one
+    cold_t, hot_t = 200 * 0.65 * 0.15 * 1.06 * 40, 200 * 0.73 * 0.15 * 0.935 * 40
+    worst = checks["torque_at_current_limit_temperature"]
+    assert hot_t < cold_t and worst.term("T") == 85.0
+    assert worst.value == pytest.approx(hot_t, rel=1e-12)
+    for c in checks.values():
+        k = res.temperatures.index(c.term("T"))
+        direct = apply(hot_cold, res.values[k]).model_copy(update={"operating_temperature": None})
+        base = actuator_sheet(direct, "front").check(c.id.removesuffix("_temperature"))
+        assert c.value == pytest.approx(base.value, rel=1e-10), c.id
+        assert c.limit == pytest.approx(base.limit, rel=1e-10), c.id
+        assert c.passed == base.passed
+
+
+# ---------------------------------------------------------------- tolerance
+def _with_tolerances(cfg, tolerances: dict):
+    data = cfg.model_dump()
+    data["tolerances"] = tolerances
+    return type(cfg).model_validate(data)
+
+
+@pytest.fixture(scope="module")
+def kt_normal(cfg):
+    """K_t normal on a front actuator with 4 % torque margin at the current limit."""
+    spec = apply(cfg, {f"{FRONT}.gear.ratio": 139.2})  # n eta_p K_t I = 609.7 N*m against 585
+    spec = _with_tolerances(spec, {f"{FRONT}.motor.torque_constant": {"distribution": "normal", "sd": "3 %"}})
+    from asc_sizing.design import tolerance
+
+    return spec, tolerance.run(spec, samples=1024, seed=3)
+
+
+def test_linear_check_gives_the_analytic_pass_probability(kt_normal):
+    """torque_at_current_limit = n eta_p K_t I_max (tau_b = 0) is linear in K_t: with K_t normal
+    (0.15, 3 %) it passes when K_t >= K* = T_req/(n eta_p I_max), so P = 1 - Phi((K* - 0.15)/0.0045)."""
+    _spec, r = kt_normal
+    K_star = 585.0 / (139.2 * 0.73 * 40.0)
+    p_exact = 1.0 - _phi((K_star - 0.15) / (0.03 * 0.15))
+    (c,) = [c for c in r.checks if c["axle"] == "front" and c["id"] == "torque_at_current_limit"]
+    lo, hi = c["ci95"]
+    assert lo <= p_exact <= hi
+    assert abs(c["pass_probability"] - p_exact) < 0.02  # QMC at 1024 points: well inside the interval
+    assert hi - lo < 0.06
+    # percentiles of a linear map of a normal: P50 = nominal, P5/P95 = nominal -/+ 1.645 sd
+    nom = 139.2 * 0.73 * 0.15 * 40.0
+    assert c["percentiles"]["p50"] == pytest.approx(nom, rel=2e-3)
+    assert c["percentiles"]["p95"] - c["percentiles"]["p5"] == pytest.approx(2 * 1.6449 * 0.03 * nom, rel=0.03)
+    # one toleranced value: it carries all the variance of the margin
+    s = c["sobol"][f"{FRONT}.motor.torque_constant"]
+    assert s["first"] == pytest.approx(1.0, abs=0.05) and s["total"] == pytest.approx(1.0, abs=0.05)
+    # worst case: K_t at -3 sd fails (609.7 * 0.91 < 585)
+    assert c["worst_case"]["passed"] is False
+    assert c["worst_case"]["value"] == pytest.approx(nom * 0.91, rel=1e-12)
+    tor = c["tornado"][0]
+    assert (tor["low"], tor["high"]) == (pytest.approx(nom * 0.91, rel=1e-12), pytest.approx(nom * 1.09, rel=1e-12))
+
+
+def test_uniform_tolerance_on_a_linear_check(cfg):
+    """eta_p uniform 0.73 +/- 0.05 on n eta_p K_t I_max >= 585 with n = 139.2: passes when
+    eta_p >= 585/(139.2*0.15*40) = 0.70043, so P = (0.78 - 0.70043)/0.10."""
+    from asc_sizing.design import tolerance
+
+    spec = apply(cfg, {f"{FRONT}.gear.ratio": 139.2})
+    spec = _with_tolerances(spec, {f"{FRONT}.gear.eta_p": {"distribution": "uniform", "plus_minus": 0.05}})
+    r = tolerance.run(spec, samples=512, seed=1)
+    (c,) = [c for c in r.checks if c["axle"] == "front" and c["id"] == "torque_at_current_limit"]
+    p_exact = (0.78 - 585.0 / (139.2 * 0.15 * 40.0)) / 0.10
+    assert c["ci95"][0] <= p_exact <= c["ci95"][1]
+    assert abs(c["pass_probability"] - p_exact) < 0.01
+
+
+def test_tolerance_spec_errors(cfg, run_cli, write_config):
+    with pytest.raises(ValueError, match="needs sd"):
+        _with_tolerances(cfg, {f"{FRONT}.gear.eta_p": {"distribution": "normal", "plus_minus": 0.01}})
+    with pytest.raises(ValueError, match="outside the field's limits"):
+        _with_tolerances(cfg, {f"{FRONT}.gear.loss_constant": {"distribution": "uniform", "plus_minus": "0.01 N*m"}})
+    with pytest.raises(ValueError, match="no field"):
+        _with_tolerances(cfg, {"actuators.front.gear.ratioo": {"distribution": "uniform", "plus_minus": 1}})
+    res = run_cli(["tolerance", "--samples", "16"])
+    assert res.exit_code == 2 and "no tolerances section" in res.stderr
+
+
+def test_tolerance_cli_json_is_deterministic(run_cli, write_config, reference_text):
+    body = reference_text + (
+        "\ntolerances:\n"
+        "  actuators.rear.motor.torque_constant: {distribution: normal, sd: 2 %}\n"
+        "  actuators.rear.gear.eta_p: {distribution: triangular, plus_minus: 0.02}\n"
+    )
+    spec = write_config(text=body)
+    args = ["tolerance", spec.path, "--samples", "64", "--seed", "5", "--format", "json"]
+    first, second = run_cli(args), run_cli(args)
+    assert first.exit_code in (0, 1) and first.stdout == second.stdout
+    doc = json.loads(first.stdout)
+    assert doc["seed"] == 5 and doc["samples"] == 64 and len(doc["checks"]) == 12
+    c = next(c for c in doc["checks"] if c["axle"] == "rear" and c["id"] == "torque_rate_model")
+    assert set(c) >= {"id", "axle", "pass_probability", "ci95", "percentiles", "sobol", "tornado", "worst_case"}
+    assert set(c["sobol"]) == {"actuators.rear.motor.torque_constant", "actuators.rear.gear.eta_p"}
+    front = next(c for c in doc["checks"] if c["axle"] == "front" and c["id"] == "torque_rate_model")
+    assert front["sobol"] is None and front["pass_probability"] == 1.0  # the front does not vary
+
+
+# ---------------------------------------------------------------- explore
+def test_explore_front_n_by_kt_contains_the_spec_point(run_cli, tmp_path):
+    plot = tmp_path / "region.png"
+    res = run_cli(
+        [
+            "explore",
+            "--vary",
+            "actuators.front.gear.ratio=100:400",
+            "--vary",
+            "actuators.front.motor.torque_constant=0.08 N*m/A:0.25 N*m/A",
+            "--points",
+            "9",
+            "--format",
+            "json",
+            "--plot",
+            plot,
+        ]
+    )
+    assert res.exit_code == 0, res.stderr
+    doc = json.loads(res.stdout)
+    assert doc["spec_point"] == {"values": [200.0, 0.15], "passed": True, "failed": []}
+    assert doc["points"] == 81 and len(doc["rows"]) == 81 and 0 < doc["feasible_fraction"] < 1
+    assert plot.stat().st_size > 10_000
+    # n = 100 cannot reach 585 N*m at 40 A for any K_t <= 0.25 (100*0.73*0.25*40 = 730, but the
+    # transient model's torque needs K_t >= 585/(100*0.73*40) = 0.2003 and the torque rate then fails)
+    row100 = [r for r in doc["rows"] if r["values"][0] == 100.0]
+    assert all(not r["passed"] for r in row100)
+    # a row below the current-limit torque names that check
+    low = next(r for r in doc["rows"] if r["values"] == [100.0, 0.08])
+    assert "front.torque_at_current_limit" in low["failed"]
+
+
+def test_explore_usage_errors(run_cli):
+    res = run_cli(["explore", "--vary", "actuators.front.gear.ratio=300:100"])
+    assert res.exit_code == 2 and "low to high" in res.stderr
+    res = run_cli(["explore", "--vary", "actuators.front.gear.eta_p=0.5:1.2"])
+    assert res.exit_code == 2 and "outside the field's limits" in res.stderr
+    res = run_cli(["explore", "--vary", "simulation.step_dt=1:2"])
+    assert res.exit_code == 2
