@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
 
 from asc_sizing.design.batch import REQUIRED, evaluate
@@ -273,3 +274,31 @@ def test_explore_usage_errors(run_cli):
     assert res.exit_code == 2 and "outside the field's limits" in res.stderr
     res = run_cli(["explore", "--vary", "simulation.step_dt=1:2"])
     assert res.exit_code == 2
+
+
+def test_plots_of_tolerance_and_one_path_explore(cfg, kt_normal, tmp_path):
+    pytest.importorskip("matplotlib")
+    from asc_sizing.design import explore
+    from asc_sizing.render.design_plot import PlotError, save_explore_plot, save_tolerance_plot
+
+    _spec, r = kt_normal
+    save_tolerance_plot(r, tmp_path / "t.svg")
+    assert (tmp_path / "t.svg").read_text().count("<svg") == 1
+    one = explore.run(cfg, [explore.parse_vary(cfg, f"{FRONT}.gear.ratio=100:300")], points=5)
+    save_explore_plot(one, tmp_path / "e.png")
+    assert (tmp_path / "e.png").stat().st_size > 5_000
+    # grid 100, 150, ..., 300 against the passing range 133.6-224.7 of the hint test
+    assert [b["runs"] for b in one.boundary()] == [[[150.0, 200.0]]]
+    with pytest.raises(PlotError, match=".png or .svg"):
+        save_explore_plot(one, tmp_path / "e.pdf")
+
+
+def test_explore_sobol_sample_is_seeded(cfg):
+    pytest.importorskip("scipy")
+    from asc_sizing.design import explore
+
+    axes = [explore.parse_vary(cfg, f"{FRONT}.gear.ratio=120:300")]
+    a = explore.run(cfg, axes, points=8, sample="sobol", seed=2)
+    b = explore.run(cfg, axes, points=8, sample="sobol", seed=2)
+    assert a.points.shape == (8, 1) and np.array_equal(a.points, b.points)
+    assert ((a.points >= 120) & (a.points <= 300)).all() and a.grid is None and a.boundary() == []

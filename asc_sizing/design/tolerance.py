@@ -72,6 +72,7 @@ class ToleranceResult:
     sheet_ci95: tuple[float, float]
     worst_case_pass: bool | None  # every check passes at every corner
     values: dict  # (axle, check id) -> computed value of each Monte Carlo sample (not in JSON)
+    limits: dict  # (axle, check id) -> the limit of each Monte Carlo sample (not in JSON)
     config_path: str = ""
     config_sha256: str = ""
 
@@ -180,7 +181,7 @@ def run(
         start += b.shape[0]
 
     checks = []
-    values = {}
+    values, limits = {}, {}
     margins_A, margins_B, margins_AB = [], [], []
     for c in res.checks:
         rel = c.relative_margin
@@ -194,6 +195,7 @@ def run(
         k = int(passed.sum())
         value = np.asarray(c.value[mc], float)
         values[(c.axle, c.id)] = value
+        limits[(c.axle, c.id)] = np.asarray(c.limit[mc], float)
         margin = np.asarray(c.margin[mc], float)
         entry = {
             "id": c.id,
@@ -241,6 +243,7 @@ def run(
         sheet_ci95=clopper_pearson(k_all, samples),
         worst_case_pass=worst_ok,
         values=values,
+        limits=limits,
         config_path=config_path,
         config_sha256=config_sha256,
     )

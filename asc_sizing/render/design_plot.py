@@ -119,18 +119,21 @@ def save_tolerance_plot(r, path: Path) -> None:
     ax.legend(fontsize=7)
     axes = np.atleast_1d(sub[1].subplots(rows, cols)).ravel()
     for a, c in zip(axes, checks):
-        p = c["percentiles"]
-        lim = c["limit_percentiles"]["p50"]
+        key = (c["axle"], c["id"])
+        x, lim = r.values[key], r.limits[key]
         a.set_title(f"{c['axle']}.{c['id']}: P(pass) {c['pass_probability'] * 100:.1f} %", fontsize=8)
-        x = r.values[(c["axle"], c["id"])]
-        a.hist(x[np.isfinite(x)], bins=40, color="tab:blue", alpha=0.7, label="samples")
-        for q in ("p5", "p95"):
-            a.axvline(p[q], color="tab:blue", ls=":", lw=0.8)
-        if lim is not None:
-            a.axvline(lim, color="tab:red", ls="--", label="requirement")
+        if np.ptp(x[np.isfinite(x)]) == 0 and np.ptp(lim) > 0:
+            # the capability is fixed and the requirement moves (holding_torque: eta_p*eta_n*T_a)
+            a.hist(lim, bins=40, color="tab:red", alpha=0.5, label="requirement samples")
+            a.axvline(x[0], color="tab:blue", label="capability")
+        else:
+            a.hist(x[np.isfinite(x)], bins=40, color="tab:blue", alpha=0.7, label="capability samples")
+            for q in ("p5", "p95"):
+                a.axvline(c["percentiles"][q], color="tab:blue", ls=":", lw=0.8)
+            a.axvline(float(np.median(lim)), color="tab:red", ls="--", label="requirement")
         a.set_xlabel(c["unit"], fontsize=8)
         a.tick_params(labelsize=7)
+        a.legend(fontsize=6)
     for a in axes[n:]:
         a.set_visible(False)
-    axes[0].legend(fontsize=6)
     _save(fig, plt, path)
