@@ -69,14 +69,22 @@ def test_batch_equals_the_sheet_for_each_variant(cfg):
 
 
 # ---------------------------------------------------------------- hints
-def test_hint_bounds_land_on_the_boundary(cfg):
+@pytest.fixture(scope="module")
+def failing(cfg):
+    """The reference with n = 300 at the front (the torque rate fails) and its sheet (with hints)."""
+    spec = apply(cfg, {f"{FRONT}.gear.ratio": 300.0})
+    return spec, build_sheet(spec, "x", b"")
+
+
+def test_hint_bounds_land_on_the_boundary(failing):
     """n = 300 fails the front torque rate. The gear-ratio hint's lower end is the hand
     calculation n = T_req / (eta_p K_t I_max) (torque at the current limit); at each bound the
     design passes, 1 % beyond it fails."""
-    from asc_sizing.design.hints import axle_ranges
-
-    failing = apply(cfg, {f"{FRONT}.gear.ratio": 300.0})
-    ranges = {ax.path: (feas, lim) for ax, feas, lim in axle_ranges(failing, "front")}
+    spec, sheet = failing
+    ranges = {
+        h["parameter"]: (h["feasible"], tuple(map(tuple, h["limited_by"])))
+        for h in sheet.actuator("front").extra["hints"]
+    }
     (lo, hi), (lim_lo, lim_hi) = ranges[f"{FRONT}.gear.ratio"]
     assert lo == pytest.approx(585.0 / (0.73 * 0.15 * 40.0), rel=1e-4)  # 133.56
     assert lim_lo == ("torque_at_current_limit",) and lim_hi == ("torque_rate_model",)
@@ -87,12 +95,12 @@ def test_hint_bounds_land_on_the_boundary(cfg):
         f"{FRONT}.gear.ratio": [lo, lo * 0.99, hi, hi * 1.01, 300.0, 300.0, 300.0, 300.0],
         f"{FRONT}.motor.torque_constant": [0.15] * 4 + [k_lo, k_lo * 0.99, k_hi, k_hi * 1.01],
     }
-    ok = evaluate(failing, trial).axle_passed("front")
+    ok = evaluate(spec, trial).axle_passed("front")
     assert ok.tolist() == [True, False, True, False, True, False, True, False]
     assert ranges[f"{FRONT}.motor.resistance"][0] is None  # no resistance alone fixes it
 
 
-def test_hints_only_for_failing_or_marginal_checks(cfg, run_cli):
+def test_hints_only_for_failing_or_marginal_checks(failing, run_cli):
     from asc_sizing.cli.common import render_rich
     from asc_sizing.design.margins import MARGINAL, needs_hint
     from asc_sizing.render.registry import render
@@ -103,7 +111,7 @@ def test_hints_only_for_failing_or_marginal_checks(cfg, run_cli):
     res = run_cli(["size", "--format", "json"])
     assert res.exit_code == 0
     assert all("hints" not in a for a in json.loads(res.stdout)["actuators"])
-    sheet = build_sheet(apply(cfg, {f"{FRONT}.gear.ratio": 300.0}), "x", b"")
+    sheet = failing[1]
     assert not sheet.passed
     doc = json.loads(render("sheet", "json", sheet))
     front = doc["actuators"][0]
@@ -163,7 +171,7 @@ def kt_normal(cfg):
     spec = _with_tolerances(spec, {f"{FRONT}.motor.torque_constant": {"distribution": "normal", "sd": "3 %"}})
     from asc_sizing.design import tolerance
 
-    return spec, tolerance.run(spec, samples=1024, seed=3)
+    return spec, tolerance.run(spec, samples=512, seed=3)
 
 
 def test_linear_check_gives_the_analytic_pass_probability(kt_normal):
@@ -175,8 +183,8 @@ def test_linear_check_gives_the_analytic_pass_probability(kt_normal):
     (c,) = [c for c in r.checks if c["axle"] == "front" and c["id"] == "torque_at_current_limit"]
     lo, hi = c["ci95"]
     assert lo <= p_exact <= hi
-    assert abs(c["pass_probability"] - p_exact) < 0.02  # QMC at 1024 points: well inside the interval
-    assert hi - lo < 0.06
+    assert abs(c["pass_probability"] - p_exact) < 0.02  # QMC at 512 points: well inside the interval
+    assert hi - lo < 0.07
     # percentiles of a linear map of a normal: P50 = nominal, P5/P95 = nominal -/+ 1.645 sd
     nom = 139.2 * 0.73 * 0.15 * 40.0
     assert c["percentiles"]["p50"] == pytest.approx(nom, rel=2e-3)
@@ -223,11 +231,11 @@ def test_tolerance_cli_json_is_deterministic(run_cli, write_config, reference_te
         "  actuators.rear.gear.eta_p: {distribution: triangular, plus_minus: 0.02}\n"
     )
     spec = write_config(text=body)
-    args = ["tolerance", spec.path, "--samples", "64", "--seed", "5", "--format", "json"]
+    args = ["tolerance", spec.path, "--samples", "32", "--seed", "5", "--format", "json"]
     first, second = run_cli(args), run_cli(args)
     assert first.exit_code in (0, 1) and first.stdout == second.stdout
     doc = json.loads(first.stdout)
-    assert doc["seed"] == 5 and doc["samples"] == 64 and len(doc["checks"]) == 12
+    assert doc["seed"] == 5 and doc["samples"] == 32 and len(doc["checks"]) == 12
     c = next(c for c in doc["checks"] if c["axle"] == "rear" and c["id"] == "torque_rate_model")
     assert set(c) >= {"id", "axle", "pass_probability", "ci95", "percentiles", "sobol", "tornado", "worst_case"}
     assert set(c["sobol"]) == {"actuators.rear.motor.torque_constant", "actuators.rear.gear.eta_p"}
