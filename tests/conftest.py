@@ -47,6 +47,20 @@ def invoke(args: Sequence[object]) -> CliResult:
     return CliResult(result.exit_code, result.stdout, result.stderr)
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _private_sheet_cache(tmp_path_factory):
+    """``asc size`` caches sheets; the tests use a cache directory of their own."""
+    import os
+
+    old = os.environ.get("ASC_CACHE_DIR")
+    os.environ["ASC_CACHE_DIR"] = str(tmp_path_factory.mktemp("asc-cache"))
+    yield
+    if old is None:
+        os.environ.pop("ASC_CACHE_DIR", None)
+    else:
+        os.environ["ASC_CACHE_DIR"] = old
+
+
 @pytest.fixture
 def run_cli() -> Callable[[Sequence[object]], CliResult]:
     """``run_cli(["size", path, "--format", "json"])`` -> :class:`CliResult`."""

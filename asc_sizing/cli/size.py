@@ -24,15 +24,16 @@ def size(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
+    no_cache: bool = typer.Option(
+        False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
+    ),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
-    from asc_sizing.sheet.build import build_sheet
-    from asc_sizing.spec.loader import load_config
+    from asc_sizing.sheet.cache import size_sheet
 
     try:
-        cfg, path, raw = load_config(config)
+        sheet = size_sheet(config, strict=strict, use_cache=not no_cache)
     except InputError as err:
         input_error(err)
-    sheet = build_sheet(cfg, path, raw, strict=strict)
     emit("sheet", sheet, fmt, output)
     raise typer.Exit(EXIT_PASS if sheet.passed else EXIT_FAIL)

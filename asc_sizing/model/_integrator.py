@@ -267,8 +267,10 @@ class Run:
 
 
 def _uniform(s: np.ndarray) -> float:
-    """+1 or -1 when every entry of ``s`` has that value, else 0."""
-    lo, hi = float(s.min(initial=0.0)), float(s.max(initial=0.0))
+    """+1 or -1 when every entry of ``s`` has that value, else 0 (also for an empty ``s``)."""
+    if s.size == 0:
+        return 0.0
+    lo, hi = float(s.min()), float(s.max())
     return lo if lo == hi and lo != 0.0 else 0.0
 
 

@@ -1,0 +1,76 @@
+"""The sheet cache of ``asc size``: a hit prints exactly what a fresh computation prints."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from asc_sizing.sheet import cache
+from asc_sizing.sheet.build import build_sheet
+from asc_sizing.spec.loader import load_config
+
+
+@pytest.fixture
+def cache_dir(tmp_path, monkeypatch):
+    d = tmp_path / "cache"
+    monkeypatch.setenv("ASC_CACHE_DIR", str(d))
+    return d
+
+
+@pytest.mark.parametrize("fmt", ["json", "markdown", "table"])
+def test_cached_output_is_byte_identical(run_cli, cache_dir, write_config, fmt):
+    spec = write_config({"sprung_mass: 1762 kg": "sprung_mass: 1700 kg"}).path
+    fresh = run_cli(["size", spec, "--format", fmt, "--no-cache"])
+    assert not cache_dir.exists()  # --no-cache neither reads nor writes
+    first = run_cli(["size", spec, "--format", fmt])  # computes and stores
+    assert len(list(cache_dir.glob("*.json"))) == 1
+    hit = run_cli(["size", spec, "--format", fmt])
+    assert fresh.exit_code == first.exit_code == hit.exit_code == 0
+    assert fresh.stdout == first.stdout == hit.stdout
+
+
+def test_round_trip_keeps_every_field(cache_dir):
+    cfg, path, raw = load_config(None)
+    sheet = build_sheet(cfg, path, raw, strict=True)
+    back = cache.sheet_from_data(json.loads(json.dumps(cache.sheet_to_data(sheet))), path, True)
+    assert back == sheet  # dataclass equality: every float bit for bit, tuples as tuples
+
+
+def test_a_changed_spec_misses_and_bad_input_is_never_cached(run_cli, cache_dir, write_config):
+    a = write_config({"sprung_mass: 1762 kg": "sprung_mass: 1700 kg"}, name="a.yaml")
+    b = write_config({"sprung_mass: 1762 kg": "sprung_mass: 1800 kg"}, name="b.yaml")
+    ja, jb = (json.loads(run_cli(["size", p.path, "-f", "json"]).stdout) for p in (a, b))
+    assert ja["config"]["sha256"] != jb["config"]["sha256"]
+    assert ja["actuators"][0]["requirements"][0]["computed"] != jb["actuators"][0]["requirements"][0]["computed"]
+    bad = write_config({"sprung_mass: 1762 kg": "sprung_mass: 1762 m"}, name="bad.yaml")
+    n = len(list(cache_dir.glob("*.json")))
+    for _ in range(2):
+        res = run_cli(["size", bad.path])
+        assert res.exit_code == 2 and res.error_lines()
+    assert len(list(cache_dir.glob("*.json"))) == n
+
+
+def test_a_corrupt_entry_is_ignored_and_replaced(run_cli, cache_dir, write_config):
+    spec = write_config().path
+    expected = run_cli(["size", spec, "-f", "json", "--no-cache"]).stdout
+    run_cli(["size", spec, "-f", "json"])
+    (entry,) = cache_dir.glob("*.json")
+    entry.write_text("{not json", encoding="utf-8")
+    assert run_cli(["size", spec, "-f", "json"]).stdout == expected
+    assert json.loads(entry.read_text(encoding="utf-8"))["actuators"]
+
+
+def test_an_unwritable_cache_directory_is_ignored(run_cli, tmp_path, monkeypatch, write_config):
+    blocker = tmp_path / "file"
+    blocker.write_text("x", encoding="utf-8")
+    monkeypatch.setenv("ASC_CACHE_DIR", str(blocker / "sub"))  # below a file: cannot be created
+    res = run_cli(["size", write_config().path, "-f", "json"])
+    assert res.exit_code == 0 and json.loads(res.stdout)["verdict"] == "pass"
+
+
+def test_the_key_follows_the_bytes_and_the_code(monkeypatch):
+    k = cache.cache_key(b"a: 1\n")
+    assert k == cache.cache_key(b"a: 1\n") and k != cache.cache_key(b"a: 2\n")
+    monkeypatch.setattr(cache, "__version__", "9.9.9")
+    assert cache.cache_key(b"a: 1\n") != k
