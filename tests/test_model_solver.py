@@ -46,16 +46,19 @@ def test_expm_matches_scipy():
     np.testing.assert_allclose(ours, ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
 
 
-def test_gramian_matches_quadrature():
+def test_gramian_matches_van_loan():
+    """Reference: Van Loan's block exponential, ``expm(h*[[-F.T, C], [0, F]]) = [[., G], [0, E]]``
+    gives ``integral_0^h expm(F.T*s) C expm(F*s) ds = E.T @ G`` with one (scipy) ``expm`` call.
+    Measured agreement 5e-13 relative per entry; asserted to 1e-11."""
     F = np.array([[[-2990.0, -1500.0, 1e4, 0.0], [765.0, 0.0, 0.0, -5102.0], [0, 0, 0, 0], [0, 0, 0, 0.0]]])
     C = np.diag([1.0, 0.0, 0.0, 0.0])
     h = 0.002
     W = gramian(F, C, np.array([h]))[0]
-    s = np.linspace(0.0, h, 20001)
-    E = np.array([scipy_expm(F[0] * x) for x in s])
-    integrand = np.einsum("sji,jk,skl->sil", E, C, E)
-    ref = np.trapezoid(integrand, s, axis=0)
-    np.testing.assert_allclose(W, ref, rtol=1e-6, atol=1e-12 * np.abs(ref).max())
+    M = np.zeros((8, 8))
+    M[:4, :4], M[:4, 4:], M[4:, 4:] = -F[0].T, C, F[0]
+    E = scipy_expm(M * h)
+    ref = E[4:, 4:].T @ E[:4, 4:]
+    np.testing.assert_allclose(W, ref, rtol=1e-11, atol=1e-13 * np.abs(ref).max())
 
 
 def test_agrees_with_solve_ivp_on_the_three_phase_equations(front):

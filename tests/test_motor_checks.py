@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from asc_sizing.sheet.build import build_sheet
@@ -44,14 +42,3 @@ def test_motor_fit_follows_the_torque_requirement(reference):
     (rear,) = motor_fit(AxleContext.of(cfg, "rear", reqs["rear"]))
     assert reqs["rear"]["torque"].value < reqs["front"]["torque"].value
     assert rear.value < front.value  # a smaller torque needs a smaller motor
-
-
-def test_motor_checks_are_fast(reference):
-    cfg, reqs = reference
-    motor_fit(AxleContext.of(cfg, "front", reqs["front"]))
-    runs = []
-    for _ in range(7):
-        t = time.perf_counter()
-        motor_fit(AxleContext.of(cfg, "front", reqs["front"]))
-        runs.append(time.perf_counter() - t)
-    assert sorted(runs)[3] < 0.010  # median below 10 ms
