@@ -93,7 +93,11 @@ def test_redistribution_conserves_the_total_load_transfer(dW_f, dW_r, beta):
     f, r = roll.redistribute_load_transfer(dW_f, dW_r, beta)
     scale = abs(dW_f) + abs(dW_r)
     assert close(f + r, dW_f + dW_r, scale, rel=1e-12)
-    assert close(f, beta * (dW_f + dW_r), scale, rel=1e-12)
+    # beta is the front share (Eq. 8): both ends of its range, and the front part moves with it
+    f0, r0 = roll.redistribute_load_transfer(dW_f, dW_r, 0.0)
+    f1, r1 = roll.redistribute_load_transfer(dW_f, dW_r, 1.0)
+    assert f0 == 0.0 and r1 == 0.0 and close(f1, dW_f + dW_r, scale, rel=1e-12)
+    assert close(f, f0 + beta * (f1 - f0), scale, rel=1e-12)  # linear between them
 
 
 @PROPERTY

@@ -43,14 +43,20 @@ def test_checks_ids_levels_and_verdicts(cfg):
 def test_shared_batch_matches_the_stand_alone_scenarios(cfg):
     res = config_model_results(cfg)
     assert res.axles == ("front", "rear")
+    na = len(res.axles)
     for j, axle in enumerate(res.axles):
+        # the stand-alone scenarios with the batch's own steps: the same numbers to rounding (the
+        # batch rows see the same arithmetic; measured differences 0 and 2e-12 N*m)
         p = ActuatorParams.from_config(cfg, axle)
-        step_test = simulate_step(p, p.V_test, record=False)
-        step_supply = simulate_step(p, p.V, record=False)
-        assert res.torque_rate[j] == pytest.approx(step_test.torque_rate_max, rel=5e-3)
-        assert res.torque[j] == pytest.approx(step_supply.torque_final, rel=5e-3)
-        hold = simulate_hold(p, include_return=False, record=False)
-        assert res.holding_current_ratio[j] == pytest.approx(hold.holding_current_ratio, rel=0.01)
+        dt_test, dt_supply = res.step_dt[j], res.step_dt[na + j]
+        step_test = simulate_step(p, p.V_test, duration=res.n_steps * dt_test, dt=dt_test, record=False)
+        step_supply = simulate_step(p, p.V, duration=res.n_steps * dt_supply, dt=dt_supply, record=False)
+        assert res.torque_rate[j] == pytest.approx(step_test.torque_rate_max, rel=1e-12)
+        assert res.torque[j] == pytest.approx(step_supply.torque_final, rel=1e-12)
+        hold = simulate_hold(p, include_return=False, record=False, dt=res.hold_dt)
+        assert res.holding_current_ratio[j] == pytest.approx(hold.holding_current_ratio, rel=1e-12)
+        # with their own default steps the stand-alone runs differ by the step-size error: 0.26 %
+        # on the torque rate and 0.52 % on the holding-current ratio (docs/simulate.md)
     sweep = sine_sweep(ActuatorParams.stack([ActuatorParams.from_config(cfg, a) for a in res.axles]))
     np.testing.assert_allclose(res.phase_45deg_frequency, sweep.phase_45deg_frequency, rtol=1e-9)
 

@@ -19,8 +19,6 @@ from asc_sizing.spec.loader import load_config
 
 BENCH_TORQUE_RATE = 1595.0  # Table 4, at 17 V [N*m/s]
 BENCH_TORQUE = 665.0  # Table 4, at 40 A [N*m]
-TAU_B_665 = 1.171  # docs/paper-reproduction.md: loss constant that gives 665 N*m at 40 A [N*m]
-ETA_P_665 = 0.5376  # docs/paper-reproduction.md: forward efficiency that gives 665 N*m with tau_b = 0
 
 
 @pytest.fixture(scope="module")
@@ -48,15 +46,40 @@ def test_torque_rate_grows_linearly_with_voltage_fig15(front):
     np.testing.assert_allclose(rate, slope * V + offset, rtol=0.01)
 
 
+def _calibrate(front, field: str, grid: np.ndarray) -> tuple[float, np.ndarray]:
+    """The value of ``field`` at which the 17.5 V step stalls at Table 4's 665 N*m, interpolated
+    on one batch over ``grid`` (0.5 ms steps, converged to 0.1 %), and the torques on the grid."""
+    res = simulate_step(front.replace(**{field: grid}), 17.5, dt=5e-4, duration=2.0, record=False)
+    assert np.all(res.at_current_limit)
+    T = res.torque_final
+    order = np.argsort(T)
+    return float(np.interp(BENCH_TORQUE, T[order], grid[order])), T
+
+
 def test_loss_constant_for_the_bench_torque_and_what_it_costs_in_torque_rate(front):
-    """Step at the supply voltage (17.5 V), stalled at 40 A; 0.5 ms steps (converged to 0.1 %)."""
-    res = simulate_step(front.replace(tau_b=TAU_B_665), [17.0, 17.5], dt=5e-4, duration=2.0, record=False)
-    assert res.torque_final[1] == pytest.approx(BENCH_TORQUE, rel=2e-3)
+    """Derive (not assume) the tau_b, or else the eta_p, that gives Table 4's 665 N*m at 40 A, and
+    check what each does to the torque rate. Stated results: docs/paper-reproduction.md."""
+    grid = np.linspace(1.10, 1.25, 16)
+    tau_b, T = _calibrate(front, "tau_b", grid)
+    # locally the stalled torque falls by n per N*m of tau_b, as in the quasi-static Eq. (28)
+    np.testing.assert_allclose(np.diff(T) / np.diff(grid), -float(front.n), rtol=1e-3)
+    # the rotor arrives at the stall with kinetic energy and winds the bars further than the
+    # quasi-static tau_b = eta_p*K_t*I - T/n (1.055 N*m) says, so the model needs a larger loss
+    quasi_static = 0.73 * 0.15 * 40.0 - BENCH_TORQUE / 200.0
+    assert quasi_static == pytest.approx(1.055, abs=1e-12)
+    assert tau_b > quasi_static + 0.1
+    assert tau_b == pytest.approx(1.171, abs=1e-3)  # the docs' figure
+    res = simulate_step(front.replace(tau_b=tau_b), [17.0, 17.5], dt=5e-4, duration=2.0, record=False)
+    assert res.torque_final[1] == pytest.approx(BENCH_TORQUE, rel=1e-4)  # the interpolation closes
     # a constant loss that large also slows the rotor: 20 % below the bench torque rate
-    assert res.torque_rate_max[0] == pytest.approx(1274.0, rel=0.01)
-    # a lower forward efficiency reaches both bench figures
-    res = simulate_step(front.replace(eta_p=ETA_P_665), [17.0, 17.5], dt=5e-4, duration=2.0, record=False)
-    assert res.torque_final[1] == pytest.approx(BENCH_TORQUE, rel=2e-3)
+    assert res.torque_rate_max[0] == pytest.approx(1273.9, rel=1e-3)  # regression golden (docs: 1274)
+    # a lower forward efficiency with tau_b = 0 reaches both bench figures
+    eta_p, T = _calibrate(front, "eta_p", np.linspace(0.52, 0.56, 9))
+    assert np.all(np.diff(T) > 0)
+    assert eta_p < (BENCH_TORQUE / 200.0) / (0.15 * 40.0)  # below the quasi-static 0.554, same reason
+    assert eta_p == pytest.approx(0.5374, abs=5e-4)  # the docs' figure
+    res = simulate_step(front.replace(eta_p=eta_p), [17.0, 17.5], dt=5e-4, duration=2.0, record=False)
+    assert res.torque_final[1] == pytest.approx(BENCH_TORQUE, rel=1e-4)
     assert abs(res.torque_rate_max[0] / BENCH_TORQUE_RATE - 1.0) < 0.03
 
 

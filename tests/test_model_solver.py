@@ -94,11 +94,13 @@ def test_agrees_with_solve_ivp_on_the_three_phase_equations(front):
     T_fs = p.k_out / p.n * run.record.theta[:, 0]
     rate_ref = p.k_out / p.n * sol.y[3]
     rate_fs = p.k_out / p.n * run.record.omega[:, 0]
-    assert np.max(np.abs(T_fs - T_ref)) < 5e-3 * T_ref.max()
-    assert rate_fs.max() == pytest.approx(rate_ref.max(), rel=5e-3)
-    assert T_fs[-1] == pytest.approx(T_ref[-1], rel=5e-3)
     i_ref = rotor_frame_currents(sol.y[0], sol.y[1], sol.y[2], sol.y[4], p.p)[0]
-    assert np.max(np.abs(run.record.i[:, 0] - i_ref)) < 5e-3 * np.abs(i_ref).max()
+    # the step is exact on this path (one gear branch, no limit): what remains is LSODA's error at
+    # rtol 1e-10 (measured 7e-13 on the torque, 8e-11 on the current), asserted to 1e-9
+    assert np.max(np.abs(T_fs - T_ref)) < 1e-9 * T_ref.max()
+    assert rate_fs.max() == pytest.approx(rate_ref.max(), rel=1e-9)
+    assert T_fs[-1] == pytest.approx(T_ref[-1], rel=1e-9)
+    assert np.max(np.abs(run.record.i[:, 0] - i_ref)) < 1e-9 * np.abs(i_ref).max()
 
 
 def test_halving_the_default_step_changes_rate_and_torque_by_less_than_half_a_percent(both):
@@ -129,9 +131,11 @@ def test_energy_balance_voltage_step(front, tau_b):
     res = simulate_step(front.replace(tau_b=tau_b), [11.0, 17.0], dt=2e-4)
     e = res.energy
     gear = _gear_loss_from_eq30_31(res.run)
-    np.testing.assert_allclose(gear, e.gear, rtol=5e-3)
     balance = e.copper + gear + e.d_spring + e.d_kinetic + e.d_magnetic + e.viscous
-    np.testing.assert_allclose(balance, e.electrical, rtol=5e-3)
+    # the trapezoidal rule at 0.2 ms against the exact quadratic forms: measured 4e-7 on the gear
+    # loss and 3e-8 on the balance
+    np.testing.assert_allclose(gear, e.gear, rtol=2e-6)
+    np.testing.assert_allclose(balance, e.electrical, rtol=2e-7)
     # the exact bookkeeping closes to rounding
     np.testing.assert_allclose(e.residual, 0.0, atol=1e-9 * np.max(e.electrical))
     assert np.all(e.gear > 0) and np.all(e.copper > 0)
@@ -142,7 +146,8 @@ def test_energy_balance_hold_with_backdrive_and_regeneration(front):
     e = res.energy
     gear = _gear_loss_from_eq30_31(res.run)
     balance = e.copper + gear + e.d_spring + e.d_kinetic + e.d_magnetic + e.viscous
-    np.testing.assert_allclose(balance, e.electrical, rtol=5e-3)
+    # trapezoidal gear loss against the exact terms: measured 8e-7 (the break-away steps)
+    np.testing.assert_allclose(balance, e.electrical, rtol=5e-6)
     np.testing.assert_allclose(e.residual, 0.0, atol=1e-9 * np.max(e.electrical))
     assert np.all(e.regenerated > 1.0)  # the bar drives the motor on the return
     # the gear is dissipative step by step, up to the steps in which a rotor breaks away and stops

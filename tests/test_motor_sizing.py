@@ -53,8 +53,9 @@ def test_magnet_thickness_gives_the_stated_flux_density(c12):
     k_C, g = c12.carter_factor, 0.5e-3
     b = 0.9 / (4 / math.pi * math.sin(0.75 * math.pi / 2) * 1.2)
     h_hand = b * 1.05 * (g + (k_C - 1) * (g + c12.magnet_thickness / 1.05)) / (1 - b)
-    assert c12.magnet_thickness == pytest.approx(h_hand, rel=0.15)  # the 2-D solution needs ~11 % more
-    assert c12.magnet_thickness > h_hand
+    # the 2-D field solution (curvature and leakage the 1-D circuit ignores) needs 11.2 % more
+    # magnet; the band guards that gap (+/- 1 %), not a tolerance on the hand calculation
+    assert 1.10 < c12.magnet_thickness / h_hand < 1.125
 
 
 def _field_samples(c, r_rel):
