@@ -275,6 +275,206 @@ def _uniform(s: np.ndarray) -> float:
 
 
 STUCK, FORWARD, REVERSE = 0, 1, 2  # row modes: stuck gear, turning on the forward / reverse branch
+PARTIAL_GATHER_MIN_ROWS = 256  # above this batch size a few changed rows are gathered one by one
+BOTH_WAYS = np.array([[1.0], [-1.0]])  # push (+1) and backdrive (-1) direction of the stuck band
+
+
+def mode_tables(disc: Discretization) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Step coefficients of every mode side by side along the last axis.
+
+    Row ``b`` in mode ``m`` is column ``m*B + b``: ``C`` (3, 3, 3B) takes the start
+    ``(i, omega, q)`` to the end of the step, ``Gu`` (3, 3B) the drive voltage and ``Gc`` (3, 3B)
+    the loss term ``s*tau_b``. The stuck mode holds the rotor (``L*di/dt = u - R*i``, ``q`` stays).
+    """
+    nb = disc.dt.shape[0]
+    F, Rv = disc.forward, disc.reverse
+    C_tab = np.zeros((3, 3, 3 * nb))
+    C_tab[0, 0, :nb] = disc.S[:, 0, 0]
+    C_tab[2, 2, :nb] = 1.0
+    C_tab[:, :, nb : 2 * nb], C_tab[:, :, 2 * nb :] = F.C, Rv.C
+    Gu_tab = np.zeros((3, 3 * nb))
+    Gu_tab[0, :nb] = disc.S[:, 0, 1]
+    Gu_tab[:, nb : 2 * nb], Gu_tab[:, 2 * nb :] = F.Gu, Rv.Gu
+    Gc_tab = np.zeros((3, 3 * nb))
+    Gc_tab[:, nb : 2 * nb], Gc_tab[:, 2 * nb :] = F.Gc, Rv.Gc
+    return C_tab, Gu_tab, Gc_tab
+
+
+def new_record(n_steps: int, nb: int, kappa: np.ndarray, X: np.ndarray) -> Record:
+    """An empty :class:`Record` of ``n_steps`` steps whose first instant is ``X = (i, omega, q)``."""
+    rec = Record(
+        i=np.empty((n_steps + 1, nb)),
+        omega=np.empty((n_steps + 1, nb)),
+        q=np.empty((n_steps + 1, nb)),
+        u=np.empty((n_steps, nb)),
+        direction=np.empty((n_steps, nb)),
+        forward=np.empty((n_steps, nb), dtype=bool),
+        stick_loss=np.empty((n_steps, nb)),
+        kappa=kappa,
+    )
+    rec.i[0], rec.omega[0], rec.q[0] = X
+    return rec
+
+
+class _Stepper:
+    """The bookkeeping of :func:`integrate` for one flat batch, one named method per part of a step.
+
+    Attributes that change during the run: ``X``/``Y`` (two (3, B) buffers taking turns: the
+    state at the start and at the end of a step), ``s`` (turning direction, 0 at rest),
+    ``push``/``back`` (stuck band of the resting rotors, ``(+inf, -inf)`` for the turning ones),
+    ``moving``/``n_moving`` (rotors turning at the start of the step), ``s_all`` (+1/-1 when every
+    rotor turns that way, else 0), ``cols`` (the table column of every row) and the coefficient
+    buffers ``C``, ``Gu``, ``Gc`` gathered for them.
+    """
+
+    def __init__(self, p: ActuatorParams, disc: Discretization, state: State):
+        nb = self.nb = disc.dt.shape[0]
+        self.kappa = disc.kappa
+        self.X, self.Y = np.zeros((3, nb)), np.zeros((3, nb))
+        self.X[0], self.X[1], self.X[2] = state.i, state.omega, state.q
+        self.a_s = np.ascontiguousarray(disc.S[:, 0, 0])
+        self.b_s = np.ascontiguousarray(disc.S[:, 0, 1])
+        self.K_t, self.J = p.K_t, np.asarray(p.J)
+        self.eta_p, self.eta_n = (np.broadcast_to(np.asarray(x, dtype=float), (nb,)) for x in (p.eta_p, p.eta_n))
+        self.has_tau_b = bool(np.any(p.tau_b))
+        self.tau_b = np.broadcast_to(np.asarray(p.tau_b, dtype=float), (nb,)) if self.has_tau_b else 0.0
+        self.C_tab, self.Gu_tab, self.Gc_tab = mode_tables(disc)
+        rows = np.arange(nb)
+        self.col_mode = (rows + STUCK * nb, rows + FORWARD * nb, rows + REVERSE * nb)
+        self.C, self.Gu, self.Gc = np.empty((3, 3, nb)), np.empty((3, nb)), np.empty((3, nb))
+        self.cols = None
+        self.Ru = np.empty((3, nb))
+        self.tm, self.d, self.u, self.nv = (np.empty(nb) for _ in range(4))
+        self.up, self.down = np.empty(nb, dtype=bool), np.empty(nb, dtype=bool)
+        self.uu = np.broadcast_to(self.u, (3, nb))  # u on every row, for Gu*u
+        # gear branch of every row, two buffers: this step's and the one the present coefficients
+        # were gathered for (valid while no rotor broke away or stopped since)
+        self.fwd_new, self.fwd_rows = np.empty(nb, dtype=bool), np.empty(nb, dtype=bool)
+        self.rows_valid = False
+        self.flips = np.empty(nb, dtype=bool)
+        self.moving = self.X[1] != 0.0
+        self.n_moving = np.count_nonzero(self.moving)
+        self.s = np.where(self.moving, np.copysign(1.0, self.X[1]), 0.0)
+        self.s_all = _uniform(self.s)
+        self.push, self.back = np.full(nb, np.inf), np.full(nb, -np.inf)
+        if self.n_moving < nb:
+            self.rest_band(np.flatnonzero(~self.moving), self.X[2])
+
+    def rest_band(self, idx: np.ndarray, q: np.ndarray) -> None:
+        """Stuck band of the rotors ``idx`` that rest at ``q``: push and backdrive thresholds."""
+        tb = self.tau_b[idx] if self.has_tau_b else 0.0
+        self.push[idx], self.back[idx] = turning_threshold(q[idx], BOTH_WAYS, self.eta_p[idx], self.eta_n[idx], tb)
+
+    def break_away(self) -> int:
+        """Resting rotors whose motor torque left the stuck band start turning that way; returns
+        how many did."""
+        i = self.X[0]
+        np.multiply(self.K_t, i, out=self.tm)
+        np.greater(self.tm, self.push, out=self.up)
+        np.less(self.tm, self.back, out=self.down)
+        breaks = self.up | self.down
+        n_breaks = np.count_nonzero(breaks)
+        if n_breaks:
+            self.s += self.up
+            self.s -= self.down
+            self.push[breaks], self.back[breaks] = np.inf, -np.inf
+            self.breaks = breaks
+        return n_breaks
+
+    def stuck_step(self, i_star, v_lim) -> np.ndarray:
+        """Every rotor stuck and staying stuck: only the currents change (in place); returns ``u``."""
+        i, u = self.X[0], self.u
+        alpha = self.a_s * i
+        np.subtract(i_star, alpha, out=u)
+        u /= self.b_s
+        np.minimum(u, v_lim, out=u)
+        np.maximum(u, -v_lim, out=u)
+        np.multiply(self.b_s, u, out=i)
+        i += alpha
+        return u
+
+    def select_modes(self, turning):
+        """Gear branch of the turning rotors (the motor drives the bar when ``s*q + tau_b >= 0``)
+        and the table column of every row; returns ``(fwd, columns)``."""
+        q = self.X[2]
+        s_all = self.s_all
+        if s_all != 0.0 and not self.has_tau_b and (q.min() >= 0.0 if s_all > 0 else q.max() <= 0.0):
+            self.rows_valid = False
+            return True, self.col_mode[FORWARD]  # every rotor on the forward branch
+        d = self.d
+        np.multiply(self.s, q, out=d)
+        if self.has_tau_b:
+            d += self.tau_b
+        fwd = np.greater_equal(d, 0.0, out=self.fwd_new)
+        if self.rows_valid and not np.count_nonzero(np.not_equal(fwd, self.fwd_rows, out=self.flips)):
+            return fwd, self.cols  # no row changed its mode
+        n_fwd = np.count_nonzero(fwd)
+        nb, col_mode = self.nb, self.col_mode
+        if n_fwd == nb or n_fwd == 0:
+            cols = col_mode[FORWARD] if n_fwd else col_mode[REVERSE]
+        else:
+            cols = np.where(fwd, col_mode[FORWARD], col_mode[REVERSE])
+        if turning is not True:
+            cols = np.where(turning, cols, col_mode[STUCK])
+        self.fwd_new, self.fwd_rows = self.fwd_rows, self.fwd_new
+        self.rows_valid = True
+        return fwd, cols
+
+    def gather(self, new_cols) -> None:
+        """Coefficients of the rows' new columns: all rows at once (small batches, or many rows
+        changed), else only the rows that changed (a large batch whose rotors stall one by one)."""
+        cols = self.cols
+        self.cols = new_cols
+        changed = True if cols is None else new_cols != cols
+        n_changed = self.nb if cols is None else np.count_nonzero(changed)
+        if self.nb <= PARTIAL_GATHER_MIN_ROWS or 8 * n_changed > self.nb:
+            self.C_tab.take(new_cols, axis=2, out=self.C)
+            self.Gu_tab.take(new_cols, axis=1, out=self.Gu)
+            if self.has_tau_b:
+                self.Gc_tab.take(new_cols, axis=1, out=self.Gc)
+        elif n_changed:
+            self.gather_rows(np.flatnonzero(changed), new_cols)
+
+    def gather_rows(self, idx: np.ndarray, new_cols: np.ndarray) -> None:
+        """Coefficients of the rows ``idx`` only."""
+        sel = new_cols[idx]
+        self.C[:, :, idx] = self.C_tab[:, :, sel]
+        self.Gu[:, idx] = self.Gu_tab[:, sel]
+        if self.has_tau_b:
+            self.Gc[:, idx] = self.Gc_tab[:, sel]
+
+    def advance(self, command, k: int, now: State) -> np.ndarray:
+        """The step of every row with its coefficients: the state without the drive voltage, the
+        voltage that brings the current to the command (clipped to the limit), then its part;
+        returns ``u``."""
+        X, Y, u = self.X, self.Y, self.u
+        np.einsum("rjb,jb->rb", self.C, X, out=Y)
+        if self.has_tau_b:
+            Y += self.Gc * (self.s * self.tau_b)
+        i_star, v_lim = command(k, now)
+        np.subtract(i_star, Y[0], out=u)
+        u /= self.Gu[0]
+        np.minimum(u, v_lim, out=u)
+        np.maximum(u, np.negative(v_lim, out=self.nv), out=u)
+        np.multiply(self.Gu, self.uu, out=self.Ru)
+        Y += self.Ru
+        return u
+
+    def still_turning(self) -> np.ndarray:
+        """Rows whose rotor turns the same way at the end of the step (stuck rows have ``s = 0``)."""
+        y_w = self.Y[1]
+        if self.s_all > 0.0:
+            return y_w > 0.0
+        if self.s_all < 0.0:
+            return y_w < 0.0
+        return self.s * y_w > 0.0
+
+    def stop(self, stopped: np.ndarray) -> None:
+        """Rotors that stopped in the step rest at their new ``q`` from the next step on."""
+        self.rest_band(np.flatnonzero(stopped), self.Y[2])
+        self.s[stopped] = 0.0
+        self.s_all = 0.0
+        self.rows_valid = False
 
 
 def integrate(
@@ -295,217 +495,84 @@ def integrate(
     is updated in place; a drive that keeps a value must copy it. ``progress(k)`` (optional) is
     called every 256 steps.
 
-    Every row carries the step coefficients of its present mode (stuck, forward branch, reverse
-    branch); a step is one einsum over the batch, and the coefficients are gathered again only
-    when a row's mode changed. A step costs a fixed number of numpy operations, which for the
-    small batches of the sheet's checks matters more than their size; the bookkeeping keeps the
-    number small:
+    A step (the methods of :class:`_Stepper`; :mod:`asc_sizing.model._reference` states the same
+    method row by row, and the tests hold the two equal bit for bit):
 
-    * the stuck band (push and backdrive thresholds) of a rotor is computed once, when it comes
-      to rest (its ``q`` does not change while it rests); a turning rotor carries the band
-      ``(+inf, -inf)``, so the break-away test needs no mask;
-    * the turning direction ``s`` and the set of turning rotors change only when rotors break
-      away or stop, both counted from the number of turning rotors;
-    * between those events a row changes its mode only when its gear branch flips, so the rows'
-      table columns are worked out again only then.
+    1. :meth:`~_Stepper.break_away` - resting rotors whose motor torque left the stuck band
+       start turning; when every rotor rests and stays, :meth:`~_Stepper.stuck_step` moves the
+       currents only;
+    2. :meth:`~_Stepper.select_modes` - gear branch and mode (table column) of every row, and
+       :meth:`~_Stepper.gather` of their coefficients when a mode changed;
+    3. :meth:`~_Stepper.advance` - one einsum for the state, the drive voltage from the
+       predicted current;
+    4. :meth:`~_Stepper.still_turning` and :meth:`~_Stepper.stop` - rotors whose speed changed
+       sign stop and take the stuck band of their new ``q``.
 
-    The arithmetic of every state value is the same whichever path a step takes.
+    A step costs a fixed number of numpy operations, which for the small batches of the sheet's
+    checks matters more than their size; the bookkeeping keeps the number small: the stuck band
+    is computed once when a rotor comes to rest; the turning direction and the set of turning
+    rotors change only when rotors break away or stop; between those events a row changes its
+    mode only when its gear branch flips; while every rotor turns the same way with no loss
+    constant the branch test is two comparisons.
     """
     nb = disc.dt.shape[0]
     kappa = disc.kappa
     st = state if state is not None else State.rest(kappa)
-    # Two (3, B) buffers take turns: X = (i, omega, q) at the start of a step, Y at its end.
-    X = np.zeros((3, nb))
-    Y = np.zeros((3, nb))
-    X[0], X[1], X[2] = st.i, st.omega, st.q
-    F, Rv = disc.forward, disc.reverse
-    a_s, b_s = np.ascontiguousarray(disc.S[:, 0, 0]), np.ascontiguousarray(disc.S[:, 0, 1])
-    K_t = p.K_t
-    eta_p, eta_n = (np.broadcast_to(np.asarray(x, dtype=float), (nb,)) for x in (p.eta_p, p.eta_n))
-    has_tau_b = bool(np.any(p.tau_b))
-    tau_b = np.broadcast_to(np.asarray(p.tau_b, dtype=float), (nb,)) if has_tau_b else 0.0
-    J = np.asarray(p.J)
-    # Coefficients of each mode, side by side along the last axis (row b in mode m is column
-    # m*B + b): end (i, omega, q) from (i, omega, q), from u, and from c = s*tau_b.
-    C_tab = np.zeros((3, 3, 3 * nb))
-    C_tab[0, 0, :nb] = a_s  # stuck: L*di/dt = u - R*i with the rotor held
-    C_tab[2, 2, :nb] = 1.0  # stuck: q stays
-    C_tab[:, :, nb : 2 * nb], C_tab[:, :, 2 * nb :] = F.C, Rv.C
-    Gu_tab = np.zeros((3, 3 * nb))
-    Gu_tab[0, :nb] = b_s
-    Gu_tab[:, nb : 2 * nb], Gu_tab[:, 2 * nb :] = F.Gu, Rv.Gu
-    Gc_tab = np.zeros((3, 3 * nb))
-    Gc_tab[:, nb : 2 * nb], Gc_tab[:, 2 * nb :] = F.Gc, Rv.Gc
-    rows = np.arange(nb)
-    col_mode = (rows + STUCK * nb, rows + FORWARD * nb, rows + REVERSE * nb)
-    C, Gu, Gc = np.empty((3, 3, nb)), np.empty((3, nb)), np.empty((3, nb))
-    cols = None  # the table column of every row (one of col_mode when the rows share a mode)
-    Ru = np.empty((3, nb))
-    tm, d, u, nv = (np.empty(nb) for _ in range(4))
-    up, down = np.empty(nb, dtype=bool), np.empty(nb, dtype=bool)
-    rec = None
-    if record:
-        rec = Record(
-            i=np.empty((n_steps + 1, nb)),
-            omega=np.empty((n_steps + 1, nb)),
-            q=np.empty((n_steps + 1, nb)),
-            u=np.empty((n_steps, nb)),
-            direction=np.empty((n_steps, nb)),
-            forward=np.empty((n_steps, nb), dtype=bool),
-            stick_loss=np.empty((n_steps, nb)),
-            kappa=kappa,
-        )
-        rec.i[0], rec.omega[0], rec.q[0] = X
-    now = State(X[0], X[1], X[2], kappa)
-
-    both_ways = np.array([[1.0], [-1.0]])
-
-    def rest_band(idx: np.ndarray, q: np.ndarray) -> None:
-        """Stuck band of the rotors ``idx`` that rest at ``q``: push and backdrive thresholds."""
-        tb = tau_b[idx] if has_tau_b else 0.0
-        push[idx], back[idx] = turning_threshold(q[idx], both_ways, eta_p[idx], eta_n[idx], tb)
-
-    moving = X[1] != 0.0
-    n_moving = np.count_nonzero(moving)
-    s = np.where(moving, np.copysign(1.0, X[1]), 0.0)  # direction of the turning rotors, 0 at rest
-    s_all = _uniform(s)  # +1 or -1 when every rotor turns that way, else 0
-    # stuck band of the resting rotors; (+inf, -inf) for the turning ones
-    push, back = np.full(nb, np.inf), np.full(nb, -np.inf)
-    if n_moving < nb:
-        rest_band(np.flatnonzero(~moving), X[2])
-    # branch of every row (motor drives the bar), two buffers: this step's and the one the present
-    # coefficients were gathered for (valid while no rotor broke away or stopped since)
-    fwd_new, fwd_rows = np.empty(nb, dtype=bool), np.empty(nb, dtype=bool)
-    rows_valid = False
-    flips = np.empty(nb, dtype=bool)
+    sp = _Stepper(p, disc, st)
+    rec = new_record(n_steps, nb, kappa, sp.X) if record else None
+    now = State(sp.X[0], sp.X[1], sp.X[2], kappa)
     command, observe = drive.command, drive.observe
     count = np.count_nonzero
-    XV, YV = tuple(X), tuple(Y)  # row views of both buffers
-    uu = np.broadcast_to(u, (3, nb))  # u on every row, for Gu*u
     for k in range(n_steps):
-        i, w, q = XV
-        y_i, y_w, y_q = YV
-        n_turn = n_moving
-        turning = True if n_moving == nb else moving
-        if n_moving < nb:
-            # resting rotors break away when the motor torque leaves the stuck band
-            np.multiply(K_t, i, out=tm)
-            np.greater(tm, push, out=up)
-            np.less(tm, back, out=down)
-            breaks = up | down
-            n_breaks = count(breaks)
-            if not n_moving and not n_breaks:
-                # every rotor stuck and staying stuck: only the currents change
+        n_turn = sp.n_moving
+        turning = True if n_turn == nb else sp.moving
+        if n_turn < nb:  # 1. break-away
+            n_breaks = sp.break_away()
+            if not n_turn and not n_breaks:
                 i_star, v_lim = command(k, now)
-                alpha = a_s * i
-                np.subtract(i_star, alpha, out=u)
-                u /= b_s
-                np.minimum(u, v_lim, out=u)
-                np.maximum(u, -v_lim, out=u)
+                u = sp.stuck_step(i_star, v_lim)
                 if rec is not None:
                     rec.u[k] = u
                     rec.direction[k] = 0.0
                     rec.forward[k] = True
                     rec.stick_loss[k] = 0.0
-                np.multiply(b_s, u, out=i)
-                i += alpha
-                if rec is not None:
-                    rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = XV
+                    rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = sp.X
                 observe(k, now, u, False)
                 if progress is not None and (k & 255) == 255:
                     progress(k + 1)
                 continue
             if n_breaks:
-                s += up
-                s -= down
-                push[breaks], back[breaks] = np.inf, -np.inf
                 n_turn += n_breaks
-                turning = True if n_turn == nb else moving | breaks
-                s_all = _uniform(s) if n_turn == nb else 0.0
-                rows_valid = False
-        # gear branch of the turning rotors: the motor drives the bar when s*q + tau_b >= 0; the
-        # mode of every row, and its coefficients when a mode changed
-        if s_all != 0.0 and not has_tau_b and (q.min() >= 0.0 if s_all > 0 else q.max() <= 0.0):
-            fwd = True
-            new_cols = col_mode[FORWARD]
-            rows_valid = False
-        else:
-            np.multiply(s, q, out=d)
-            if has_tau_b:
-                d += tau_b
-            fwd = np.greater_equal(d, 0.0, out=fwd_new)
-            if rows_valid and not count(np.not_equal(fwd, fwd_rows, out=flips)):
-                new_cols = cols  # no row changed its mode
-            else:
-                n_fwd = count(fwd)
-                if n_fwd == nb or n_fwd == 0:
-                    new_cols = col_mode[FORWARD] if n_fwd else col_mode[REVERSE]
-                else:
-                    new_cols = np.where(fwd, col_mode[FORWARD], col_mode[REVERSE])
-                if turning is not True:
-                    new_cols = np.where(turning, new_cols, col_mode[STUCK])
-                fwd_new, fwd_rows = fwd_rows, fwd_new
-                rows_valid = True
-        if new_cols is not cols:
-            changed = True if cols is None else new_cols != cols
-            n_changed = nb if cols is None else count(changed)
-            if nb <= 256 or 8 * n_changed > nb:  # gather every row's coefficients (cheaper when few)
-                C_tab.take(new_cols, axis=2, out=C)
-                Gu_tab.take(new_cols, axis=1, out=Gu)
-                if has_tau_b:
-                    Gc_tab.take(new_cols, axis=1, out=Gc)
-            elif n_changed:  # a few rows (a large batch whose rotors stall one by one)
-                idx = np.flatnonzero(changed)
-                sel = new_cols[idx]
-                C[:, :, idx] = C_tab[:, :, sel]
-                Gu[:, idx] = Gu_tab[:, sel]
-                if has_tau_b:
-                    Gc[:, idx] = Gc_tab[:, sel]
-        cols = new_cols
-        # the step: one einsum for the state, the drive voltage from the predicted current
-        np.einsum("rjb,jb->rb", C, X, out=Y)
-        if has_tau_b:
-            Y += Gc * (s * tau_b)
-        i_star, v_lim = command(k, now)
-        np.subtract(i_star, y_i, out=u)
-        u /= Gu[0]
-        np.minimum(u, v_lim, out=u)
-        np.maximum(u, np.negative(v_lim, out=nv), out=u)
-        np.multiply(Gu, uu, out=Ru)
-        Y += Ru
-        # still turning the same way at the end of the step (stuck rows have s = 0)
-        if s_all > 0.0:
-            keep = y_w > 0.0
-        elif s_all < 0.0:
-            keep = y_w < 0.0
-        else:
-            keep = s * y_w > 0.0
+                turning = True if n_turn == nb else sp.moving | sp.breaks
+                sp.s_all = _uniform(sp.s) if n_turn == nb else 0.0
+                sp.rows_valid = False
+        fwd, new_cols = sp.select_modes(turning)  # 2. modes and coefficients
+        if new_cols is not sp.cols:
+            sp.gather(new_cols)
+        u = sp.advance(command, k, now)  # 3. the step
+        keep = sp.still_turning()  # 4. stop
         n_keep = count(keep)
+        y_w = sp.Y[1]
         if rec is not None:
             rec.u[k] = u
-            rec.direction[k] = s
+            rec.direction[k] = sp.s
             rec.forward[k] = np.logical_and(fwd, turning)
-            rec.stick_loss[k] = np.where(keep, 0.0, 0.5 * J * y_w * y_w) * turning
+            rec.stick_loss[k] = np.where(keep, 0.0, 0.5 * sp.J * y_w * y_w) * turning
         if n_keep < nb:
             y_w *= keep
         if n_keep < n_turn:
-            # rotors that stopped in the step: they rest at their new q from the next step on
-            stopped = ~keep if turning is True else turning & ~keep
-            rest_band(np.flatnonzero(stopped), y_q)
-            s[stopped] = 0.0
-            s_all = 0.0
-            rows_valid = False
-        X, Y, XV, YV = Y, X, YV, XV
-        now.i, now.omega, now.q = XV
-        moving, n_moving = keep, n_keep
+            sp.stop(~keep if turning is True else turning & ~keep)
+        sp.X, sp.Y = sp.Y, sp.X
+        now.i, now.omega, now.q = sp.X
+        sp.moving, sp.n_moving = keep, n_keep
         if rec is not None:
-            rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = XV
+            rec.i[k + 1], rec.omega[k + 1], rec.q[k + 1] = sp.X
         observe(k, now, u, turning)
         if progress is not None and (k & 255) == 255:
             progress(k + 1)
     if progress is not None:
         progress(n_steps)
-    final = State(X[0].copy(), X[1].copy(), X[2].copy(), kappa)
+    final = State(sp.X[0].copy(), sp.X[1].copy(), sp.X[2].copy(), kappa)
     return Run(params=p, disc=disc, n_steps=n_steps, final=final, record=rec)
 
 
