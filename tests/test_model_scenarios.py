@@ -182,3 +182,31 @@ def test_sine_45deg_frequency_converges_in_the_step(front):
     assert coarse.phase_45deg_frequency == pytest.approx(fine.phase_45deg_frequency, rel=0.01)
     # the lag rises with frequency once the voltage limits the torque rate
     assert np.all(np.diff(fine.phase_lag) > 0)
+
+
+def test_run_lengths_of_asc_simulate(front):
+    from types import SimpleNamespace
+
+    from asc_sizing.model import SimulationSpec
+    from asc_sizing.model.scenarios import (
+        default_step_duration,
+        hold_run_length,
+        recorded_frequencies,
+        sine_cycles_for_duration,
+        step_run_length,
+    )
+
+    s = SimulationSpec()
+    assert step_run_length(front, 17.0, settings=s) == (default_step_duration(front, 17.0), s.step_dt)
+    assert step_run_length(front, 17.0, 0.4, 1e-3, s) == (0.4, 1e-3)
+    # periods: duration x the lowest frequency (sweep or recorded), at least two
+    assert sine_cycles_for_duration(None, [1.0, 2.0]) is None
+    assert sine_cycles_for_duration(10.0, [0.5, 2.0]) == 5
+    assert sine_cycles_for_duration(10.0, [0.5, 2.0], [0.3]) == 3
+    assert sine_cycles_for_duration(1.0, [0.5, 2.0]) == 2
+    sweep = SimpleNamespace(phase_45deg_frequency=np.array([2.8]))
+    assert recorded_frequencies([1.0, 3.0], sweep) == [1.0, 3.0]
+    assert recorded_frequencies(None, sweep) == [2.8]
+    assert recorded_frequencies(None, SimpleNamespace(phase_45deg_frequency=np.array([np.nan]))) == []
+    total = s.hold_move_time + s.hold_time + s.hold_return_time + s.hold_rest_time
+    assert hold_run_length(s) == total and hold_run_length(s, 1.5) == 1.5

@@ -133,11 +133,10 @@ def simulate(
     to_stdout = output is not None and str(output) == "-"
     try:
         if scenario is Scenario.step:
-            from asc_sizing.model.scenarios import default_step_duration, simulate_step
+            from asc_sizing.model.scenarios import simulate_step, step_run_length
 
             V = np.array(voltage, dtype=float) if voltage else np.array([params.V_test])
-            dur = duration if duration is not None else (s.step_duration or default_step_duration(params, V))
-            step = dt if dt is not None else s.step_dt
+            dur, step = step_run_length(params, V, duration, dt, s)
             work = V.size * dur / step
             with _Progress(work >= PROGRESS_MIN_WORK) as bar:
                 res = simulate_step(
@@ -151,15 +150,18 @@ def simulate(
             summary = report.step_summary(res, path, axle.value)
             csv = report.series_csv(res.series, "voltage", "V", V) if output is not None else None
         elif scenario is Scenario.sine:
-            from asc_sizing.model.scenarios import simulate_sine, sine_sweep, sweep_grid
+            from asc_sizing.model.scenarios import (
+                recorded_frequencies,
+                simulate_sine,
+                sine_cycles_for_duration,
+                sine_sweep,
+                sweep_grid,
+            )
 
             if voltage:
                 params = params.replace(V=voltage[0])
             grid = np.asarray(sweep_grid(params, s))
-            cycles = None
-            if duration is not None:
-                lowest = min(float(grid.min()), min(frequency) if frequency else math.inf)
-                cycles = max(2, int(round(duration * lowest)))
+            cycles = sine_cycles_for_duration(duration, grid, frequency or [])
             opts = {"cycles": cycles, "dt": dt, "bandwidth": bandwidth}
             M = s.sine_steps_per_period
             work = grid.size * (cycles or s.sine_cycles) * M
@@ -172,10 +174,7 @@ def simulate(
                     progress=bar.task("sine sweep", (cycles or s.sine_cycles) * M),
                     **opts,
                 )
-                record_f = list(frequency) if frequency else []
-                f45 = float(np.ravel(sweep.phase_45deg_frequency)[0])
-                if not record_f and math.isfinite(f45):
-                    record_f = [f45]
+                record_f = recorded_frequencies(frequency, sweep)
                 cases = None
                 if record_f:
                     cases = simulate_sine(
@@ -193,16 +192,12 @@ def simulate(
                     usage_error("no frequency to record: the lag does not cross 45 deg; give --frequency")
                 csv = report.series_csv(cases.series, "frequency", "Hz", record_f)
         else:
-            from asc_sizing.model.scenarios import simulate_hold
+            from asc_sizing.model.scenarios import hold_run_length, simulate_hold
 
             if voltage:
                 params = params.replace(V=voltage[0])
             step = dt if dt is not None else s.hold_dt
-            total = (
-                duration
-                if duration is not None
-                else (s.hold_move_time + s.hold_time + s.hold_return_time + s.hold_rest_time)
-            )
+            total = hold_run_length(s, duration)
             with _Progress(2 * total / step >= PROGRESS_MIN_WORK) as bar:
                 res = simulate_hold(
                     params,

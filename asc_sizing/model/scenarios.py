@@ -183,6 +183,59 @@ def default_step_duration(params: ActuatorParams, voltage=None) -> float:
     return float(max(0.1, 1.3 * float(np.max(_stall_time(pf, V)))))
 
 
+def step_run_length(params: ActuatorParams, voltage, duration=None, dt=None, settings: SimulationSpec | None = None):
+    """Duration and step of a voltage-step run as ``asc simulate step`` chooses them.
+
+    Parameters
+    ----------
+    params : ActuatorParams
+        The actuator (single set or batch).
+    voltage : array_like
+        Step voltage(s) [V].
+    duration : float, optional
+        Simulated time [s]; default ``settings.step_duration`` or :func:`default_step_duration`.
+    dt : float, optional
+        Integration step [s]; default ``settings.step_dt``.
+    settings : SimulationSpec, optional
+
+    Returns
+    -------
+    duration : float
+        [s]
+    dt : float
+        [s]
+    """
+    s = settings or SimulationSpec()
+    dur = duration if duration is not None else (s.step_duration or default_step_duration(params, voltage))
+    return dur, (dt if dt is not None else s.step_dt)
+
+
+def sine_cycles_for_duration(duration: float | None, sweep_frequencies, frequencies=()) -> int | None:
+    """Periods of a sine run that lasts about ``duration`` [s] at the lowest frequency [Hz] of the
+    sweep and of ``frequencies``, at least 2; None (the settings' ``sine_cycles``) without a duration."""
+    if duration is None:
+        return None
+    lowest = min(float(np.min(sweep_frequencies)), min(frequencies) if len(frequencies) else math.inf)
+    return max(2, int(round(duration * lowest)))
+
+
+def recorded_frequencies(frequencies, sweep: SweepResult) -> list[float]:
+    """Frequencies [Hz] whose time series ``asc simulate sine`` records: the ones asked for, else
+    the sweep's 45-degree frequency when the lag crosses 45 degrees (else none)."""
+    if frequencies:
+        return [float(f) for f in frequencies]
+    f45 = float(np.ravel(sweep.phase_45deg_frequency)[0])
+    return [f45] if math.isfinite(f45) else []
+
+
+def hold_run_length(settings: SimulationSpec, duration: float | None = None) -> float:
+    """Simulated time of a hold run [s]: ``duration``, else move + hold + return + rest of ``settings``."""
+    s = settings
+    return (
+        duration if duration is not None else (s.hold_move_time + s.hold_time + s.hold_return_time + s.hold_rest_time)
+    )
+
+
 def simulate_step(
     params: ActuatorParams,
     voltage=None,
