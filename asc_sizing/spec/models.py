@@ -6,9 +6,9 @@ descriptions name the paper's symbol; README's config reference is generated fro
 
 # No ``from __future__ import annotations``: pydantic would evaluate every field annotation from
 # its text again (a few ms of start-up for the Q(...) fields).
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from asc_sizing.constants import G0
 from asc_sizing.model.spec import SimulationSpec
@@ -300,6 +300,17 @@ class ToleranceSpec(_Model):
         return self
 
 
+def _tolerance_path(path: str) -> str:
+    """A ``tolerances`` key must name a numeric, non-integer spec field outside ``simulation``."""
+    from asc_sizing.design.paths import field_ref
+
+    if path.startswith("simulation."):
+        raise ValueError("simulation settings are not design parameters")
+    if field_ref(path).integer:  # raises PathError (a ValueError) for a bad path
+        raise ValueError(f"{path}: an integer field cannot carry a tolerance")
+    return path
+
+
 class Config(_Model):
     """A complete spec: vehicle, targets and the two actuators."""
 
@@ -313,7 +324,7 @@ class Config(_Model):
         "also judged at both ends (default: the reference temperature only)",
     )
     temperature: TemperatureSpec = TemperatureSpec()
-    tolerances: dict[str, ToleranceSpec] = Field(
+    tolerances: dict[Annotated[str, AfterValidator(_tolerance_path)], ToleranceSpec] = Field(
         default_factory=dict,
         description="production spread of spec values, keyed by dotted path (e.g. actuators.front.gear.eta_p)",
     )
