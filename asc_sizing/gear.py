@@ -137,7 +137,8 @@ def turning_threshold(tau_fn, direction, eta_p, eta_n, tau_b, out=None):
         Output torque referred to the wave generator, ``tau_f/n`` [N*m].
     direction : array_like
         +1 (forward, ``omega_wc > 0``), -1 (backward) or 0 (gives 0) [-].
-    eta_p, eta_n : array_like
+    eta_p : array_like
+    eta_n : array_like
         Forward and reverse efficiency [-].
     tau_b : array_like
         Loss constant [N*m].
@@ -169,7 +170,8 @@ def push_threshold(tau_f, n, eta_p, eta_n, tau_b):
         Output torque the flexspline must deliver [N*m] (the bar's torque on the bench).
     n : array_like
         Reduction ratio [-].
-    eta_p, eta_n : array_like
+    eta_p : array_like
+    eta_n : array_like
         Forward and reverse efficiency [-].
     tau_b : array_like
         Loss constant [N*m].
@@ -196,7 +198,8 @@ def backdrive_threshold(tau_f, n, eta_p, eta_n, tau_b):
         Output torque [N*m].
     n : array_like
         Reduction ratio [-].
-    eta_p, eta_n : array_like
+    eta_p : array_like
+    eta_n : array_like
         Forward and reverse efficiency [-].
     tau_b : array_like
         Loss constant [N*m].
@@ -223,7 +226,10 @@ def wave_generator_torque(tau_f, omega_wc, n, eta_p, eta_n, tau_b):
         Output torque [N*m].
     omega_wc : array_like
         Wave-generator speed [rad/s].
-    n, eta_p, eta_n, tau_b : array_like
+    n : array_like
+    eta_p : array_like
+    eta_n : array_like
+    tau_b : array_like
         Gear data as in :func:`push_threshold`.
 
     Returns
@@ -246,7 +252,10 @@ def holds(tau_w, tau_f, n, eta_p, eta_n, tau_b):
         Torque the motor applies to the wave generator [N*m].
     tau_f : array_like
         Output torque [N*m].
-    n, eta_p, eta_n, tau_b : array_like
+    n : array_like
+    eta_p : array_like
+    eta_n : array_like
+    tau_b : array_like
         Gear data as in :func:`push_threshold`.
 
     Returns

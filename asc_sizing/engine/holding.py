@@ -11,11 +11,15 @@ def holding_torque_magnification(eta_p, eta_n):
 
     Parameters
     ----------
-    eta_p, eta_n : forward and reverse gear efficiency [-]
+    eta_p : float or ndarray
+        Forward gear efficiency [-]
+    eta_n : float or ndarray
+        Reverse gear efficiency [-]
 
     Returns
     -------
-    magnification [-] (2.69 for eta_p = 0.73, eta_n = 0.51)
+    float or ndarray
+        Magnification [-] (2.69 for eta_p = 0.73, eta_n = 0.51)
     """
     return 1.0 / (eta_p * eta_n)
 
@@ -27,11 +31,17 @@ def reduced_holding_motor_torque(eta_p, eta_n, tau_m1):
 
     Parameters
     ----------
-    eta_p, eta_n : [-];  tau_m1 : motor torque while driving [N*m]
+    eta_p : float or ndarray
+        Forward gear efficiency [-]
+    eta_n : float or ndarray
+        Reverse gear efficiency [-]
+    tau_m1 : float or ndarray
+        Motor torque while driving [N*m]
 
     Returns
     -------
-    tau_m2 : reduced holding motor torque [N*m]; ``tau_m2/tau_m1`` is the current ratio
+    tau_m2 : float or ndarray
+        Reduced holding motor torque [N*m]; ``tau_m2/tau_m1`` is the current ratio
     """
     return eta_p * eta_n * tau_m1
 
@@ -41,10 +51,16 @@ def min_active_torque_for_holding(eta_p, eta_n, T_af):
 
     Parameters
     ----------
-    eta_p, eta_n : [-];  T_af : actuator torque to hold (passive + active, Eq. 15) [N*m]
+    eta_p : float or ndarray
+        Forward gear efficiency [-]
+    eta_n : float or ndarray
+        Reverse gear efficiency [-]
+    T_af : float or ndarray
+        Actuator torque to hold (passive + active, Eq. 15) [N*m]
 
     Returns
     -------
-    the right-hand side ``eta_p*eta_n*T_af`` [N*m]
+    float or ndarray
+        The right-hand side ``eta_p*eta_n*T_af`` [N*m]
     """
     return eta_p * eta_n * T_af

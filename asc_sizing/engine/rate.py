@@ -8,13 +8,17 @@ def lateral_jerk(steering_rate, ref_steering_rate, ref_jerk):
 
     Parameters
     ----------
-    steering_rate : steering angular velocity [rad/s]
-    ref_steering_rate : steering rate of the measured reference point [rad/s]
-    ref_jerk : lateral jerk at the reference point [m/s^3] (1.4 g0/s at 150 deg/s)
+    steering_rate : float or ndarray
+        Steering angular velocity [rad/s]
+    ref_steering_rate : float or ndarray
+        Steering rate of the measured reference point [rad/s]
+    ref_jerk : float or ndarray
+        Lateral jerk at the reference point [m/s^3] (1.4 g0/s at 150 deg/s)
 
     Returns
     -------
-    lateral jerk [m/s^3]
+    float or ndarray
+        Lateral jerk [m/s^3]
     """
     return ref_jerk * steering_rate / ref_steering_rate
 
@@ -27,12 +31,16 @@ def required_torque_rate(jerk, m_a_normal, mu_normal):
 
     Parameters
     ----------
-    jerk : lateral jerk [m/s^3]
-    m_a_normal : active actuator torque at the normal-use lateral acceleration [N*m]
-    mu_normal : normal-use lateral acceleration [m/s^2]
+    jerk : float or ndarray
+        Lateral jerk [m/s^3]
+    m_a_normal : float or ndarray
+        Active actuator torque at the normal-use lateral acceleration [N*m]
+    mu_normal : float or ndarray
+        Normal-use lateral acceleration [m/s^2]
 
     Returns
     -------
-    required torque rate [N*m/s]
+    float or ndarray
+        Required torque rate [N*m/s]
     """
     return jerk * m_a_normal / mu_normal

@@ -29,14 +29,21 @@ def passive_roll_gradient(W_s, h_s, K_phi_f, K_phi_r, g=G0):
 
     Parameters
     ----------
-    W_s : sprung mass [kg]
-    h_s : roll arm, roll axis to centre of gravity [m]
-    K_phi_f, K_phi_r : front and rear roll stiffness [N*m/rad]
-    g : gravitational acceleration [m/s^2]
+    W_s : float or ndarray
+        Sprung mass [kg]
+    h_s : float or ndarray
+        Roll arm, roll axis to centre of gravity [m]
+    K_phi_f : float or ndarray
+        Front roll stiffness [N*m/rad]
+    K_phi_r : float or ndarray
+        Rear roll stiffness [N*m/rad]
+    g : float or ndarray
+        Gravitational acceleration [m/s^2]
 
     Returns
     -------
-    roll gradient [rad/(m/s^2)]
+    float or ndarray
+        Roll gradient [rad/(m/s^2)]
     """
     return W_s * h_s / (K_phi_f + K_phi_r - W_s * g * h_s)
 
@@ -64,15 +71,24 @@ def target_roll_angle(mu, phi_t, mu_t, mu_b, mu_c, s_p, blend="hold"):
 
     Parameters
     ----------
-    mu : lateral acceleration [m/s^2]
-    phi_t : target roll angle [rad] at ``mu_t`` [m/s^2]
-    mu_b : blend start [m/s^2];  mu_c : end of the control range [m/s^2]
-    s_p : passive roll gradient [rad/(m/s^2)], from :func:`passive_roll_gradient`
+    mu : float or ndarray
+        Lateral acceleration [m/s^2]
+    phi_t : float or ndarray
+        Target roll angle [rad] at ``mu_t``
+    mu_t : float or ndarray
+        Lateral acceleration of the target point [m/s^2]
+    mu_b : float or ndarray
+        Blend start [m/s^2]
+    mu_c : float or ndarray
+        End of the control range [m/s^2]
+    s_p : float or ndarray
+        Passive roll gradient [rad/(m/s^2)], from :func:`passive_roll_gradient`
     blend : ``"hold"`` or ``"smooth"``
 
     Returns
     -------
-    phi : roll angle [rad], same shape as ``mu`` (odd in ``mu``: left turns mirror right turns)
+    phi : float or ndarray
+        Roll angle [rad], same shape as ``mu`` (odd in ``mu``: left turns mirror right turns)
     """
     mu = np.asarray(mu, dtype=float)
     a = np.abs(mu)
@@ -98,13 +114,25 @@ def total_active_roll_moment(mu, phi, W_s, h_s, K_phi_f, K_phi_r, g=G0):
 
     Parameters
     ----------
-    mu : lateral acceleration [m/s^2];  phi : roll angle [rad]
-    W_s : sprung mass [kg];  h_s : roll arm [m]
-    K_phi_f, K_phi_r : roll stiffness [N*m/rad];  g : [m/s^2]
+    mu : float or ndarray
+        Lateral acceleration [m/s^2]
+    phi : float or ndarray
+        Roll angle [rad]
+    W_s : float or ndarray
+        Sprung mass [kg]
+    h_s : float or ndarray
+        Roll arm [m]
+    K_phi_f : float or ndarray
+        Front roll stiffness [N*m/rad]
+    K_phi_r : float or ndarray
+        Rear roll stiffness [N*m/rad]
+    g : float or ndarray
+        Gravitational acceleration [m/s^2]
 
     Returns
     -------
-    total active roll moment [N*m]
+    float or ndarray
+        Total active roll moment [N*m]
     """
     return mu * W_s * h_s + W_s * g * h_s * phi - (K_phi_f + K_phi_r) * phi
 
@@ -114,12 +142,15 @@ def axle_roll_stiffness(k_c_phi, k_t_phi):
 
     Parameters
     ----------
-    k_c_phi : single-wheel coil-spring roll rate [N*m/rad]
-    k_t_phi : single-wheel actuator torsion-spring roll rate [N*m/rad]
+    k_c_phi : float or ndarray
+        Single-wheel coil-spring roll rate [N*m/rad]
+    k_t_phi : float or ndarray
+        Single-wheel actuator torsion-spring roll rate [N*m/rad]
 
     Returns
     -------
-    axle roll stiffness [N*m/rad]
+    float or ndarray
+        Axle roll stiffness [N*m/rad]
     """
     return 2.0 * k_c_phi + 2.0 * k_t_phi
 
@@ -129,11 +160,15 @@ def rear_active_roll_moment(M_af, alpha):
 
     Parameters
     ----------
-    M_af : front active roll moment [N*m];  alpha : roll-stiffness ratio [-]
+    M_af : float or ndarray
+        Front active roll moment [N*m]
+    alpha : float or ndarray
+        Roll-stiffness ratio [-]
 
     Returns
     -------
-    M_ar : rear active roll moment [N*m]
+    M_ar : float or ndarray
+        Rear active roll moment [N*m]
     """
     return (1.0 - alpha) / alpha * M_af
 
@@ -145,13 +180,27 @@ def front_active_roll_moment(mu, phi, W_s, h_s, K_phi_f, K_phi_r, alpha, g=G0):
 
     Parameters
     ----------
-    mu : lateral acceleration [m/s^2];  phi : roll angle [rad]
-    W_s : sprung mass [kg];  h_s : roll arm [m]
-    K_phi_f, K_phi_r : roll stiffness [N*m/rad];  alpha : roll-stiffness ratio [-];  g : [m/s^2]
+    mu : float or ndarray
+        Lateral acceleration [m/s^2]
+    phi : float or ndarray
+        Roll angle [rad]
+    W_s : float or ndarray
+        Sprung mass [kg]
+    h_s : float or ndarray
+        Roll arm [m]
+    K_phi_f : float or ndarray
+        Front roll stiffness [N*m/rad]
+    K_phi_r : float or ndarray
+        Rear roll stiffness [N*m/rad]
+    alpha : float or ndarray
+        Roll-stiffness ratio [-]
+    g : float or ndarray
+        Gravitational acceleration [m/s^2]
 
     Returns
     -------
-    M_af : front active roll moment [N*m]
+    M_af : float or ndarray
+        Front active roll moment [N*m]
     """
     return alpha * (mu * W_s * h_s - phi * (K_phi_f + K_phi_r - W_s * g * h_s))
 
@@ -166,13 +215,29 @@ def load_transfer(mu, phi, K_phi, M_a, d, h, l_other, l, W_s):
 
     Parameters
     ----------
-    mu : lateral acceleration [m/s^2];  phi : roll angle [rad]
-    K_phi : this axle's roll stiffness [N*m/rad];  M_a : its active roll moment [N*m]
-    d : track [m];  h : roll-centre height [m];  l_other, l : [m];  W_s : sprung mass [kg]
+    mu : float or ndarray
+        Lateral acceleration [m/s^2]
+    phi : float or ndarray
+        Roll angle [rad]
+    K_phi : float or ndarray
+        This axle's roll stiffness [N*m/rad]
+    M_a : float or ndarray
+        Its active roll moment [N*m]
+    d : float or ndarray
+        Track [m]
+    h : float or ndarray
+        Roll-centre height [m]
+    l_other : float or ndarray
+        Distance from the centre of gravity to the other axle [m]
+    l : float or ndarray
+        Wheelbase [m]
+    W_s : float or ndarray
+        Sprung mass [kg]
 
     Returns
     -------
-    dW : vertical load change at each wheel [N]
+    dW : float or ndarray
+        Vertical load change at each wheel [N]
     """
     return (K_phi * phi + M_a) / d + mu * W_s * l_other * h / (d * l)
 
@@ -184,11 +249,17 @@ def redistribute_load_transfer(dW_f, dW_r, beta):
 
     Parameters
     ----------
-    dW_f, dW_r : front and rear load transfer [N];  beta : front share [-]
+    dW_f : float or ndarray
+        Front load transfer [N]
+    dW_r : float or ndarray
+        Rear load transfer [N]
+    beta : float or ndarray
+        Front share [-]
 
     Returns
     -------
-    (dW'_f, dW'_r) : redistributed load transfer [N]
+    float or ndarray
+        (dW'_f, dW'_r) : redistributed load transfer [N]
     """
     total = dW_f + dW_r
     return beta * total, (1.0 - beta) * total
@@ -201,14 +272,29 @@ def redistributed_active_roll_moment(mu, phi, dW_prime, K_phi, d, h, l_other, l,
 
     Parameters
     ----------
-    mu : lateral acceleration [m/s^2];  phi : roll angle [rad]
-    dW_prime : desired load transfer of this axle [N]
-    K_phi : roll stiffness [N*m/rad];  d : track [m];  h : roll-centre height [m]
-    l_other, l : [m] (as in :func:`load_transfer`);  W_s : sprung mass [kg]
+    mu : float or ndarray
+        Lateral acceleration [m/s^2]
+    phi : float or ndarray
+        Roll angle [rad]
+    dW_prime : float or ndarray
+        Desired load transfer of this axle [N]
+    K_phi : float or ndarray
+        Roll stiffness [N*m/rad]
+    d : float or ndarray
+        Track [m]
+    h : float or ndarray
+        Roll-centre height [m]
+    l_other : float or ndarray
+        Distance from the centre of gravity to the other axle [m]
+    l : float or ndarray
+        Wheelbase [m]
+    W_s : float or ndarray
+        Sprung mass [kg]
 
     Returns
     -------
-    M' : active roll moment of this axle [N*m]
+    M' : float or ndarray
+        Active roll moment of this axle [N*m]
     """
     return dW_prime * d - mu * W_s * l_other / l * h - K_phi * phi
 
@@ -218,11 +304,15 @@ def actuator_active_torque(gamma, M_prime):
 
     Parameters
     ----------
-    gamma : roll moment to actuator torque ratio [-];  M_prime : active roll moment [N*m]
+    gamma : float or ndarray
+        Roll moment to actuator torque ratio [-]
+    M_prime : float or ndarray
+        Active roll moment [N*m]
 
     Returns
     -------
-    m_a : active actuator torque [N*m]
+    m_a : float or ndarray
+        Active actuator torque [N*m]
     """
     return gamma * M_prime
 
@@ -234,12 +324,21 @@ def actuator_total_roll_moment(gamma, k_c_phi, k_t_phi, phi, M_prime):
 
     Parameters
     ----------
-    gamma : [-];  k_c_phi, k_t_phi : single-wheel roll rates [N*m/rad]
-    phi : roll angle [rad];  M_prime : active roll moment [N*m]
+    gamma : float or ndarray
+        Roll moment to actuator torque ratio [-]
+    k_c_phi : float or ndarray
+        Single-wheel coil-spring roll rate [N*m/rad]
+    k_t_phi : float or ndarray
+        Single-wheel torsion-spring roll rate [N*m/rad]
+    phi : float or ndarray
+        Roll angle [rad]
+    M_prime : float or ndarray
+        Active roll moment [N*m]
 
     Returns
     -------
-    m_phi : total roll moment at the actuator [N*m]
+    m_phi : float or ndarray
+        Total roll moment at the actuator [N*m]
     """
     return gamma * (2.0 * k_c_phi * phi + 2.0 * k_t_phi * phi + M_prime)
 
@@ -251,11 +350,18 @@ def actuator_torque(gamma, k_t_phi, phi, M_prime):
 
     Parameters
     ----------
-    gamma : [-];  k_t_phi : single-wheel torsion-spring roll rate [N*m/rad]
-    phi : roll angle [rad];  M_prime : active roll moment [N*m]
+    gamma : float or ndarray
+        Roll moment to actuator torque ratio [-]
+    k_t_phi : float or ndarray
+        Single-wheel torsion-spring roll rate [N*m/rad]
+    phi : float or ndarray
+        Roll angle [rad]
+    M_prime : float or ndarray
+        Active roll moment [N*m]
 
     Returns
     -------
-    T_a : actuator torque [N*m]
+    T_a : float or ndarray
+        Actuator torque [N*m]
     """
     return gamma * (2.0 * k_t_phi * phi + M_prime)

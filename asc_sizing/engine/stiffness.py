@@ -12,11 +12,14 @@ def actuator_total_stiffness(k_t_phi, gamma):
 
     Parameters
     ----------
-    k_t_phi : single-wheel torsion-spring roll rate [N*m/rad]
-    gamma : roll moment to actuator torque ratio [-]
+    k_t_phi : float or ndarray
+        Single-wheel torsion-spring roll rate [N*m/rad]
+    gamma : float or ndarray
+        Roll moment to actuator torque ratio [-]
 
     Returns
     -------
-    total stiffness at the actuator [N*m/rad]
+    float or ndarray
+        Total stiffness at the actuator [N*m/rad]
     """
     return 2.0 * k_t_phi * gamma**2

@@ -100,7 +100,9 @@ def motor_torque(K_t, I_uv, I_vw, I_wu, theta, p):
     ----------
     K_t : array_like
         Torque constant [N*m/A].
-    I_uv, I_vw, I_wu : array_like
+    I_uv : array_like
+    I_vw : array_like
+    I_wu : array_like
         Currents of the three line-pair circuits [A].
     theta : array_like
         Rotor angle [rad].
@@ -214,7 +216,9 @@ def rotor_frame_currents(I_uv, I_vw, I_wu, theta, p):
 
     Parameters
     ----------
-    I_uv, I_vw, I_wu : array_like
+    I_uv : array_like
+    I_vw : array_like
+    I_wu : array_like
         Circuit currents [A].
     theta : array_like
         Rotor angle [rad].
@@ -272,13 +276,16 @@ def three_phase_derivatives(I, omega, theta, V, tau_o, R, L, K_t, K_e, p, J, D):
         Circuit voltages [V].
     tau_o : array_like
         Load torque on the rotor [N*m].
-    R, L : array_like
+    R : array_like
+    L : array_like
         DC-equivalent resistance [ohm] and inductance [H] (:func:`circuit_constants`).
-    K_t, K_e : array_like
+    K_t : array_like
+    K_e : array_like
         Torque constant [N*m/A], back-EMF constant [V*s/rad].
     p : array_like
         Pole pairs [-].
-    J, D : array_like
+    J : array_like
+    D : array_like
         Rotor inertia [kg*m^2], viscous coefficient [N*m*s/rad].
 
     Returns
@@ -306,9 +313,13 @@ def rotor_frame_system(R, L, K_t, K_e, J, D):
 
     Parameters
     ----------
-    R, L, K_t, K_e, J, D : array_like, shape (B,)
-        As in :class:`~asc_sizing.model.params.ActuatorParams` [ohm, H, N*m/A, V*s/rad, kg*m^2,
-        N*m*s/rad].
+    R : array_like, shape (B,)
+    L : array_like, shape (B,)
+    K_t : array_like, shape (B,)
+    K_e : array_like, shape (B,)
+    J : array_like, shape (B,)
+    D : array_like, shape (B,)
+        As in :class:`~asc_sizing.model.params.ActuatorParams` [ohm, H, N*m/A, V*s/rad, kg*m^2, N*m*s/rad].
 
     Returns
     -------

@@ -37,17 +37,33 @@ class ModelResults:
 
     Attributes
     ----------
-    axles : the actuators, in order
-    test_voltage, supply_voltage : [V]
-    torque_rate : largest torque rate of a step at the test voltage [N*m/s]
-    torque : torque at the end of a step at the supply voltage [N*m]
-    at_current_limit : that step ended stalled at the current limit
+    axles : float
+        The actuators, in order
+    test_voltage : float
+        [V]
+    supply_voltage : float
+        [V]
+    torque_rate : float
+        Largest torque rate of a step at the test voltage [N*m/s]
+    torque : float
+        Torque at the end of a step at the supply voltage [N*m]
+    at_current_limit : float
+        That step ended stalled at the current limit
     torque_static : ``n*(eta_p*K_t*I_max - tau_b)`` [N*m]
-    phase_45deg_frequency : [Hz] (NaN: no crossing in the swept range)
-    holding_current : without / with reduction [A], shape (axles, 2)
-    holding_current_ratio, slip_current_ratio, eq18_ratio : [-]
-    hold_torque : [N*m]
-    n_steps : steps of the shared run
+    phase_45deg_frequency : float
+        [Hz] (NaN: no crossing in the swept range)
+    holding_current : float
+        Without / with reduction [A], shape (axles, 2)
+    holding_current_ratio : float
+        [-]
+    slip_current_ratio : float
+        [-]
+    eq18_ratio : float
+        [-]
+    hold_torque : float
+        [N*m]
+    n_steps : float
+        Steps of the shared run
     """
 
     axles: tuple[str, ...]

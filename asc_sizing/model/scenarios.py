@@ -405,7 +405,10 @@ def simulate_sine(
         Command frequency [Hz]; broadcasts against ``params``.
     amplitude : float, optional
         Command amplitude [N*m]. Default ``settings.sine_amplitude``.
-    cycles, steps_per_period : int, optional
+    cycles : int, optional
+        Periods simulated (default ``settings.sine_cycles``).
+    steps_per_period : int, optional
+        Integration steps per period (default ``settings.sine_steps_per_period``).
     dt : float, optional
         Largest integration step [s].
     bandwidth : float, optional

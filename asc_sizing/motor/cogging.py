@@ -80,12 +80,21 @@ def permeance_harmonics(m, N_s, b_0, R_s, g_m):
 
     Parameters
     ----------
-    m : array of int  orders, multiples of ``N_s`` [-];  N_s : int  slots [-]
-    b_0 : float  slot opening [m];  R_s : float  bore radius [m];  g_m : float  magnetic gap [m]
+    m : array of int
+        Orders, multiples of ``N_s`` [-]
+    N_s : int
+        Slots [-]
+    b_0 : float
+        Slot opening [m]
+    R_s : float
+        Bore radius [m]
+    g_m : float
+        Magnetic gap [m]
 
     Returns
     -------
-    Lambda_m : array  [-]
+    Lambda_m : array
+        [-]
     """
     m = np.asarray(m)
     if np.any(m % N_s):
@@ -122,14 +131,18 @@ def energy_harmonics(alpha_p, geom: CoggingGeometry, m, n_harmonics: int | None 
 
     Parameters
     ----------
-    alpha_p : float or array  magnet arc over pole pitch [-]
+    alpha_p : float or array
+        Magnet arc over pole pitch [-]
     geom : CoggingGeometry
-    m : array of int  mechanical orders, multiples of ``P`` [-]
-    n_harmonics : int, optional  odd field harmonics kept (default: as many as stay finite, <= 400)
+    m : array of int
+        Mechanical orders, multiples of ``P`` [-]
+    n_harmonics : int, optional
+        Odd field harmonics kept (default: as many as stay finite, <= 400)
 
     Returns
     -------
-    E_m : array  [T^2*m^2], shape ``alpha_p.shape + m.shape``
+    E_m : array
+        [T^2*m^2], shape ``alpha_p.shape + m.shape``
     """
     if n_harmonics is None:
         n_harmonics = _field_harmonic_count(geom)
@@ -193,13 +206,20 @@ def cogging_torque(
 
     Parameters
     ----------
-    alpha : float or array  rotor angle [rad];  alpha_p : float  magnet arc over pole pitch [-]
-    geom : CoggingGeometry;  n_cogging : int  cogging orders kept [-]
-    n_harmonics : int, optional  odd field harmonics kept (see :func:`energy_harmonics`)
+    alpha : float or array
+        Rotor angle [rad]
+    alpha_p : float
+        Magnet arc over pole pitch [-]
+    geom : CoggingGeometry
+    n_cogging : int
+        Cogging orders kept [-]
+    n_harmonics : int, optional
+        Odd field harmonics kept (see :func:`energy_harmonics`)
 
     Returns
     -------
-    T : float or array  cogging torque on the rotor [N*m]
+    T : float or array
+        Cogging torque on the rotor [N*m]
     """
     amp = cogging_amplitudes(alpha_p, geom, n_cogging, n_harmonics)
     m = geom.orders(n_cogging)
@@ -222,11 +242,17 @@ def peak_cogging_torque(alpha_p, geom: CoggingGeometry, n_cogging: int = N_COGGI
 
     Parameters
     ----------
-    alpha_p : float or array  magnet arc over pole pitch [-];  geom : CoggingGeometry
+    alpha_p : float or array
+        Magnet arc over pole pitch [-]
+    geom : CoggingGeometry
+        Slots, poles and radii of the motor.
+    n_cogging : int
+        Cogging orders kept [-].
 
     Returns
     -------
-    T_peak : float or array  [N*m]
+    T_peak : float or array
+        Peak cogging torque [N*m]
     """
     amp = cogging_amplitudes(alpha_p, geom, n_cogging)
     x = np.linspace(0.0, math.pi, _PERIOD_POINTS, endpoint=False)  # half a period suffices: odd series
@@ -241,11 +267,14 @@ def arc_condition(alpha_p, geom: CoggingGeometry):
 
     Parameters
     ----------
-    alpha_p : float or array  magnet arc over pole pitch [-];  geom : CoggingGeometry
+    alpha_p : float or array
+        Magnet arc over pole pitch [-]
+    geom : CoggingGeometry
 
     Returns
     -------
-    E_NL : float or array  [T^2*m^2]
+    E_NL : float or array
+        [T^2*m^2]
     """
     E = energy_harmonics(alpha_p, geom, np.array([geom.N_L]))[..., 0]
     return float(E) if np.ndim(E) == 0 else E
@@ -274,7 +303,10 @@ def optimal_magnet_arc(geom: CoggingGeometry, lo: float, hi: float, n_scan: int 
 
     Returns
     -------
-    alpha_p : float  [-];  T_peak : float  peak cogging torque there [N*m]
+    alpha_p : float
+        [-]
+    T_peak : float
+        Peak cogging torque there [N*m]
     """
     a = np.linspace(lo, hi, n_scan)
     T = peak_cogging_torque(a, geom)

@@ -31,13 +31,17 @@ def magnetization_harmonics(B_r, alpha_p, nu):
 
     Parameters
     ----------
-    B_r : float  magnet remanence [T]
-    alpha_p : float or array  magnet arc over pole pitch [-]
-    nu : int or array  odd harmonic order(s) [-]
+    B_r : float
+        Magnet remanence [T]
+    alpha_p : float or array
+        Magnet arc over pole pitch [-]
+    nu : int or array
+        Odd harmonic order(s) [-]
 
     Returns
     -------
-    M_nu : float or array  amplitude(s) [A/m]
+    M_nu : float or array
+        Amplitude(s) [A/m]
     """
     nu = np.asarray(nu, dtype=float)
     return 4.0 * B_r / (MU_0 * math.pi * nu) * np.sin(nu * math.pi * np.asarray(alpha_p) / 2.0)
@@ -55,16 +59,23 @@ def radial_field_factor(k, R_r, R_m, R_s, mu_r, r):
 
     Parameters
     ----------
-    k : int or array  mechanical harmonic order ``nu*p`` (>= 2) [-]
-    R_r : float  rotor iron (hollow shaft outer) radius [m]
-    R_m : float  magnet outer radius [m]
-    R_s : float  stator bore radius [m] (> R_m)
-    mu_r : float  magnet recoil permeability [-]
-    r : float or array  radius where the field is wanted, ``R_r <= r <= R_s`` [m]
+    k : int or array
+        Mechanical harmonic order ``nu*p`` (>= 2) [-]
+    R_r : float
+        Rotor iron (hollow shaft outer) radius [m]
+    R_m : float
+        Magnet outer radius [m]
+    R_s : float
+        Stator bore radius [m] (> R_m)
+    mu_r : float
+        Magnet recoil permeability [-]
+    r : float or array
+        Radius where the field is wanted, ``R_r <= r <= R_s`` [m]
 
     Returns
     -------
-    float or array  ``B_r(r)/(mu_0 M_k)`` [-], broadcast over ``k`` and ``r``
+    float or array
+        ``B_r(r)/(mu_0 M_k)`` [-], broadcast over ``k`` and ``r``
     """
     k = np.asarray(k, dtype=float)
     rho = np.asarray(r, dtype=float) / R_m
@@ -110,16 +121,31 @@ def radial_field_harmonics(B_r, mu_r, alpha_p, p, R_r, R_m, R_s, r, n_harmonics=
 
     Parameters
     ----------
-    B_r : float  remanence [T];  mu_r : float  recoil permeability [-]
-    alpha_p : float  magnet arc over pole pitch [-];  p : int  pole pairs [-]
-    R_r, R_m, R_s : float  rotor iron, magnet outer and stator bore radii [m]
-    r : float or array  radius (radii) [m]
-    n_harmonics : int  number of odd harmonics kept (nu = 1, 3, ..., 2 n - 1)
+    B_r : float
+        Remanence [T]
+    mu_r : float
+        Recoil permeability [-]
+    alpha_p : float
+        Magnet arc over pole pitch [-]
+    p : int
+        Pole pairs [-]
+    R_r : float
+        Rotor iron, magnet outer and stator bore radii [m]
+    R_m : float
+        Rotor iron, magnet outer and stator bore radii [m]
+    R_s : float
+        Rotor iron, magnet outer and stator bore radii [m]
+    r : float or array
+        Radius (radii) [m]
+    n_harmonics : int
+        Number of odd harmonics kept (nu = 1, 3, ..., 2 n - 1)
 
     Returns
     -------
-    nu : array of int, shape (n,)  harmonic orders [-]
-    b : array, shape (n,) or (n, len(r))  amplitudes [T]
+    nu : array of int, shape (n,)
+        Harmonic orders [-]
+    b : array, shape (n,) or (n, len(r))
+        Amplitudes [T]
     """
     nu = np.arange(1, 2 * n_harmonics, 2)
     M = magnetization_harmonics(B_r, alpha_p, nu)
@@ -139,11 +165,17 @@ def carter_coefficient(tau_s, b_0, g):
 
     Parameters
     ----------
-    tau_s : float  slot pitch at the bore [m];  b_0 : float  slot opening [m];  g : float  magnetic gap [m]
+    tau_s : float
+        Slot pitch at the bore [m]
+    b_0 : float
+        Slot opening [m]
+    g : float
+        Magnetic gap [m]
 
     Returns
     -------
-    k_C : float  [-] (>= 1)
+    k_C : float
+        [-] (>= 1)
     """
     u = b_0 / (2.0 * g)
     kappa = 4.0 / math.pi * (u * math.atan(u) - 0.5 * math.log1p(u * u))
@@ -160,13 +192,21 @@ def relative_permeance(theta, N_s, b_0, R_s, g_m):
 
     Parameters
     ----------
-    theta : array  mechanical angle [rad];  N_s : int  number of slots [-]
-    b_0 : float  slot opening [m];  R_s : float  stator bore radius [m]
-    g_m : float  magnetic gap, air gap + magnet thickness / mu_r [m]
+    theta : array
+        Mechanical angle [rad]
+    N_s : int
+        Number of slots [-]
+    b_0 : float
+        Slot opening [m]
+    R_s : float
+        Stator bore radius [m]
+    g_m : float
+        Magnetic gap, air gap + magnet thickness / mu_r [m]
 
     Returns
     -------
-    lambda : array  [-], between 0 and 1
+    lambda : array
+        [-], between 0 and 1
     """
     theta = np.asarray(theta, dtype=float)
     tau = 2.0 * math.pi / N_s

@@ -10,12 +10,19 @@ def tube_inertia(r_i, r_o, L, rho):
 
     Parameters
     ----------
-    r_i : float  inner radius [m];  r_o : float  outer radius [m];  L : float  length [m]
-    rho : float  density [kg/m^3]
+    r_i : float
+        Inner radius [m]
+    r_o : float
+        Outer radius [m]
+    L : float
+        Length [m]
+    rho : float
+        Density [kg/m^3]
 
     Returns
     -------
-    J : float  [kg*m^2]
+    J : float
+        [kg*m^2]
     """
     return 0.5 * math.pi * rho * L * (r_o**4 - r_i**4)
 
@@ -29,13 +36,29 @@ def rotor_inertia(r_b, R_r, R_m, L, alpha_p, rho_fe, rho_m):
 
     Parameters
     ----------
-    r_b : float  bore radius [m];  R_r : float  shaft outer radius [m];  R_m : float  magnet outer radius [m]
-    L : float  stack length [m];  alpha_p : float  magnet arc ratio [-]
-    rho_fe : float  shaft density [kg/m^3];  rho_m : float  magnet density [kg/m^3]
+    r_b : float
+        Bore radius [m]
+    R_r : float
+        Shaft outer radius [m]
+    R_m : float
+        Magnet outer radius [m]
+    L : float
+        Stack length [m]
+    alpha_p : float
+        Magnet arc ratio [-]
+    rho_fe : float
+        Shaft density [kg/m^3]
+    rho_m : float
+        Magnet density [kg/m^3]
 
     Returns
     -------
-    J : float  rotor inertia [kg*m^2];  m_m : float  magnet mass [kg];  m_fe : float  shaft mass [kg]
+    J : float
+        Rotor inertia [kg*m^2]
+    m_m : float
+        Magnet mass [kg]
+    m_fe : float
+        Shaft mass [kg]
     """
     J = tube_inertia(r_b, R_r, L, rho_fe) + alpha_p * tube_inertia(R_r, R_m, L, rho_m)
     m_fe = math.pi * rho_fe * L * (R_r**2 - r_b**2)

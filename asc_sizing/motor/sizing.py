@@ -45,14 +45,19 @@ def motor_torque_required(T_a, n, eta_p, tau_b=0.0):
 
     Parameters
     ----------
-    T_a : float  actuator (flexspline) torque requirement [N*m]
-    n : float  gear reduction ratio [-]
-    eta_p : float  forward gear efficiency [-]
-    tau_b : float  gear loss constant at the wave generator [N*m]
+    T_a : float
+        Actuator (flexspline) torque requirement [N*m]
+    n : float
+        Gear reduction ratio [-]
+    eta_p : float
+        Forward gear efficiency [-]
+    tau_b : float
+        Gear loss constant at the wave generator [N*m]
 
     Returns
     -------
-    tau_m : float  required motor torque [N*m] (4.007 N*m for 585 N*m, n = 200, eta_p = 0.73)
+    tau_m : float
+        Required motor torque [N*m] (4.007 N*m for 585 N*m, n = 200, eta_p = 0.73)
     """
     return motor_torque_for_output(T_a, n, eta_p, tau_b)
 
@@ -62,11 +67,15 @@ def torque_constant_required(tau_m, I_max):
 
     Parameters
     ----------
-    tau_m : float  required motor torque [N*m];  I_max : float  current limit [A]
+    tau_m : float
+        Required motor torque [N*m]
+    I_max : float
+        Current limit [A]
 
     Returns
     -------
-    K_t : float  [N*m/A]
+    K_t : float
+        Torque constant [N*m/A]
     """
     return tau_m / I_max
 
@@ -81,13 +90,21 @@ def electromagnetic_torque(D_g, L, k_w, B_g1, A):
 
     Parameters
     ----------
-    D_g : float  stator bore (air-gap) diameter [m];  L : float  stack length [m]
-    k_w : float  fundamental winding factor [-];  B_g1 : float  air-gap flux density amplitude [T]
-    A : float  RMS electric loading [A/m]
+    D_g : float
+        Stator bore (air-gap) diameter [m]
+    L : float
+        Stack length [m]
+    k_w : float
+        Fundamental winding factor [-]
+    B_g1 : float
+        Air-gap flux density amplitude [T]
+    A : float
+        RMS electric loading [A/m]
 
     Returns
     -------
-    tau : float  electromagnetic torque [N*m]
+    tau : float
+        Electromagnetic torque [N*m]
     """
     return math.pi / (2.0 * math.sqrt(2.0)) * k_w * B_g1 * A * D_g**2 * L
 
@@ -97,12 +114,21 @@ def airgap_diameter(tau_m, L, k_w, B_g1, A):
 
     Parameters
     ----------
-    tau_m : float  motor torque [N*m];  L : float  stack length [m];  k_w : float  winding factor [-]
-    B_g1 : float  air-gap flux density amplitude [T];  A : float  RMS electric loading [A/m]
+    tau_m : float
+        Motor torque [N*m]
+    L : float
+        Stack length [m]
+    k_w : float
+        Winding factor [-]
+    B_g1 : float
+        Air-gap flux density amplitude [T]
+    A : float
+        RMS electric loading [A/m]
 
     Returns
     -------
-    D_g : float  [m]
+    D_g : float
+        Stator bore (air-gap) diameter [m]
     """
     return math.sqrt(2.0 * math.sqrt(2.0) * tau_m / (math.pi * k_w * B_g1 * A * L))
 
@@ -119,13 +145,29 @@ def fundamental_airgap_flux_density(B_r, mu_r, alpha_p, p, N_s, R_g, g, h_m, b_0
 
     Parameters
     ----------
-    B_r : float  remanence [T];  mu_r : float  recoil permeability [-];  alpha_p : float  arc ratio [-]
-    p : int  pole pairs [-];  N_s : int  slots [-];  R_g : float  stator bore radius [m]
-    g : float  air gap [m];  h_m : float  magnet thickness [m];  b_0 : float  slot opening [m]
+    B_r : float
+        Remanence [T]
+    mu_r : float
+        Recoil permeability [-]
+    alpha_p : float
+        Arc ratio [-]
+    p : int
+        Pole pairs [-]
+    N_s : int
+        Slots [-]
+    R_g : float
+        Stator bore radius [m]
+    g : float
+        Air gap [m]
+    h_m : float
+        Magnet thickness [m]
+    b_0 : float
+        Slot opening [m]
 
     Returns
     -------
-    B_g1 : float  [T]
+    B_g1 : float
+        [T]
     """
     R_m = R_g - g
     R_s, _ = _effective_bore(R_m, g, h_m, mu_r, 2.0 * math.pi * R_g / N_s, b_0)
@@ -142,13 +184,30 @@ def magnet_thickness(B_g1, B_r, mu_r, alpha_p, p, N_s, R_g, g, b_0):
 
     Parameters
     ----------
-    B_g1 : float  wanted fundamental amplitude at the bore [T]; others as in
-        :func:`fundamental_airgap_flux_density`
+    B_g1 : float
+        Wanted fundamental amplitude at the bore [T].
+    B_r : float
+        Remanence [T].
+    mu_r : float
+        Recoil permeability [-].
+    alpha_p : float
+        Magnet arc over pole pitch [-].
+    p : int
+        Pole pairs [-].
+    N_s : int
+        Slots [-].
+    R_g : float
+        Stator bore radius [m].
+    g : float
+        Air gap [m].
+    b_0 : float
+        Slot opening [m].
 
     Returns
     -------
-    h_m : float  [m], the thinnest magnet that reaches ``B_g1``; ``nan`` when none up to half the
-        magnet radius does
+    h_m : float
+        Magnet thickness [m]: the thinnest magnet that reaches ``B_g1``; ``nan`` when none up to
+        half the magnet radius does.
     """
     R_m = R_g - g
 
@@ -201,12 +260,21 @@ def pole_flux(nu, b, p, r, L):
 
     Parameters
     ----------
-    nu : array  odd harmonic orders [-];  b : array  their amplitudes at ``r`` [T]
-    p : int  pole pairs [-];  r : float  radius [m];  L : float  stack length [m]
+    nu : array
+        Odd harmonic orders [-]
+    b : array
+        Their amplitudes at ``r`` [T]
+    p : int
+        Pole pairs [-]
+    r : float
+        Radius [m]
+    L : float
+        Stack length [m]
 
     Returns
     -------
-    Phi_p : float  [Wb]
+    Phi_p : float
+        [Wb]
     """
     return float(L * r * np.sum(b * 2.0 / (nu * p) * np.sin(nu * math.pi / 2.0)))
 
@@ -217,12 +285,23 @@ def tooth_flux(nu, b, p, N_s, r, L):
 
     Parameters
     ----------
-    nu, b : arrays  field harmonics at the bore [-], [T];  p : int  pole pairs [-]
-    N_s : int  slots [-];  r : float  bore radius [m];  L : float  stack length [m]
+    nu : arrays
+        Field harmonics at the bore [-], [T]
+    b : arrays
+        Field harmonics at the bore [-], [T]
+    p : int
+        Pole pairs [-]
+    N_s : int
+        Slots [-]
+    r : float
+        Bore radius [m]
+    L : float
+        Stack length [m]
 
     Returns
     -------
-    Phi_t : float  [Wb]
+    Phi_t : float
+        [Wb]
     """
     k = nu * p
     delta = np.linspace(0.0, math.pi / (2 * p), _POSITIONS)
@@ -235,11 +314,17 @@ def tooth_width(Phi_t, B_t, L):
 
     Parameters
     ----------
-    Phi_t : float  tooth flux [Wb];  B_t : float  allowed tooth flux density [T];  L : float  stack [m]
+    Phi_t : float
+        Tooth flux [Wb]
+    B_t : float
+        Allowed tooth flux density [T]
+    L : float
+        Stack [m]
 
     Returns
     -------
-    w_t : float  [m]
+    w_t : float
+        [m]
     """
     return Phi_t / (B_t * L)
 
@@ -249,11 +334,17 @@ def yoke_thickness(Phi_p, B_y, L):
 
     Parameters
     ----------
-    Phi_p : float  flux per pole [Wb];  B_y : float  allowed yoke flux density [T];  L : float  stack [m]
+    Phi_p : float
+        Flux per pole [Wb]
+    B_y : float
+        Allowed yoke flux density [T]
+    L : float
+        Stack [m]
 
     Returns
     -------
-    h_y : float  [m]
+    h_y : float
+        [m]
     """
     return Phi_p / (2.0 * B_y * L)
 
@@ -263,12 +354,19 @@ def slot_copper_area(A, D_g, N_s, J):
 
     Parameters
     ----------
-    A : float  RMS electric loading [A/m];  D_g : float  bore diameter [m];  N_s : int  slots [-]
-    J : float  RMS current density [A/m^2]
+    A : float
+        RMS electric loading [A/m]
+    D_g : float
+        Bore diameter [m]
+    N_s : int
+        Slots [-]
+    J : float
+        RMS current density [A/m^2]
 
     Returns
     -------
-    A_cu : float  [m^2]
+    A_cu : float
+        [m^2]
     """
     return A * math.pi * D_g / (N_s * J)
 
@@ -283,14 +381,23 @@ def slot_depth(A_w, r_1, N_s, w_t, t_i, w_c):
 
     Parameters
     ----------
-    A_w : float  winding window needed (copper area / fill factor) [m^2]
-    r_1 : float  radius of the slot bottom (bore radius + tooth-tip height) [m]
-    N_s : int  slots [-];  w_t : float  tooth width [m]
-    t_i : float  slot liner thickness [m];  w_c : float  coil separation [m]
+    A_w : float
+        Winding window needed (copper area / fill factor) [m^2]
+    r_1 : float
+        Radius of the slot bottom (bore radius + tooth-tip height) [m]
+    N_s : int
+        Slots [-]
+    w_t : float
+        Tooth width [m]
+    t_i : float
+        Slot liner thickness [m]
+    w_c : float
+        Coil separation [m]
 
     Returns
     -------
-    h_s : float  [m], ``nan`` when the slot is narrower than liner and separation at its bottom
+    h_s : float
+        [m], ``nan`` when the slot is narrower than liner and separation at its bottom
     """
     b_1 = 2.0 * math.pi * r_1 / N_s - w_t
     if b_1 <= 2.0 * t_i + w_c:
@@ -306,12 +413,19 @@ def core_outer_diameter(D_g, h_tip, h_s, h_sy):
 
     Parameters
     ----------
-    D_g : float  bore [m];  h_tip : float  tooth-tip height [m];  h_s : float  slot depth [m]
-    h_sy : float  stator yoke [m]
+    D_g : float
+        Bore [m]
+    h_tip : float
+        Tooth-tip height [m]
+    h_s : float
+        Slot depth [m]
+    h_sy : float
+        Stator yoke [m]
 
     Returns
     -------
-    D_o : float  [m]
+    D_o : float
+        [m]
     """
     return D_g + 2.0 * (h_tip + h_s + h_sy)
 

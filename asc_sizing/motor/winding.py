@@ -15,11 +15,13 @@ def slots_for_poles(P: int) -> int:
 
     Parameters
     ----------
-    P : int  number of magnet poles (2p) [-]
+    P : int
+        Number of magnet poles (2p) [-]
 
     Returns
     -------
-    N_s : int  number of stator slots (= teeth = tooth coils) [-]
+    N_s : int
+        Number of stator slots (= teeth = tooth coils) [-]
     """
     if P % 2:
         raise ValueError(f"the number of magnet poles must be even, got {P}")
@@ -35,11 +37,15 @@ def cogging_periods(N_s: int, P: int) -> int:
 
     Parameters
     ----------
-    N_s : int  number of slots [-];  P : int  number of magnet poles [-]
+    N_s : int
+        Number of slots [-]
+    P : int
+        Number of magnet poles [-]
 
     Returns
     -------
-    N_L : int  cogging periods per revolution [-] (24 for 12 slots / 8 poles)
+    N_L : int
+        Cogging periods per revolution [-] (24 for 12 slots / 8 poles)
     """
     return N_s * P // math.gcd(N_s, P)
 
@@ -49,11 +55,15 @@ def electrical_frequency(p: int, omega: float) -> float:
 
     Parameters
     ----------
-    p : int  number of pole pairs [-];  omega : float  rotor angular speed [rad/s]
+    p : int
+        Number of pole pairs [-]
+    omega : float
+        Rotor angular speed [rad/s]
 
     Returns
     -------
-    f_e : float  electrical frequency ``p*omega/(2*pi)`` [Hz]
+    f_e : float
+        Electrical frequency ``p*omega/(2*pi)`` [Hz]
     """
     return p * omega / (2.0 * math.pi)
 
@@ -71,11 +81,15 @@ def tooth_coil_layout(N_s: int, p: int) -> list[tuple[int, int]]:
 
     Parameters
     ----------
-    N_s : int  number of teeth (= coils) [-];  p : int  number of pole pairs [-]
+    N_s : int
+        Number of teeth (= coils) [-]
+    p : int
+        Number of pole pairs [-]
 
     Returns
     -------
-    list of ``(phase, sign)`` per tooth: phase 0, 1, 2 for A, B, C; sign +1 or -1
+    list of tuple of int
+        ``(phase, sign)`` per tooth: phase 0, 1, 2 for A, B, C; sign +1 or -1
     """
     if N_s % 3 or (N_s // math.gcd(N_s, p)) % 3:
         raise ValueError(f"{N_s} slots with {p} pole pairs give no balanced three-phase winding")
@@ -99,11 +113,15 @@ def winding_factor(N_s: int, p: int) -> float:
 
     Parameters
     ----------
-    N_s : int  number of slots [-];  p : int  number of pole pairs [-]
+    N_s : int
+        Number of slots [-]
+    p : int
+        Number of pole pairs [-]
 
     Returns
     -------
-    k_w1 : float  [-] (sqrt(3)/2 = 0.866 for every N_s = 1.5 x 2p winding; 0.945 for 9/8)
+    k_w1 : float
+        [-] (sqrt(3)/2 = 0.866 for every N_s = 1.5 x 2p winding; 0.945 for 9/8)
     """
     layout = tooth_coil_layout(N_s, p)
     re = im = 0.0

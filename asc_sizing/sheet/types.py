@@ -147,8 +147,10 @@ class Check:
         for the override warnings).
     passed : bool or None
         Outcome; ``None`` for info checks.
-    value, limit : float or None
-        The two sides of the relation, in ``unit``.
+    value : float or None
+        The checked side of the relation, in ``unit``.
+    limit : float or None
+        The limit it is judged against, in ``unit``.
     unit : str
         Unit of ``value`` and ``limit``.
     level : {"required", "warning", "info"}
