@@ -30,11 +30,19 @@ def resistance_at(R, T, T_ref, alpha_R):
 
     Parameters
     ----------
-    R : resistance at ``T_ref`` [ohm];  T, T_ref : [degC];  alpha_R : [1/K]
+    R : float or array
+        Resistance at ``T_ref`` [ohm].
+    T : float or array
+        Temperature [degC].
+    T_ref : float
+        Reference temperature of ``R`` [degC].
+    alpha_R : float
+        Temperature coefficient of the resistance [1/K] (copper 0.00393).
 
     Returns
     -------
-    resistance at ``T`` [ohm]
+    float or array
+        Resistance at ``T`` [ohm].
     """
     return R * (1.0 + alpha_R * (T - T_ref))
 
@@ -45,11 +53,19 @@ def torque_constant_at(K, T, T_ref, alpha_K):
 
     Parameters
     ----------
-    K : constant at ``T_ref`` [N*m/A or V*s/rad];  T, T_ref : [degC];  alpha_K : [1/K]
+    K : float or array
+        Constant at ``T_ref`` [N*m/A or V*s/rad].
+    T : float or array
+        Temperature [degC].
+    T_ref : float
+        Reference temperature of ``K`` [degC].
+    alpha_K : float
+        Temperature coefficient [1/K] (NdFeB about -0.001).
 
     Returns
     -------
-    constant at ``T`` (the unit of ``K``)
+    float or array
+        The constant at ``T``, in the unit of ``K``.
     """
     return K * (1.0 + alpha_K * (T - T_ref))
 
