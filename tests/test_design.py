@@ -282,6 +282,8 @@ def test_explore_usage_errors(run_cli):
     assert res.exit_code == 2 and "outside the field's limits" in res.stderr
     res = run_cli(["explore", "--vary", "simulation.step_dt=1:2"])
     assert res.exit_code == 2
+    res = run_cli(["explore", "--vary", "actuators.rear.overrides.torque.value=200:300"])
+    assert res.exit_code == 2 and "not set in the spec" in res.stderr
 
 
 def test_plots_of_tolerance_and_one_path_explore(cfg, kt_normal, tmp_path):

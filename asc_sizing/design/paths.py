@@ -149,7 +149,9 @@ def get_value(cfg, path: str) -> float:
     reads as the value in effect (``K_e = K_t``)."""
     obj = cfg
     parts = path.split(".")
-    for part in parts:
+    for k, part in enumerate(parts):
+        if obj is None:
+            raise PathError(f"{path}: {'.'.join(parts[:k])} is not set in the spec (no value to vary around)")
         parent, obj = obj, getattr(obj, part)
     if obj is None and parts[-1] == "emf_constant":
         return float(parent.K_e)
