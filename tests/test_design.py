@@ -312,3 +312,22 @@ def test_explore_sobol_sample_is_seeded(cfg):
     b = explore.run(cfg, axes, points=8, sample="sobol", seed=2)
     assert a.points.shape == (8, 1) and np.array_equal(a.points, b.points)
     assert ((a.points >= 120) & (a.points <= 300)).all() and a.grid is None and a.boundary() == []
+
+
+def test_temperature_hint_is_in_spec_values_and_lands_on_the_cold_boundary(cfg):
+    """The reference rear torque rate fails at -40 degC (cold magnets raise K_e). The K_t hint of
+    that check is a range of the spec's K_t (at 20 degC): at its upper end the cold corner
+    passes, 1 % above it fails."""
+    from asc_sizing.design.temperature import evaluate_corners
+
+    hot_cold = cfg.model_copy(update={"operating_temperature": (-40.0, 85.0)})
+    sheet = build_sheet(hot_cold, "x", b"")
+    rear = sheet.actuator("rear")
+    assert rear.check("torque_rate_model_temperature").passed is False
+    assert rear.check("torque_rate_model_temperature").term("T") == -40.0
+    (h,) = [x for x in rear.extra["hints"] if x["parameter"] == "actuators.rear.motor.torque_constant"]
+    assert h["temperature"] == -40.0 and h["current"] == pytest.approx(0.15, rel=1e-12)
+    k_hi = h["feasible"][1]
+    for k, ok in ((k_hi, True), (k_hi * 1.01, False)):
+        res = evaluate_corners(apply(hot_cold, {"actuators.rear.motor.torque_constant": k}))
+        assert bool(res.batch.axle_passed("rear")[0]) is ok  # corner 0 is -40 degC

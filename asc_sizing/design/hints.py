@@ -205,7 +205,9 @@ def sheet_hints(cfg, sheet, corner_specs: dict | None = None) -> dict[str, list[
     every required check passes with a margin; then nothing is computed).
 
     ``corner_specs`` maps ``(axle, check id)`` of a temperature check to ``(T [degC], spec at
-    T)``: its hints are the ranges at that corner.
+    T, factors)``: its hints are the ranges at that corner, divided by ``factors[path]`` (the
+    corner's value over the spec's, e.g. ``R(T)/R``), so they read as the spec's values at its
+    reference temperature that make the design pass at ``T``.
     """
     corner_specs = corner_specs or {}
     out: dict[str, list[Hint]] = {}
@@ -218,11 +220,15 @@ def sheet_hints(cfg, sheet, corner_specs: dict | None = None) -> dict[str, list[
         ranges = {}
         hints = []
         for c in targets:
-            T, spec = corner_specs.get((a.axle, c.id), (None, cfg))
+            T, spec, factors = corner_specs.get((a.axle, c.id), (None, cfg, {}))
             if T not in ranges:
                 ranges[T] = axle_ranges(spec, a.axle)
             for ax, feas, lim in ranges[T]:
-                hints.append(Hint(a.axle, c.id, ax.path, ax.label, ax.unit, ax.current, feas, lim, (ax.lo, ax.hi), T))
+                f = factors.get(ax.path, 1.0)
+                feas = None if feas is None else tuple(None if x is None else x / f for x in feas)
+                hints.append(
+                    Hint(a.axle, c.id, ax.path, ax.label, ax.unit, ax.current / f, feas, lim, (ax.lo / f, ax.hi / f), T)
+                )
         if hints:
             out[a.axle] = hints
     return out

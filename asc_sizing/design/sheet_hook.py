@@ -18,7 +18,7 @@ def annotate(cfg, sheet):
     corner_specs = {}
     actuators = sheet.actuators
     if cfg.operating_temperature is not None:
-        from asc_sizing.design.paths import apply
+        from asc_sizing.design.paths import apply, get_value
         from asc_sizing.design.temperature import evaluate_corners, temperature_checks
 
         res = evaluate_corners(cfg)
@@ -27,7 +27,9 @@ def annotate(cfg, sheet):
             for c in a.checks:
                 if c.id.endswith("_temperature") and needs_hint(c.passed, relative_margin(c)):
                     k = res.worst(a.axle, c.id[: -len("_temperature")])
-                    corner_specs[(a.axle, c.id)] = (res.temperatures[k], apply(cfg, res.values[k]))
+                    values = res.values[k]
+                    factors = {path: x / get_value(cfg, path) for path, x in values.items()}
+                    corner_specs[(a.axle, c.id)] = (res.temperatures[k], apply(cfg, values), factors)
         sheet = replace(sheet, actuators=actuators)
     if not any(
         c.level == "required" and needs_hint(c.passed, relative_margin(c, within_tolerance(a, c)))

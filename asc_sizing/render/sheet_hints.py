@@ -36,7 +36,7 @@ def hint_lines(sheet: Sheet) -> list[str]:
             blocks.setdefault(h["temperature"], {}).setdefault(h["parameter"], []).append(h)
         for T, by_param in blocks.items():
             checks = sorted({h["check"] for hs in by_param.values() for h in hs})
-            at = "" if T is None else f" at {T:g} degC"
+            at = "" if T is None else f" to pass at {T:g} degC (spec values at its reference temperature)"
             lines.append(
                 f"Hints, {a.axle} actuator{at} ({', '.join(checks)}): one parameter at a time, the others held"
             )
