@@ -331,3 +331,13 @@ def test_temperature_hint_is_in_spec_values_and_lands_on_the_cold_boundary(cfg):
     for k, ok in ((k_hi, True), (k_hi * 1.01, False)):
         res = evaluate_corners(apply(hot_cold, {"actuators.rear.motor.torque_constant": k}))
         assert bool(res.batch.axle_passed("rear")[0]) is ok  # corner 0 is -40 degC
+
+
+def test_explore_marks_points_the_schema_rejects(cfg):
+    from asc_sizing.design import explore
+
+    r = explore.run(cfg, [explore.parse_vary(cfg, "targets.roll_angle_at=4:6")], points=5)
+    assert r.feasible.tolist() == [True, True, True, False, False]  # beyond blend_start = 5 m/s^2
+    assert r.failed(4)[0].startswith("invalid:") and "blend_start" in r.failed(4)[0]
+    with pytest.raises(PathError, match="blend_start"):
+        evaluate(cfg, {"targets.roll_angle_at": [4.0, 6.0]})

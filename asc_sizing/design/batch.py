@@ -111,6 +111,7 @@ class BatchResult:
 
     n: int
     checks: tuple[CheckArrays, ...]
+    invalid: np.ndarray | None = None  # per variant: why the schema rejects it, or None (``invalid="mark"``)
 
     def check(self, axle: str, cid: str) -> CheckArrays:
         for c in self.checks:
@@ -132,7 +133,7 @@ class BatchResult:
             CheckArrays(c.axle, c.id, c.unit, c.op, t(c.value), t(c.limit), t(c.passed), t(c.tolerance))
             for c in self.checks
         )
-        return BatchResult(n=int(np.asarray(checks[0].value).shape[0]), checks=checks)
+        return BatchResult(n=int(np.asarray(checks[0].value).shape[0]), checks=checks, invalid=t(self.invalid))
 
     @property
     def passed(self) -> np.ndarray:
@@ -218,7 +219,9 @@ def _field(act, name: str) -> float:
     return float(x)
 
 
-def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = None, settings=None) -> BatchResult:
+def evaluate(
+    cfg, variations: dict[str, object] | None = None, n: int | None = None, settings=None, invalid: str = "raise"
+) -> BatchResult:
     """Every required check of both axles of ``cfg`` for each variant.
 
     Parameters
@@ -227,6 +230,9 @@ def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = N
     variations : dict  dotted path -> N SI values (or one value, broadcast)
     n : int, optional  batch size (default: the length of the variations)
     settings : SimulationSpec, optional  model settings (default the spec's ``simulation``)
+    invalid : ``"raise"`` or ``"mark"``  a variant the schema rejects (e.g. ``roll_angle_at``
+        beyond ``blend_start``) raises, or fails every check with NaN values and its reason in
+        ``BatchResult.invalid``
 
     Returns
     -------
@@ -248,10 +254,21 @@ def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = N
         keys = np.stack([arrays[p] for p in structural], axis=1)
         uniq, group = np.unique(keys, axis=0, return_inverse=True)
         group = group.ravel()
-        cfgs = [apply(cfg, dict(zip(structural, map(float, row)))) for row in uniq]
+        cfgs, reasons = [], []
+        for row in uniq:
+            try:
+                cfgs.append(apply(cfg, dict(zip(structural, map(float, row)))))
+                reasons.append(None)
+            except PathError as exc:
+                if invalid != "mark":
+                    raise
+                cfgs.append(cfg)  # a stand-in; its rows are marked below
+                reasons.append(str(exc))
+        bad = np.array(reasons, dtype=object)[group]
     else:
         group = np.zeros(size, int)
         cfgs = [cfg]
+        bad = None
 
     per_axle = {}
     for axle in AXLES:
@@ -340,7 +357,22 @@ def evaluate(cfg, variations: dict[str, object] | None = None, n: int | None = N
             if m != size:
                 c = _broadcast(c, size)
             out.append(c)
+    if bad is not None and any(r is not None for r in bad):
+        mask = np.array([r is not None for r in bad])
+        out = [_mark(c, mask) for c in out]
+        return BatchResult(n=size, checks=tuple(out), invalid=bad)
     return BatchResult(n=size, checks=tuple(out))
+
+
+def _mark(c: CheckArrays, mask: np.ndarray) -> CheckArrays:
+    """``c`` with the variants of ``mask`` failing and without values."""
+
+    def nan(x):
+        return None if x is None else np.where(mask, np.nan, np.asarray(x, float))
+
+    return CheckArrays(
+        c.axle, c.id, c.unit, c.op, nan(c.value), nan(c.limit), np.asarray(c.passed) & ~mask, nan(c.tolerance)
+    )
 
 
 def _broadcast(c: CheckArrays, size: int) -> CheckArrays:

@@ -3,7 +3,8 @@ axles at every point, in one batch (:func:`asc_sizing.design.batch.evaluate`).
 
 Points are a grid (``points`` per path, ends included) or, with ``sample="sobol"``, ``points``
 (one path) or ``points**2`` (two paths) points of a scrambled Sobol sequence (seeded). The
-feasible region is where every required check passes. For a grid, the boundary is tabulated:
+feasible region is where every required check passes; a point the schema rejects (a target
+order broken, say) counts as failing, with the reason. For a grid, the boundary is tabulated:
 for each value of the first path, the runs of the second path's grid values that pass.
 """
 
@@ -63,6 +64,9 @@ class ExploreResult:
         return np.asarray(self.batch.passed, bool)
 
     def failed(self, j: int) -> list[str]:
+        """The failing checks of point ``j`` (``["invalid: <reason>"]`` for a point the schema rejects)."""
+        if self.batch.invalid is not None and self.batch.invalid[j] is not None:
+            return [f"invalid: {self.batch.invalid[j]}"]
         return [f"{c.axle}.{c.id}" for c in self.batch.checks if not bool(c.passed[j])]
 
     def boundary(self) -> list[dict]:
@@ -130,7 +134,7 @@ def run(
             X[:, i] = np.round(X[:, i])
     # the spec's own point rides along as the last row
     var = {a.path: np.append(X[:, i], a.current) for i, a in enumerate(axes)}
-    both = evaluate(cfg, var, n=X.shape[0] + 1)
+    both = evaluate(cfg, var, n=X.shape[0] + 1, invalid="mark")
     n = X.shape[0]
     return ExploreResult(
         tuple(axes),
