@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
 import typer
 
+from asc_sizing.cli._design import check_plot_name, draw, load_spec
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error, usage_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, usage_error
 from asc_sizing.render.registry import format_enum
-from asc_sizing.spec.loader import InputError
 
 ExploreFormat = format_enum("explore", "ExploreFormat")
 
@@ -39,18 +38,13 @@ def explore(
     feasible region (exit 0 some point passes, 1 none does, 2 bad input)."""
     from asc_sizing.design.explore import parse_vary, run
     from asc_sizing.design.paths import PathError
-    from asc_sizing.spec.loader import load_config
 
-    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
-        usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+    check_plot_name(plot)
     if sample not in ("grid", "sobol"):
         usage_error(f"--sample takes grid or sobol, got {sample!r}")
     if not 2 <= points <= 401:
         usage_error(f"--points must lie in 2..401, got {points}")
-    try:
-        cfg, path, raw = load_config(config)
-    except InputError as err:
-        input_error(err)
+    cfg, path, sha = load_spec(config)
     try:
         result = run(
             cfg,
@@ -59,18 +53,12 @@ def explore(
             sample=sample,
             seed=seed,
             config_path=path,
-            config_sha256=hashlib.sha256(raw).hexdigest(),
+            config_sha256=sha,
         )
     except PathError as exc:
         usage_error(str(exc))
     except ImportError:
         usage_error("--sample sobol needs scipy: pip install 'asc-sizing[design]'")
-    if plot is not None:
-        from asc_sizing.render.design_plot import PlotError, save_explore_plot
-
-        try:
-            save_explore_plot(result, plot)
-        except PlotError as exc:
-            usage_error(str(exc))
+    draw("save_explore_plot", result, plot)
     emit("explore", result, fmt, output)
     raise typer.Exit(EXIT_PASS if result.feasible.any() else EXIT_FAIL)

@@ -3,15 +3,14 @@ every required check under the spec's ``tolerances``."""
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
 import typer
 
+from asc_sizing.cli._design import check_plot_name, draw, load_spec
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error, usage_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, usage_error
 from asc_sizing.render.registry import format_enum
-from asc_sizing.spec.loader import InputError
 
 ToleranceFormat = format_enum("tolerance", "ToleranceFormat")
 
@@ -44,8 +43,7 @@ def tolerance(
     ),
 ) -> None:
     """Tolerance analysis of every required check of both actuators (exit 0 pass, 1 fail, 2 bad input)."""
-    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
-        usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+    check_plot_name(plot)
     if not 1 <= samples <= 1_000_000:
         usage_error(f"--samples must lie in 1..1000000, got {samples}")
     if min_probability is not None and not 0 <= min_probability <= 1:
@@ -56,12 +54,8 @@ def tolerance(
         usage_error("asc tolerance needs scipy: pip install 'asc-sizing[design]'")
     from asc_sizing.design import tolerance as tol
     from asc_sizing.design.paths import PathError
-    from asc_sizing.spec.loader import load_config
 
-    try:
-        cfg, path, raw = load_config(config)
-    except InputError as err:
-        input_error(err)
+    cfg, path, sha = load_spec(config)
     try:
         result = tol.run(
             cfg,
@@ -69,17 +63,11 @@ def tolerance(
             seed=seed,
             sobol_base=sobol_base,
             config_path=path,
-            config_sha256=hashlib.sha256(raw).hexdigest(),
+            config_sha256=sha,
         )
     except PathError as exc:
         usage_error(str(exc))
-    if plot is not None:
-        from asc_sizing.render.design_plot import PlotError, save_tolerance_plot
-
-        try:
-            save_tolerance_plot(result, plot)
-        except PlotError as exc:
-            usage_error(str(exc))
+    draw("save_tolerance_plot", result, plot)
     emit("tolerance", result, fmt, output)
     if min_probability is not None:
         ok = result.sheet_ci95[0] >= min_probability

@@ -1,0 +1,39 @@
+"""What ``asc explore`` and ``asc tolerance`` share: loading the spec and drawing ``--plot``."""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+from asc_sizing.cli.common import input_error, usage_error
+from asc_sizing.spec.loader import InputError
+
+
+def check_plot_name(plot: Path | None) -> None:
+    """``--plot`` must name a .png or .svg file (exit 2 otherwise)."""
+    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
+        usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+
+
+def load_spec(config: Path | None):
+    """``(cfg, display path, sha256 of the bytes)``; bad input exits 2."""
+    from asc_sizing.spec.loader import load_config
+
+    try:
+        cfg, path, raw = load_config(config)
+    except InputError as err:
+        input_error(err)
+    return cfg, path, hashlib.sha256(raw).hexdigest()
+
+
+def draw(save_name: str, result, plot: Path | None) -> None:
+    """Draw ``result`` with :mod:`asc_sizing.render.design_plot` ``save_name`` into ``plot``
+    (nothing without ``--plot``); a plot that cannot be made exits 2."""
+    if plot is None:
+        return
+    from asc_sizing.render import design_plot
+
+    try:
+        getattr(design_plot, save_name)(result, plot)
+    except design_plot.PlotError as exc:
+        usage_error(str(exc))
