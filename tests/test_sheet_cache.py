@@ -74,3 +74,16 @@ def test_the_key_follows_the_bytes_and_the_code(monkeypatch):
     assert k == cache.cache_key(b"a: 1\n") and k != cache.cache_key(b"a: 2\n")
     monkeypatch.setattr(cache, "__version__", "9.9.9")
     assert cache.cache_key(b"a: 1\n") != k
+
+
+def test_check_and_diff_read_the_cache_and_print_the_same(run_cli, cache_dir):
+    bench = "configs/bench/reference-table4.csv"
+    for n, args in enumerate(
+        (["check", bench, "-f", "json", "--no-model"], ["diff", "configs/reference.yaml", "configs/reference.yaml"])
+    ):
+        fresh = run_cli([*args, "--no-cache"])
+        assert len(list(cache_dir.glob("*.json"))) == n  # --no-cache stores nothing
+        first, hit = run_cli(args), run_cli(args)
+        assert fresh.exit_code == first.exit_code == hit.exit_code
+        assert fresh.stdout == first.stdout == hit.stdout
+    assert len(list(cache_dir.glob("*.json"))) == 1  # configs/reference.yaml has the embedded bytes: one entry

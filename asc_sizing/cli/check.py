@@ -46,6 +46,9 @@ def check(
     model: bool = typer.Option(
         True, "--model/--no-model", help="Identify tau_b, eta_p (and R, K_e) and compare the transient model."
     ),
+    no_cache: bool = typer.Option(
+        False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
+    ),
 ) -> None:
     """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
     from asc_sizing.bench.check import load_bench
@@ -58,6 +61,6 @@ def check(
         data = load_bench(bench, defaults)
     except InputError as err:
         input_error(err)
-    report = run_check(cfg, path, raw, data, strict=strict, model=model)
+    report = run_check(cfg, path, raw, data, strict=strict, model=model, use_cache=not no_cache)
     emit("check", report, fmt, output)
     raise typer.Exit(EXIT_PASS if report.passed else EXIT_FAIL)

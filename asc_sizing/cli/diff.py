@@ -28,6 +28,9 @@ def diff(
     strict: bool = typer.Option(
         False, "--strict", help="Warnings fail the new spec; a tightened requirement needs evidence."
     ),
+    no_cache: bool = typer.Option(
+        False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
+    ),
 ) -> None:
     """List requirement changes between two specs and gate them (exit 0 pass, 1 fail, 2 bad input).
 
@@ -39,7 +42,7 @@ def diff(
 
     try:
         data = load_bench(bench) if bench else None
-        report = run_diff(base, new, data, strict=strict)
+        report = run_diff(base, new, data, strict=strict, use_cache=not no_cache)
     except InputError as err:
         input_error(err)
     emit("diff", report, fmt, output)

@@ -168,6 +168,21 @@ def store(key: str, sheet: Sheet) -> None:
             pass
 
 
+def cached_build(cfg, config_path: str, raw: bytes, strict: bool = False, use_cache: bool = True) -> Sheet:
+    """:func:`~asc_sizing.sheet.build.build_sheet` of a validated spec, through the cache."""
+    if use_cache:
+        key = cache_key(raw)
+        hit = load(key, config_path, strict)
+        if hit is not None:
+            return hit
+    from asc_sizing.sheet.build import build_sheet
+
+    sheet = build_sheet(cfg, config_path, raw, strict=strict)
+    if use_cache:
+        store(key, sheet)
+    return sheet
+
+
 def size_sheet(config: str | Path | None, strict: bool = False, use_cache: bool = True) -> Sheet:
     """The requirement sheet of the spec at ``config`` (None: the embedded reference vehicle), from
     the cache when an entry for its bytes exists; raises :class:`~asc_sizing.spec.loader.InputError`
@@ -186,10 +201,5 @@ def size_sheet(config: str | Path | None, strict: bool = False, use_cache: bool 
         hit = load(key, display, strict)
         if hit is not None:
             return hit
-    from asc_sizing.sheet.build import build_sheet
-
     cfg, path, raw = load_config(config)
-    sheet = build_sheet(cfg, path, raw, strict=strict)
-    if use_cache:
-        store(cache_key(raw), sheet)
-    return sheet
+    return cached_build(cfg, path, raw, strict, use_cache)

@@ -8,18 +8,24 @@ from __future__ import annotations
 from pathlib import Path
 
 from asc_sizing.bench.check import BenchData, response_summaries
-from asc_sizing.sheet.build import build_sheet
+from asc_sizing.sheet.cache import cached_build
 from asc_sizing.sheet.verdict import CheckReport, evaluate
 
 
 def run_check(
-    cfg, config_path: str, raw: bytes, bench: BenchData, strict: bool = False, model: bool = True
+    cfg,
+    config_path: str,
+    raw: bytes,
+    bench: BenchData,
+    strict: bool = False,
+    model: bool = True,
+    use_cache: bool = True,
 ) -> CheckReport:
     """Build the sheet of ``cfg`` and judge ``bench`` against it; with ``model``, also identify
     the gear (and motor) constants and compare the transient model with the records
     (:mod:`asc_sizing.bench.model_check`)."""
 
-    sheet = build_sheet(cfg, config_path, raw, strict=strict)
+    sheet = cached_build(cfg, config_path, raw, strict, use_cache)
     rows = evaluate(sheet, list(bench.measurements))
     identification = None
     if model:

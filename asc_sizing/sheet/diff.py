@@ -307,12 +307,14 @@ def compare(base: Sheet, new: Sheet, measurements=None, bench_files=(), strict: 
     )
 
 
-def run_diff(base_arg: str, new_arg: str, bench=None, strict: bool = False, cwd=None) -> DiffReport:
+def run_diff(
+    base_arg: str, new_arg: str, bench=None, strict: bool = False, cwd=None, use_cache: bool = True
+) -> DiffReport:
     """Load BASE and NEW (paths or ``REV:path``), build both sheets and compare them.
 
     ``bench`` is a :class:`~asc_sizing.bench.check.BenchData` or None.
     """
-    from asc_sizing.sheet.build import build_sheet
+    from asc_sizing.sheet.cache import cached_build
 
     problems = []
     loaded = []
@@ -324,8 +326,8 @@ def run_diff(base_arg: str, new_arg: str, bench=None, strict: bool = False, cwd=
     if problems:
         raise InputError(problems)
     (bcfg, bpath, braw), (ncfg, npath, nraw) = loaded
-    base = build_sheet(bcfg, bpath, braw, strict=strict)
-    new = build_sheet(ncfg, npath, nraw, strict=strict)
+    base = cached_build(bcfg, bpath, braw, strict, use_cache)
+    new = cached_build(ncfg, npath, nraw, strict, use_cache)
     measurements = list(bench.measurements) if bench is not None else None
     files = bench.files if bench is not None else ()
     return compare(base, new, measurements, files, strict)
