@@ -2,8 +2,8 @@
 and temperature corners of ``asc size``), too slow for the test suite.
 
 1. ``asc explore`` of the reference front actuator over n x K_t, 41 x 41 points (target <= 5 s).
-2. ``asc tolerance`` of a spec with tolerances on eta_p, eta_n, K_t, R and tau_b of both
-   actuators (10 toleranced values), 10,000 samples, all checks of both axles, model checks
+2. ``asc tolerance`` of ``configs/tolerances.yaml`` (tolerances on eta_p, eta_n, K_t, R and
+   tau_b of both actuators, 10 toleranced values), 10,000 samples, all checks of both axles, model checks
    included (target <= 10 s); scipy's import is timed apart.
 3. The hints of a failing spec (front n = 300) and the cost of the design hook on a passing
    default sheet (the marginal rule only).
@@ -22,10 +22,13 @@ from __future__ import annotations
 import argparse
 import math
 import time
+from pathlib import Path
 
 import numpy as np
 
 from asc_sizing.spec.loader import load_config
+
+ROOT = Path(__file__).resolve().parents[1]
 
 FRONT = "actuators.front"
 
@@ -37,21 +40,6 @@ def best_of(fn, repeat: int) -> tuple[float, object]:
         out = fn()
         best = min(best, time.perf_counter() - t)
     return best, out
-
-
-def tolerance_spec(cfg):
-    data = cfg.model_dump()
-    tol = {}
-    for axle in ("front", "rear"):
-        p = f"actuators.{axle}"
-        data["actuators"][axle]["gear"]["loss_constant"] = 0.02  # a nominal tau_b to scatter
-        tol[f"{p}.gear.eta_p"] = {"distribution": "normal", "sd": "2 %"}
-        tol[f"{p}.gear.eta_n"] = {"distribution": "normal", "sd": "3 %"}
-        tol[f"{p}.motor.torque_constant"] = {"distribution": "normal", "sd": "2 %"}
-        tol[f"{p}.motor.resistance"] = {"distribution": "uniform", "plus_minus": "5 %"}
-        tol[f"{p}.gear.loss_constant"] = {"distribution": "triangular", "plus_minus": "0.01 N*m"}
-    data["tolerances"] = tol
-    return type(cfg).model_validate(data)
 
 
 def main() -> None:
@@ -80,7 +68,7 @@ def main() -> None:
     import scipy.stats  # noqa: F401
 
     print(f"   scipy.stats import {time.perf_counter() - t0:.2f} s (once per process)")
-    spec = tolerance_spec(cfg)
+    spec = load_config(ROOT / "configs" / "tolerances.yaml")[0]
     t, res = best_of(lambda: tolerance.run(spec, samples=10_000, seed=0), args.repeat)
     n_rows = 10_000 + 2**10 + 20 + res.sobol_base * 12
     print(

@@ -341,3 +341,18 @@ def test_explore_marks_points_the_schema_rejects(cfg):
     assert r.failed(4)[0].startswith("invalid:") and "blend_start" in r.failed(4)[0]
     with pytest.raises(PathError, match="blend_start"):
         evaluate(cfg, {"targets.roll_angle_at": [4.0, 6.0]})
+
+
+def test_shipped_tolerance_config_loads():
+    from pathlib import Path
+
+    from asc_sizing.design.paths import resolve_tolerances
+
+    spec = load_config(Path(__file__).resolve().parents[1] / "configs" / "tolerances.yaml")[0]
+    tol = {t.path: t for t in resolve_tolerances(spec)}
+    assert len(tol) == 10
+    assert tol["actuators.front.gear.eta_p"].scale == pytest.approx(0.02 * 0.73, rel=1e-12)
+    assert (tol["actuators.rear.gear.loss_constant"].lo, tol["actuators.rear.gear.loss_constant"].hi) == (
+        pytest.approx(0.01, rel=1e-12),
+        pytest.approx(0.03, rel=1e-12),
+    )
