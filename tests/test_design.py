@@ -356,3 +356,27 @@ def test_shipped_tolerance_config_loads():
         pytest.approx(0.01, rel=1e-12),
         pytest.approx(0.03, rel=1e-12),
     )
+
+
+def test_sobol_indices_of_a_product_against_the_analytic_shares(cfg):
+    """n eta_p K_t I_max (tau_b = 0) with eta_p and K_t independent normals of relative sd a and
+    b: Var(eta K) / (mu_eta mu_K)^2 = a^2 + b^2 + a^2 b^2, so S_K = b^2/(a^2 + b^2 + a^2 b^2),
+    S_eta = a^2/(...), and the total indices add the a^2 b^2 interaction to each."""
+    from asc_sizing.design import tolerance
+
+    a, b = 0.03, 0.02
+    spec = _with_tolerances(
+        cfg,
+        {
+            f"{FRONT}.gear.eta_p": {"distribution": "normal", "sd": "3 %"},
+            f"{FRONT}.motor.torque_constant": {"distribution": "normal", "sd": "2 %"},
+        },
+    )
+    r = tolerance.run(spec, samples=64, seed=7, sobol_base=1024)
+    (c,) = [c for c in r.checks if c["axle"] == "front" and c["id"] == "torque_at_current_limit"]
+    var = a**2 + b**2 + a**2 * b**2
+    s_eta, s_k = c["sobol"][f"{FRONT}.gear.eta_p"], c["sobol"][f"{FRONT}.motor.torque_constant"]
+    assert s_eta["first"] == pytest.approx(a**2 / var, abs=0.03)  # 0.692
+    assert s_k["first"] == pytest.approx(b**2 / var, abs=0.03)  # 0.308
+    assert s_eta["total"] == pytest.approx((a**2 + a**2 * b**2) / var, abs=0.03)
+    assert s_k["total"] == pytest.approx((b**2 + a**2 * b**2) / var, abs=0.03)
