@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from asc_sizing.gear import backdrive_threshold, push_threshold
+from asc_sizing.gear import backdrive_threshold, output_torque_from_motor, push_threshold
 from asc_sizing.model._bench import (
     _flat_batch,
     _hold_batch,
@@ -295,7 +295,7 @@ def simulate_step(
         at_current_limit=_shaped(settled & (np.abs(fin.i) >= pf.I_max * (1.0 - 1e-9)), shape),
         settled=_shaped(settled, shape),
         settle_time=_shaped((drive.last_turning + 1) * dt, shape),
-        torque_static_limit=_shaped(pf.n * (pf.eta_p * pf.K_t * pf.I_max - pf.tau_b), shape),
+        torque_static_limit=_shaped(output_torque_from_motor(pf.K_t * pf.I_max, pf.n, pf.eta_p, pf.tau_b), shape),
         series=_series(run, V, shape) if record else None,
         energy=_energy_shaped(energy(run), shape) if record else None,
         run=run,
