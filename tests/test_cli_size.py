@@ -56,7 +56,20 @@ def test_json_follows_the_contract(run_cli):
     assert doc["verdict"] == "pass"
     assert [a["axle"] for a in doc["actuators"]] == ["front", "rear"]
     req_keys = {"id", "label", "kind", "computed", "value", "unit", "condition", "source", "override"}
-    check_keys = {"id", "passed", "value", "limit", "unit", "detail"}
+    check_keys = {
+        "id",
+        "passed",
+        "value",
+        "limit",
+        "unit",
+        "level",
+        "op",
+        "eq",
+        "expression",
+        "terms",
+        "notes",
+        "detail",
+    }
     for act in doc["actuators"]:
         assert {"axle", "requirements", "checks"} <= act.keys()
         ids = [r["id"] for r in act["requirements"]]
@@ -82,6 +95,8 @@ def test_json_follows_the_contract(run_cli):
             assert c["value"] is None or isinstance(c["value"], float)
             assert c["limit"] is None or isinstance(c["limit"], float)
             assert isinstance(c["unit"], str) and c["detail"]
+            for t in c["terms"]:
+                assert set(t) == {"name", "symbol", "value", "unit"} and isinstance(t["unit"], str)
         assert len({c["id"] for c in act["checks"]}) == len(act["checks"])
 
 

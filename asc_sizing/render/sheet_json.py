@@ -37,6 +37,10 @@ def actuator_dict(a: ActuatorSheet) -> dict:
                 "unit": c.unit,
                 "level": c.level,
                 "op": c.op,
+                "eq": c.eq,
+                "expression": c.expression,
+                "terms": [{"name": t.name, "symbol": t.sym, "value": t.value, "unit": t.unit} for t in c.terms],
+                "notes": list(c.notes),
                 "detail": c.detail,
             }
             for c in a.checks
