@@ -16,6 +16,9 @@ MODULES = [
     "asc_sizing.engine.stiffness",
     "asc_sizing.gear",
     "asc_sizing.model._motor",
+    "asc_sizing.model.scenarios",
+    "asc_sizing.model.batch",
+    "asc_sizing.sheet.build",
     "asc_sizing.motor.sizing",
     "asc_sizing.motor.field",
     "asc_sizing.motor.cogging",
@@ -56,6 +59,6 @@ def test_one_numpydoc_entry_per_parameter(fn):
     for line in entries:
         assert ENTRY.match(line) and ";  " not in line, f"not a numpydoc entry: {line!r}"
     named = [ENTRY.match(line).group(1) for line in entries]
-    named = [n for n in named if n != "out"]
+    named = [n.lstrip("*") for n in named if n != "out"]
     assert named == [p for p in params if p in named], f"entries {named} out of order for {params}"
     assert set(params) <= set(named), f"undocumented parameters: {sorted(set(params) - set(named))}"

@@ -43,21 +43,36 @@ class ActuatorParams:
 
     Attributes
     ----------
-    R_total : winding plus external resistance [ohm]
-    L : winding inductance [H]
-    K_t : torque constant [N*m/A]
-    K_e : back-EMF constant [V*s/rad]
-    p : pole pairs [-]
-    J : rotor inertia [kg*m^2]
-    D : viscous friction coefficient [N*m*s/rad]
-    n : reduction ratio [-]
-    eta_p : forward gear efficiency [-]
-    eta_n : reverse gear efficiency [-]
-    tau_b : gear loss constant (Table 5) [N*m]
-    k_out : output-side torsion stiffness [N*m/rad]
-    V : supply voltage [V]
-    V_test : test voltage of the torque-rate requirement [V]
-    I_max : motor current limit [A]
+    R_total : float or ndarray
+        Winding plus external resistance [ohm]
+    L : float or ndarray
+        Winding inductance [H]
+    K_t : float or ndarray
+        Torque constant [N*m/A]
+    K_e : float or ndarray
+        Back-EMF constant [V*s/rad]
+    p : float or ndarray
+        Pole pairs [-]
+    J : float or ndarray
+        Rotor inertia [kg*m^2]
+    D : float or ndarray
+        Viscous friction coefficient [N*m*s/rad]
+    n : float or ndarray
+        Reduction ratio [-]
+    eta_p : float or ndarray
+        Forward gear efficiency [-]
+    eta_n : float or ndarray
+        Reverse gear efficiency [-]
+    tau_b : float or ndarray
+        Gear loss constant (Table 5) [N*m]
+    k_out : float or ndarray
+        Output-side torsion stiffness [N*m/rad]
+    V : float or ndarray
+        Supply voltage [V]
+    V_test : float or ndarray
+        Test voltage of the torque-rate requirement [V]
+    I_max : float or ndarray
+        Motor current limit [A]
     """
 
     R_total: float | np.ndarray

@@ -61,16 +61,30 @@ class Series:
 
     Attributes
     ----------
-    t : time [s]
-    supply_voltage : supply voltage [V]
-    drive_voltage : DC-equivalent voltage the inverter applies [V]
-    I_uv, I_vw, I_wu : currents of the three line-pair circuits (Eqs. 20-22) [A]
-    motor_current : motor current, ``tau_m = K_t*i`` [A]
-    supply_current : current drawn from the supply (lossless inverter) [A]
-    motor_speed : rotor speed [rad/s]
-    output_angle : output angle, flexspline against housing [rad]
-    output_torque : bar torque on the output [N*m]
-    electrical_power : power into the motor terminals [W] (negative: regenerating)
+    t : ndarray
+        Time [s]
+    supply_voltage : ndarray
+        Supply voltage [V]
+    drive_voltage : ndarray
+        DC-equivalent voltage the inverter applies [V]
+    I_uv : ndarray
+        Currents of the three line-pair circuits (Eqs. 20-22) [A]
+    I_vw : ndarray
+        Currents of the three line-pair circuits (Eqs. 20-22) [A]
+    I_wu : ndarray
+        Currents of the three line-pair circuits (Eqs. 20-22) [A]
+    motor_current : ndarray
+        Motor current, ``tau_m = K_t*i`` [A]
+    supply_current : ndarray
+        Current drawn from the supply (lossless inverter) [A]
+    motor_speed : ndarray
+        Rotor speed [rad/s]
+    output_angle : ndarray
+        Output angle, flexspline against housing [rad]
+    output_torque : ndarray
+        Bar torque on the output [N*m]
+    electrical_power : ndarray
+        Power into the motor terminals [W] (negative: regenerating)
     """
 
     t: np.ndarray
@@ -146,19 +160,31 @@ class StepResult:
 
     Attributes
     ----------
-    voltage : step voltage [V]
-    dt : integration step [s]
-    duration : simulated time [s]
-    torque_rate_max : largest output torque rate ``k_out*omega/n`` [N*m/s]
-    torque_final : output torque at the end [N*m]
-    current_final : motor current at the end [A]
-    at_current_limit : the rotor ended at rest with the current at the limit
-    settled : the rotor ended at rest (stuck gear)
-    settle_time : end of the last step in which the rotor turned [s]
-    torque_static_limit : quasi-static torque at the current limit, ``n*(eta_p*K_t*I_max -
-        tau_b)`` (Eq. 16 with Table 5), for comparison [N*m]
-    series : time series (``record=True``)
-    energy : energy terms over the run (``record=True``)
+    voltage : float or ndarray
+        Step voltage [V]
+    dt : float
+        Integration step [s]
+    duration : float
+        Simulated time [s]
+    torque_rate_max : float or ndarray
+        Largest output torque rate ``k_out*omega/n`` [N*m/s]
+    torque_final : float or ndarray
+        Output torque at the end [N*m]
+    current_final : float or ndarray
+        Motor current at the end [A]
+    at_current_limit : bool or ndarray of bool
+        The rotor ended at rest with the current at the limit
+    settled : bool or ndarray of bool
+        The rotor ended at rest (stuck gear)
+    settle_time : float or ndarray
+        End of the last step in which the rotor turned [s]
+    torque_static_limit : float or ndarray
+        Quasi-static torque at the current limit, ``n*(eta_p*K_t*I_max - tau_b)`` (Eq. 16 with
+        Table 5), for comparison [N*m]
+    series : Series or None
+        Time series (``record=True``)
+    energy : Energy or None
+        Energy terms over the run (``record=True``)
     """
 
     voltage: np.ndarray | float
@@ -312,18 +338,30 @@ class SineResult:
 
     Attributes
     ----------
-    frequency : command frequency [Hz]
-    amplitude : command amplitude [N*m]
-    gain : torque amplitude / command amplitude [-]
-    phase_lag : phase lag of the torque [deg]
-    torque_amplitude : amplitude of the fundamental [N*m]
-    torque_offset : mean torque over the measured period [N*m]
-    current_peak : largest |motor current| in the measured period [A]
-    dt : integration step of each scenario [s]
-    steps_per_period : [-]
-    cycles : periods simulated [-]
-    bandwidth : controller pole frequency f_c [Hz]
-    series : time series (``record=True``)
+    frequency : float or ndarray
+        Command frequency [Hz]
+    amplitude : float
+        Command amplitude [N*m]
+    gain : float or ndarray
+        Torque amplitude / command amplitude [-]
+    phase_lag : float or ndarray
+        Phase lag of the torque [deg]
+    torque_amplitude : float or ndarray
+        Amplitude of the fundamental [N*m]
+    torque_offset : float or ndarray
+        Mean torque over the measured period [N*m]
+    current_peak : float or ndarray
+        Largest |motor current| in the measured period [A]
+    dt : float or ndarray
+        Integration step of each scenario [s]
+    steps_per_period : int
+        Integration steps per period [-]
+    cycles : int
+        Periods simulated [-]
+    bandwidth : float
+        Controller pole frequency f_c [Hz]
+    series : Series or None
+        Time series (``record=True``)
     """
 
     frequency: np.ndarray | float
@@ -467,7 +505,11 @@ def sine_sweep(
         Ascending grid [Hz], shape ``(F,)`` or ``batch + (F,)``. Default :func:`sweep_grid`.
     amplitude : float, optional
         Command amplitude [N*m].
-    sine_options
+    settings : SimulationSpec, optional
+        Scenario settings (default: the spec's defaults).
+    progress : callable, optional
+        Called with the number of steps done (see :func:`~asc_sizing.model._integrator.integrate`).
+    **sine_options : dict
         Passed to :func:`simulate_sine` (``cycles``, ``steps_per_period``, ``dt``, ``bandwidth``).
     """
     bshape = params.batch_shape
@@ -499,21 +541,28 @@ class HoldResult:
 
     Attributes
     ----------
-    torque : output torque at the target [N*m]
-    holding_current : motor current at the end of the hold [A], ``(..., 2)``
-    holding_current_ratio : reduced / unreduced holding current [-] (Eq. 18 predicts
-        ``eta_p*eta_n``; the logic adds its margin)
-    slip_current_ratio : current at which the bar began to turn the rotor back / current on
-        reaching the dead band [-]
-    threshold_ratio : backdrive / push threshold of the gear at the target torque [-]
-        (``eta_p*eta_n`` for ``tau_b = 0``)
+    torque : float or ndarray
+        Output torque at the target [N*m]
+    holding_current : ndarray
+        Motor current at the end of the hold [A], ``(..., 2)``
+    holding_current_ratio : float or ndarray
+        Reduced / unreduced holding current [-] (Eq. 18 predicts ``eta_p*eta_n``; the logic adds its margin)
+    slip_current_ratio : float or ndarray
+        Current at which the bar began to turn the rotor back / current on reaching the dead band [-]
+    threshold_ratio : float or ndarray
+        Backdrive / push threshold of the gear at the target torque [-] (``eta_p*eta_n`` for ``tau_b = 0``)
     eq18_ratio : ``eta_p*eta_n`` [-]
-    energy : energy terms over the whole run, fields of shape ``(..., 2)`` [J] (``record=True``)
-    hold_energy : energy terms over the hold window, fields of shape ``(..., 2)`` [J]
-    dt : integration step [s]
+    energy : Energy or None
+        Energy terms over the whole run, fields of shape ``(..., 2)`` [J] (``record=True``)
+    hold_energy : Energy or None
+        Energy terms over the hold window, fields of shape ``(..., 2)`` [J]
+    dt : float
+        Integration step [s]
     times : (move, hold, return, rest) durations [s]
-    bandwidth : controller pole frequency f_c [Hz]
-    series : time series, shape ``batch + (2, N + 1)`` (``record=True``)
+    bandwidth : float
+        Controller pole frequency f_c [Hz]
+    series : Series or None
+        Time series, shape ``batch + (2, N + 1)`` (``record=True``)
     """
 
     torque: np.ndarray | float
