@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.gear import active_torque_from_motor
 from asc_sizing.model._control import BenchController, HoldLogic, pid_gains
 from asc_sizing.model._integrator import discretize, integrate
 from asc_sizing.model.params import ActuatorParams
@@ -67,8 +68,8 @@ def _stall_time(p: ActuatorParams, V: np.ndarray) -> np.ndarray:
     no-load torque rate; the current limit stops it at ``T_i = n*eta_p*K_t*I_max``. Returns the
     time to reach ``T_i`` (or three time constants when ``T_i >= T_v``).
     """
-    T_v = p.n * p.eta_p * p.K_t * V / p.R_total
-    T_i = p.n * p.eta_p * p.K_t * p.I_max
+    T_v = active_torque_from_motor(p.eta_p, p.n, p.K_t * V / p.R_total)  # Eq. (16) at the stall current
+    T_i = active_torque_from_motor(p.eta_p, p.n, p.K_t * p.I_max)  # Eq. (16) at the current limit
     tau = T_v / (p.k_out * V / (p.n * p.K_e))
     ratio = np.where(T_i < T_v, T_v / np.maximum(T_v - T_i, 1e-12 * T_v), np.exp(3.0))
     return tau * np.log(ratio)
