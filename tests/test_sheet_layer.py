@@ -69,3 +69,23 @@ def test_the_renderer_registry_lists_every_command_format():
     assert renderers.formats("motor") == ("table", "json", "markdown")
     with pytest.raises(KeyError):
         renderers.get_renderer("sheet", "html")
+
+
+def test_a_shared_batch_runs_once_per_sheet(reference, monkeypatch):
+    cfg, path, raw, _ = reference
+    runs = []
+
+    def drive_batch(c):
+        runs.append(c)
+        return {"front": 1.0, "rear": 2.0}
+
+    monkeypatch.setitem(sheet_checks.SHEET_BATCHES, "demo", drive_batch)
+    monkeypatch.setitem(CHECKS, "demo_batch", CheckDef("demo_batch", "Demo", "info", ">=", "", "engine"))
+
+    def demo_batch(ctx: AxleContext):
+        return [make_check("demo_batch", None, ctx.batch("demo")[ctx.axle], None, "-")]
+
+    monkeypatch.setattr(sheet_checks, "AXLE_CHECKS", [*sheet_checks.AXLE_CHECKS, demo_batch])
+    sheet = build_sheet(cfg, path, raw)
+    assert len(runs) == 1
+    assert [a.check("demo_batch").value for a in sheet.actuators] == [1.0, 2.0]

@@ -39,6 +39,9 @@ Adding a check
    ``make_check(id, passed, value, limit, unit, expression, terms)``.
 3. Optionally give it its own sentence with ``@describes("my_check")`` in
    :mod:`asc_sizing.sheet.wording`; otherwise the generic sentence lists its terms.
+4. A costly computation shared by both actuators (a vehicle-in-the-loop run, say): register
+   ``@sheet_batch("drive") def drive_batch(cfg) -> results`` and read ``ctx.batch("drive")`` in
+   the check; it runs once per sheet.
 
 Every renderer (table, Markdown, JSON, JUnit) then shows it. Output formats are registered in
 :mod:`asc_sizing.render.registry`.
@@ -70,6 +73,7 @@ if TYPE_CHECKING:
     from asc_sizing.sheet.checks import AxleContext as AxleContext
     from asc_sizing.sheet.checks import axle_check as axle_check
     from asc_sizing.sheet.checks import make_check as make_check
+    from asc_sizing.sheet.checks import sheet_batch as sheet_batch
     from asc_sizing.sheet.diff import DiffReport as DiffReport
     from asc_sizing.sheet.diff import compare as compare
     from asc_sizing.sheet.diff import run_diff as run_diff
@@ -111,6 +115,7 @@ __all__ = [
     "requirement_def",
     "run_check",
     "run_diff",
+    "sheet_batch",
     "torque_requirement",
 ]
 __getattr__, __dir__ = lazy_exports(__name__, __file__, globals())

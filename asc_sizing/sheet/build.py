@@ -219,14 +219,17 @@ def beta_table(cfg: Config, axle: str) -> BetaTable:
     )
 
 
-def actuator_sheet(cfg: Config, axle: str, model_results=None) -> ActuatorSheet:
+def actuator_sheet(cfg: Config, axle: str, model_results=None, batches: dict | None = None) -> ActuatorSheet:
     """Requirement rows, checks and beta table of one actuator.
 
     ``model_results`` is the transient model's batch of both axles
     (:func:`asc_sizing.model.batch.config_model_results`); without it the batch is run here.
+    ``batches`` holds the shared computations of the sheet's checks (filled on first use).
     """
     reqs = axle_requirements(cfg, axle)
-    ctx = AxleContext(cfg, axle, {r.id: r for r in reqs}, model_results, search_grids(cfg)[1])
+    ctx = AxleContext(
+        cfg, axle, {r.id: r for r in reqs}, model_results, search_grids(cfg)[1], {} if batches is None else batches
+    )
     checks = axle_checks(ctx) + override_checks(reqs)
     return ActuatorSheet(axle=axle, requirements=tuple(reqs), checks=tuple(checks), beta_table=beta_table(cfg, axle))
 
@@ -255,9 +258,10 @@ def build_sheet(cfg: Config, config_path: str, raw: bytes, strict: bool = False,
         from asc_sizing.model.batch import config_model_results
 
         model_results = config_model_results(cfg)  # one transient-model batch for both axles
+    batches: dict = {}  # further shared computations of the checks, run at most once per sheet
     return Sheet(
         config_path=config_path,
         config_sha256=hashlib.sha256(raw).hexdigest(),
-        actuators=tuple(actuator_sheet(cfg, axle, model_results) for axle in AXLES),
+        actuators=tuple(actuator_sheet(cfg, axle, model_results, batches) for axle in AXLES),
         strict=strict,
     )

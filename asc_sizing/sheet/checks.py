@@ -7,14 +7,17 @@ sentences are in :mod:`asc_sizing.sheet.wording`, their ids in :data:`asc_sizing
 
 To add a check: write ``def my_check(ctx: AxleContext) -> list[Check]``, decorate it with
 ``@axle_check`` (checks appear in registration order), register its id in ``CHECKS`` and, when
-the generic sentence is not enough, its words with ``@describes``.
+the generic sentence is not enough, its words with ``@describes``. A check that needs an
+expensive computation shared by both actuators (like the transient model's batch) registers it
+with ``@sheet_batch("name")`` (a function of the spec) and reads it with ``ctx.batch("name")``:
+it runs at most once per sheet.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -50,13 +53,23 @@ class AxleContext:
     requirements: dict[str, Requirement]
     model: object | None
     beta_grid: np.ndarray
+    batches: dict = field(default_factory=dict)
 
     @classmethod
-    def of(cls, cfg: Config, axle: str, requirements: dict[str, Requirement], model=None) -> AxleContext:
+    def of(cls, cfg: Config, axle: str, requirements: dict[str, Requirement], model=None, batches=None) -> AxleContext:
         """The context of one actuator with the sheet's beta grid (``model`` None: run on demand)."""
         from asc_sizing.sheet.build import search_grids
 
-        return cls(cfg, axle, requirements, model, search_grids(cfg)[1])
+        return cls(cfg, axle, requirements, model, search_grids(cfg)[1], {} if batches is None else batches)
+
+    def batch(self, name: str):
+        """The result of the ``@sheet_batch(name)`` function for this spec, computed once per sheet
+        (the dict ``batches`` is shared by the actuators of one sheet)."""
+        if name == "model" and self.model is not None:
+            return self.model
+        if name not in self.batches:
+            self.batches[name] = SHEET_BATCHES[name](self.cfg)
+        return self.batches[name]
 
     @property
     def x(self) -> str:
@@ -66,6 +79,28 @@ class AxleContext:
     def req(self, rid: str) -> float:
         """Effective value of requirement ``rid`` in its display unit."""
         return self.requirements[rid].value
+
+
+SHEET_BATCHES: dict[str, Callable[[Config], object]] = {}
+"""Computations shared by the checks of both actuators, by name (see :meth:`AxleContext.batch`)."""
+
+
+def sheet_batch(name: str):
+    """Register the decorated ``fn(cfg) -> results`` as the shared computation ``name``."""
+
+    def register(fn):
+        SHEET_BATCHES[name] = fn
+        return fn
+
+    return register
+
+
+@sheet_batch("model")
+def _model_batch(cfg: Config):
+    """The transient model's figures of both axles in one batch run."""
+    from asc_sizing.model.batch import config_model_results
+
+    return config_model_results(cfg)
 
 
 AxleCheck = Callable[[AxleContext], list[Check]]
@@ -208,11 +243,7 @@ def _finite_or_none(x: float) -> float | None:
 @axle_check
 def model_checks(ctx: AxleContext) -> list[Check]:
     """The transient model's torque rate and torque (required), 45 deg response and holding current (info)."""
-    res = ctx.model
-    if res is None:
-        from asc_sizing.model.batch import config_model_results
-
-        res = config_model_results(ctx.cfg)
+    res = ctx.batch("model")
     j = res.axles.index(ctx.axle)
     rate, rate_req = float(res.torque_rate[j]), ctx.req("torque_rate")
     T, T_req = float(res.torque[j]), ctx.req("torque")
