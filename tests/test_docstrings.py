@@ -46,7 +46,8 @@ def _functions():
     for name in MODULES:
         module = importlib.import_module(name)
         for fname, fn in vars(module).items():
-            if inspect.isfunction(fn) and fn.__module__ == name and not fname.startswith("_") and fn.__doc__:
+            public = inspect.isfunction(fn) and fn.__module__ == name and not fname.startswith("_")
+            if public and fn.__doc__ and _section(fn.__doc__, "Parameters"):
                 yield pytest.param(fn, id=f"{name}.{fname}")
 
 
@@ -54,8 +55,6 @@ def _functions():
 def test_one_numpydoc_entry_per_parameter(fn):
     params = [p for p in inspect.signature(fn).parameters if p not in ("self", "out")]
     entries = [line for line in _section(fn.__doc__, "Parameters") if line and not line.startswith(" ")]
-    if not entries:
-        pytest.skip("no Parameters section")
     for line in entries:
         assert ENTRY.match(line) and ";  " not in line, f"not a numpydoc entry: {line!r}"
     named = [ENTRY.match(line).group(1) for line in entries]
