@@ -10,6 +10,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from asc_sizing.drive.spec import DriveSpec
 from asc_sizing.model.spec import SimulationSpec
 from asc_sizing.motor.spec import MotorDesignSpec
 from asc_sizing.spec.quantity import Q
@@ -256,6 +257,7 @@ class Config(_Model):
     targets: TargetSpec
     actuators: ActuatorsSpec
     simulation: SimulationSpec = SimulationSpec()
+    drive: DriveSpec | None = None
 
     def actuator(self, axle: str) -> ActuatorSpec:
         return self.actuators.front if axle == "front" else self.actuators.rear

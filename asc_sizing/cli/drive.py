@@ -1,0 +1,101 @@
+"""``asc drive``: the vehicle in the loop on a manoeuvre, the road mix or a drive log (Figs. 20-24)."""
+
+from __future__ import annotations
+
+import math
+import sys
+from enum import Enum
+from pathlib import Path
+
+import typer
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.common import EXIT_PASS, Format, input_error, render_rich, usage_error, write_output
+from asc_sizing.spec.loader import InputError
+
+
+class Manoeuvre(str, Enum):
+    iso3888_1 = "iso3888-1"
+    iso4138 = "iso4138"
+    iso7401 = "iso7401"
+    roads = "roads"
+
+
+@app.command("drive")
+def drive(
+    log: Path = typer.Argument(
+        None,
+        help="Drive log CSV: 'time [s]', 'lateral_acceleration [m/s^2]', optional 'speed [km/h]', 'steering_angle [deg]'.",
+        show_default=False,
+    ),
+    config: Path = typer.Option(None, "--config", "-c", help="Spec YAML. Omitted: the embedded reference vehicle."),
+    manoeuvre: Manoeuvre = typer.Option(None, "--manoeuvre", "-m", help="Built-in manoeuvre (instead of a log)."),
+    speed: float = typer.Option(None, "--speed", help="iso3888-1 / iso7401: speed [km/h]."),
+    passive: bool = typer.Option(False, "--passive", help="Actuators held: normal stabilizers."),
+    no_reduction: bool = typer.Option(False, "--no-reduction", help="Holding-current reduction off."),
+    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Summary format."),
+    output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE."),
+    python: bool = typer.Option(False, "--python", help="Run the Python reference kernel even where numba is installed."),
+) -> None:
+    """Drive the vehicle with both actuators in the loop; print the roll and energy summary.
+
+    Exit 0 when the run completes, 2 on bad input or usage.
+    """
+    if (log is None) == (manoeuvre is None):
+        usage_error("give either a drive LOG or --manoeuvre (iso3888-1, iso4138, iso7401, roads)")
+    if speed is not None:
+        if not (math.isfinite(speed) and speed > 0):
+            usage_error(f"--speed must be a positive number, got {speed:g}")
+        if manoeuvre not in (Manoeuvre.iso3888_1, Manoeuvre.iso7401):
+            usage_error("--speed applies to --manoeuvre iso3888-1 and iso7401 only")
+    if output is not None and str(output) == "-":
+        usage_error("-o needs a file name (the summary goes to stdout)")
+
+    from asc_sizing.spec.loader import load_config
+
+    try:
+        cfg, _path, _raw = load_config(config)
+    except InputError as err:
+        input_error(err)
+
+    from asc_sizing.drive import manoeuvres, roads, simulate, summary
+    from asc_sizing.render.drive import RENDERERS
+
+    spec = simulate.drive_spec(cfg)
+    try:
+        if log is not None:
+            from asc_sizing.drive.inputs import read_log
+
+            inputs = read_log(log, spec.control_dt)
+        elif manoeuvre is Manoeuvre.roads:
+            inputs = roads.road_mix(cfg, spec)
+        elif manoeuvre is Manoeuvre.iso3888_1:
+            inputs = manoeuvres.iso3888(cfg, spec, None if speed is None else speed / 3.6)
+        elif manoeuvre is Manoeuvre.iso7401:
+            if speed is not None:
+                spec = spec.model_copy(update={"manoeuvres": spec.manoeuvres.model_copy(update={"step_speed": speed / 3.6})})
+            inputs = manoeuvres.iso7401(cfg, spec)
+        else:
+            inputs = manoeuvres.iso4138(cfg, spec)
+    except InputError as err:
+        input_error(err)
+    try:
+        run = simulate.run_drive(
+            cfg,
+            inputs,
+            passive=passive,
+            reduction=not no_reduction,
+            compiled=False if python else None,
+            rec_every=summary.record_step(inputs),
+        )
+    except ValueError as exc:
+        usage_error(str(exc))
+    result = summary.summarize(run)
+    if output is not None:
+        write_output(summary.series_csv(run), output)
+    produced = RENDERERS[fmt.value](result)
+    if isinstance(produced, str):
+        sys.stdout.write(produced)
+    else:
+        sys.stdout.write(render_rich(produced))
+    raise typer.Exit(EXIT_PASS)

@@ -1,0 +1,1 @@
+"""Vehicle in the loop."""

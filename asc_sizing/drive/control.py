@@ -1,0 +1,98 @@
+"""Control logic of Fig. 20 (Sec. 3.4): lateral acceleration -> target roll -> target actuator angles.
+
+The controller takes the lateral acceleration from the sensor and, where the steering angle is
+known, adds a steering feed-forward: the single-track estimate of the lateral acceleration from
+speed and steering angle (:func:`asc_sizing.drive.vehicle.steady_lateral_acceleration`) leads the
+measured one by the vehicle's lateral lag, so the controller adds its leading part
+(:func:`controller_lateral_acceleration`). In steady state the feed-forward term vanishes and
+the controller acts on the measured acceleration alone.
+
+From the controller's lateral acceleration: the target roll angle of Fig. 4, the active roll
+moments of Eqs. (1)-(11) with the load split ``beta`` (fixed, or scheduled on ``|a_y|``), the
+active actuator torques ``m_a = gamma*M'`` (Eqs. 12-13), and the target output angle
+``theta_a = m_a/k_out`` (:func:`target_output_angle`): with the bar twisted by ``theta_a +
+phi/gamma`` the bar then carries ``T_a`` of Eq. (15) at the target roll.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from asc_sizing.drive.vehicle import steady_lateral_acceleration, understeer_gradient
+from asc_sizing.engine.torques import actuator_torques
+
+
+def target_output_angle(m_a, k_out):
+    """Target actuator output angle from the active torque: ``theta_a = m_a/k_out`` [rad].
+
+    The bar torque is ``k_out*(theta_a + phi/gamma) = m_a + gamma*(k_out/gamma**2)*phi``, i.e.
+    Eq. (15) with the held actuator's bar stiffness.
+
+    Parameters
+    ----------
+    m_a : active actuator torque (Eqs. 12-13) [N*m];  k_out : total stiffness [N*m/rad]
+
+    Returns
+    -------
+    theta_a [rad]
+    """
+    return np.asarray(m_a, dtype=float) / k_out
+
+
+def beta_of(drive, alpha: float, a_abs):
+    """Load split ``beta`` at ``|a_y|``: the schedule (linear, held at its ends), the fixed
+    value, or ``alpha`` [-]."""
+    if drive.beta_schedule is not None:
+        pts = np.asarray(drive.beta_schedule, dtype=float)
+        return np.interp(a_abs, pts[:, 0], pts[:, 1])
+    return np.full(np.shape(a_abs), drive.beta if drive.beta is not None else alpha)
+
+
+def controller_lateral_acceleration(a_meas, a_steer, gain, lag, dt, lowpass):
+    """Lateral acceleration the controller acts on: ``a_meas + gain*(a_steer - lowpass(a_steer))``.
+
+    ``lowpass`` is the first-order lag of time constant ``lag`` (exact for a held input); its
+    difference to ``a_steer`` is the part of the steering estimate that leads the measured
+    acceleration.
+
+    Parameters
+    ----------
+    a_meas : measured lateral acceleration [m/s^2];  a_steer : steering estimate [m/s^2] or None
+    gain : feed-forward weight [-];  lag : lateral lag [s];  dt : sample time [s]
+    lowpass : the kernel ``lowpass(x, alpha, out)``
+
+    Returns
+    -------
+    a_ctrl [m/s^2]
+    """
+    a_meas = np.asarray(a_meas, dtype=float)
+    if a_steer is None or gain == 0.0:
+        return a_meas.copy()
+    lp = np.empty_like(a_meas)
+    lowpass(np.ascontiguousarray(a_steer, dtype=float), 1.0 - np.exp(-dt / lag), lp)
+    return a_meas + gain * (a_steer - lp)
+
+
+def steering_lateral_acceleration(cfg, drive, speed, steering_wheel_angle):
+    """Single-track steady-state estimate of the lateral acceleration [m/s^2] from speed [m/s]
+    and steering-wheel angle [rad]."""
+    v = cfg.vehicle
+    K_us = understeer_gradient(
+        drive.vehicle_mass, v.l_f, v.l_r, drive.cornering_stiffness_front, drive.cornering_stiffness_rear
+    )
+    return steady_lateral_acceleration(speed, np.asarray(steering_wheel_angle) / drive.steering_ratio, v.wheelbase, K_us)
+
+
+def targets(cfg, drive, a_ctrl):
+    """Target roll angle [rad] and target rotor angles (N, 2) [rad] of both actuators."""
+    from asc_sizing.engine.torques import roll_curve
+
+    a_ctrl = np.asarray(a_ctrl, dtype=float)
+    beta = beta_of(drive, cfg.vehicle.alpha, np.abs(a_ctrl))
+    tq = actuator_torques(cfg.vehicle, cfg.targets, a_ctrl, beta)
+    phi_t = np.asarray(roll_curve(cfg.vehicle, cfg.targets, a_ctrl), dtype=float)
+    theta = np.empty((a_ctrl.shape[0], 2))
+    for j, axle in enumerate(("front", "rear")):
+        act = cfg.actuator(axle)
+        theta[:, j] = act.gear.ratio * target_output_angle(tq.axle(axle).m_a, act.stiffness.total)
+    return phi_t, theta

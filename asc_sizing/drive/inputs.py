@@ -1,0 +1,143 @@
+"""What drives the vehicle: time, lateral acceleration, speed, steering angle, road segments.
+
+A drive log is a CSV in the bench-trace conventions (docs/bench-data.md): a ``time [s]``
+column, ``lateral_acceleration [m/s^2]``, optionally ``speed [km/h]`` and
+``steering_angle [deg]`` (the steering-wheel angle), each with its unit in the header, which any
+unit of the same dimension may replace. Problems name file, line and column.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+LOG_CHANNELS = {
+    "time": "s",
+    "lateral_acceleration": "m/s^2",
+    "speed": "m/s",
+    "steering_angle": "rad",
+}
+_ALIASES = {"t": "time", "a_y": "lateral_acceleration", "ay": "lateral_acceleration", "steering": "steering_angle"}
+
+
+@dataclass
+class DriveInputs:
+    """Inputs of a drive sampled at the control step.
+
+    Attributes
+    ----------
+    name : manoeuvre or file name
+    dt : sample step [s]
+    a_y : lateral acceleration of each step [m/s^2], shape (N,)
+    speed : [m/s] or None
+    steering : steering-wheel angle [rad] or None
+    segment : index into ``segments`` of each step (int64)
+    segments : names of the segments (road classes), one for a single manoeuvre
+    """
+
+    name: str
+    dt: float
+    a_y: np.ndarray
+    speed: np.ndarray | None = None
+    steering: np.ndarray | None = None
+    segment: np.ndarray | None = None
+    segments: tuple[str, ...] = ("all",)
+    meta: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.a_y = np.ascontiguousarray(self.a_y, dtype=float)
+        if self.segment is None:
+            self.segment = np.zeros(self.a_y.shape[0], dtype=np.int64)
+
+    @property
+    def n_steps(self) -> int:
+        return int(self.a_y.shape[0])
+
+    @property
+    def t(self) -> np.ndarray:
+        return np.arange(self.n_steps) * self.dt
+
+    @property
+    def distance(self) -> float | None:
+        """Distance driven [m] (None without speed)."""
+        return None if self.speed is None else float(np.sum(self.speed) * self.dt)
+
+
+def resample(t: np.ndarray, values: np.ndarray, dt: float) -> np.ndarray:
+    """Linear interpolation of a logged channel onto the control steps ``t[0] + k*dt``."""
+    n = int(np.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
+    return np.interp(t[0] + np.arange(n) * dt, t, values)
+
+
+def read_log(path: str | Path, dt: float) -> DriveInputs:
+    """Read a drive log (CSV) and resample it to the control step ``dt`` [s].
+
+    Raises :class:`~asc_sizing.spec.loader.InputError` on a missing file, a missing or
+    unit-less column, a bad number, or a time column that does not increase.
+    """
+    from asc_sizing.bench._csv import MAX_PROBLEMS, number_problem, read_table
+    from asc_sizing.bench.readers import _HEADER, _unit_problem
+    from asc_sizing.spec.loader import InputError, Problem
+    from asc_sizing.units import parse_unit
+
+    table = read_table(path, frozenset())
+    file = table.file
+    problems: list[Problem] = []
+    columns: dict[str, tuple[int, float]] = {}
+    for j, c in enumerate(table.header):
+        m = _HEADER.match(c.text)
+        raw = (m.group(1) if m else c.text).strip().lower().replace(" ", "_").replace("-", "_")
+        name = _ALIASES.get(raw, raw)
+        if name not in LOG_CHANNELS:
+            continue
+        if not m:
+            problems.append(Problem(file, c.line, c.column, c.text, f"column {name!r} needs its unit in brackets"))
+            continue
+        unit_text = (m.group(2) if m.group(2) is not None else m.group(3)).strip()
+        why = _unit_problem(unit_text, LOG_CHANNELS[name]) if unit_text else "empty unit"
+        if why:
+            problems.append(Problem(file, c.line, c.column, c.text, why))
+            continue
+        if name in columns:
+            problems.append(Problem(file, c.line, c.column, c.text, f"channel {name!r} appears twice"))
+            continue
+        columns[name] = (j, parse_unit(unit_text).factor)
+    for need in ("time", "lateral_acceleration"):
+        if need not in columns and not problems:
+            h = table.header[0]
+            problems.append(
+                Problem(file, h.line, None, need, f"a drive log needs a '{need} [{LOG_CHANNELS[need]}]' column")
+            )
+    if problems:
+        raise InputError(problems)
+    data = {}
+    for name, (j, factor) in columns.items():
+        vals = np.empty(len(table.rows))
+        for r, row in enumerate(table.rows):
+            text = row[j].strip()
+            why = number_problem(text)
+            if why:
+                if len(problems) < MAX_PROBLEMS:
+                    problems.append(table.problem(r, j, why))
+                continue
+            vals[r] = float(text) * factor
+        data[name] = vals
+    if problems:
+        raise InputError(problems)
+    t = data["time"]
+    if t.shape[0] < 2:
+        raise InputError([Problem(file, table.lines[0], None, "time", "a drive log needs at least two rows")])
+    bad = np.flatnonzero(np.diff(t) <= 0)
+    if bad.size:
+        r = int(bad[0]) + 1
+        raise InputError([table.problem(r, columns["time"][0], "time must increase from row to row")])
+    out = {k: resample(t, v, dt) for k, v in data.items() if k != "time"}
+    return DriveInputs(
+        name=Path(path).name,
+        dt=dt,
+        a_y=out["lateral_acceleration"],
+        speed=out.get("speed"),
+        steering=out.get("steering_angle"),
+    )

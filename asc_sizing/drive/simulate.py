@@ -1,0 +1,247 @@
+"""Run the vehicle in the loop: set up the kernel from a spec and inputs, collect what it produced."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.drive import kernel as K
+from asc_sizing.drive.control import controller_lateral_acceleration, steering_lateral_acceleration, targets
+from asc_sizing.drive.discrete import ActuatorData, StepMatrices, step_matrices
+from asc_sizing.drive.inputs import DriveInputs
+from asc_sizing.drive.spec import DriveSpec
+from asc_sizing.drive.vehicle import RollPlane
+
+AXLES = ("front", "rear")
+
+
+def drive_spec(cfg) -> DriveSpec:
+    """The spec's ``drive`` section, or the documented defaults when it has none."""
+    return cfg.drive if cfg.drive is not None else DriveSpec()
+
+
+def actuator_data(cfg, axle: str) -> ActuatorData:
+    from asc_sizing.model.params import ActuatorParams
+
+    p = ActuatorParams.from_config(cfg, axle)
+    return ActuatorData(
+        R=float(p.R_total),
+        L=float(p.L),
+        K_t=float(p.K_t),
+        K_e=float(p.K_e),
+        J=float(p.J),
+        D=float(p.D),
+        n=float(p.n),
+        eta_p=float(p.eta_p),
+        eta_n=float(p.eta_n),
+        tau_b=float(p.tau_b),
+        k_out=float(p.k_out),
+        V=float(p.V),
+        I_max=float(p.I_max),
+        gamma=float(cfg.vehicle.axle(axle).transmission_ratio),
+    )
+
+
+def parameter_table(cfg, drive: DriveSpec, acts) -> np.ndarray:
+    """The kernel's (2, NP) table: actuator data, PID gains (poles at the spec's controller
+    bandwidth, as on the bench), hold-logic settings in rotor angle and per step."""
+    from asc_sizing.model._control import pid_gains
+
+    s = cfg.simulation
+    dt = drive.control_dt
+    P = np.zeros((2, K.NP))
+    for a, p in enumerate(acts):
+        K_p, K_i, K_d = pid_gains(p.J, p.D, p.k_out / (p.n**2 * p.eta_p), s.controller_bandwidth)
+        row = P[a]
+        row[K.R], row[K.L], row[K.KT], row[K.J], row[K.N] = p.R, p.L, p.K_t, p.J, p.n
+        row[K.ETA_P], row[K.ETA_N], row[K.TAU_B], row[K.KAPPA] = p.eta_p, p.eta_n, p.tau_b, p.kappa
+        row[K.V], row[K.I_MAX], row[K.GAMMA] = p.V, p.I_max, p.gamma
+        row[K.KP], row[K.KI], row[K.KD], row[K.B] = float(K_p), float(K_i), float(K_d), drive.setpoint_weight
+        row[K.BAND] = p.n * s.hold_dead_band
+        row[K.RATE_DT] = s.hold_reduction_rate * dt
+        row[K.SLIP] = p.n * s.hold_slip
+        row[K.MARGIN] = s.hold_margin
+        row[K.STILL] = p.n * drive.hold_target_rate * dt
+        row[K.DT] = dt
+    return P
+
+
+@dataclass
+class DriveRun:
+    """What one run produced (SI).
+
+    ``rec`` is the decimated record (columns of :mod:`asc_sizing.drive.kernel`), ``acc`` the
+    accumulators per segment and axle; ``full`` the full state record when asked for.
+    """
+
+    cfg: object
+    drive: DriveSpec
+    inputs: DriveInputs
+    passive: bool
+    reduction: bool
+    a_ctrl: np.ndarray
+    phi_target: np.ndarray
+    theta_ref: np.ndarray
+    rec: np.ndarray
+    rec_every: int
+    acc: np.ndarray
+    acts: tuple
+    body: RollPlane
+    mats: StepMatrices
+    P: np.ndarray
+    full: dict | None
+    compiled: bool
+
+    @property
+    def dt(self) -> float:
+        return self.inputs.dt
+
+
+def prepare(cfg, inputs: DriveInputs, compiled: bool | None = None):
+    """Everything a run needs that does not depend on the passive / reduction switches."""
+    drive = drive_spec(cfg)
+    if abs(inputs.dt - drive.control_dt) > 1e-12 * drive.control_dt:
+        raise ValueError(f"the inputs are sampled at {inputs.dt:g} s, the control step is {drive.control_dt:g} s")
+    acts = tuple(actuator_data(cfg, axle) for axle in AXLES)
+    body = RollPlane.from_config(cfg, drive)
+    mats = step_matrices(acts, body, drive.control_dt)
+    P = parameter_table(cfg, drive, acts)
+    use = K.numba_available() if compiled is None else compiled
+    a_steer = None
+    if inputs.steering is not None and inputs.speed is not None:
+        a_steer = steering_lateral_acceleration(cfg, drive, inputs.speed, inputs.steering)
+    a_ctrl = controller_lateral_acceleration(
+        inputs.a_y, a_steer, drive.feedforward_gain, drive.lateral_lag, inputs.dt, K.loop("lowpass", use)
+    )
+    phi_t, theta_ref = targets(cfg, drive, a_ctrl)
+    return drive, acts, body, mats, P, a_ctrl, phi_t, np.ascontiguousarray(theta_ref), use
+
+
+def run_drive(
+    cfg,
+    inputs: DriveInputs,
+    passive: bool = False,
+    reduction: bool = True,
+    compiled: bool | None = None,
+    rec_every: int = 1,
+    full: bool = False,
+    prepared=None,
+) -> DriveRun:
+    """Drive ``inputs`` with the spec's vehicle and actuators.
+
+    Parameters
+    ----------
+    cfg : validated spec
+    inputs : manoeuvre, road mix or log, sampled at the control step
+    passive : actuators held (normal stabilizers)
+    reduction : holding-current reduction on (Sec. 3.5)
+    compiled : numba kernel (True), Python reference (False), or numba when installed (None)
+    rec_every : keep every ``rec_every``-th step in the record
+    full : keep the full state record (energy balance; memory ~ 80 bytes per step)
+    prepared : the result of :func:`prepare` for the same ``cfg`` and ``inputs`` (reuse)
+    """
+    drive, acts, body, mats, P, a_ctrl, phi_t, theta_ref, use = prepared or prepare(cfg, inputs, compiled)
+    n = inputs.n_steps
+    rec = np.zeros(((n + rec_every - 1) // rec_every, K.N_REC))
+    acc = np.zeros((len(inputs.segments), 2, K.N_ACC))
+    m = n if full else 0
+    X = np.zeros((m + 1 if full else 0, 8))
+    U, S, MODE, STICK = np.zeros((m, 2)), np.zeros((m, 2)), np.zeros((m, 2), dtype=np.int64), np.zeros((m, 2))
+    fn = K.loop("drive_loop", use)
+    fn(
+        mats.T,
+        P,
+        theta_ref,
+        inputs.a_y,
+        inputs.segment,
+        int(passive),
+        int(reduction),
+        acc,
+        rec,
+        int(rec_every),
+        X,
+        U,
+        S,
+        MODE,
+        STICK,
+    )
+    return DriveRun(
+        cfg=cfg,
+        drive=drive,
+        inputs=inputs,
+        passive=passive,
+        reduction=reduction,
+        a_ctrl=a_ctrl,
+        phi_target=phi_t,
+        theta_ref=theta_ref,
+        rec=rec,
+        rec_every=rec_every,
+        acc=acc,
+        acts=acts,
+        body=body,
+        mats=mats,
+        P=P,
+        full={"X": X, "U": U, "S": S, "MODE": MODE, "STICK": STICK} if full else None,
+        compiled=bool(use),
+    )
+
+
+def energy_balance(run: DriveRun) -> dict[str, float]:
+    """Energy terms of a fully recorded run over the whole drive [J], exact for the stepped
+    trajectory (quadratic forms of the step Gramians).
+
+    ``electrical + lateral_work = copper + viscous + gear + damper + d_stored``; ``residual`` is
+    the difference. ``lateral_work`` is the work of the lateral-acceleration moment
+    ``W_s*h_s*a_y`` on the roll angle, ``d_stored`` the change of the magnetic, rotor kinetic,
+    bar spring, body kinetic and coil-minus-gravity potential energies.
+    """
+    if run.full is None:
+        raise ValueError("the energy balance needs a run with full=True")
+    f = run.full
+    X, U, S, MODE, STICK = f["X"], f["U"], f["S"], f["MODE"], f["STICK"]
+    n = U.shape[0]
+    acts, body, mats = run.acts, run.body, run.mats
+    tau_b = np.array([p.tau_b for p in acts])
+    c = S * tau_b
+    xi = np.concatenate([X[:-1], U, c, run.inputs.a_y[:n, None]], axis=1)  # (N, 13)
+    pair = 3 * MODE[:, 0] + MODE[:, 1]
+    Tm = mats.T[pair]  # (N, 12, 13)
+    lin = np.einsum("nrj,nj->nr", Tm, xi)
+
+    def quad(idx_a, idx_b):
+        C = np.zeros((13, 13))
+        C[idx_a, idx_b] += 0.5
+        C[idx_b, idx_a] += 0.5
+        W = mats.gramian(C)[pair]
+        return np.einsum("nj,njk,nk->n", xi, W, xi)
+
+    terms = {"electrical": 0.0, "copper": 0.0, "viscous": 0.0, "gear": 0.0}
+    for a, p in enumerate(acts):
+        b = 3 * a
+        terms["electrical"] += float(np.sum(U[:, a] * lin[:, 8 + a]))
+        terms["copper"] += p.R * float(np.sum(quad(b, b)))
+        turning = MODE[:, a] != 0
+        if p.D:
+            terms["viscous"] += p.D * float(np.sum(quad(b + 1, b + 1)))
+        g = np.where(MODE[:, a] == 1, 1.0 / p.eta_p, p.eta_n)
+        qw = quad(b + 2, b + 1)
+        gear = (g - 1.0) * qw + g * c[:, a] * lin[:, 10 + a]
+        terms["gear"] += float(np.sum(np.where(turning, gear, 0.0)) + np.sum(STICK[:, a]))
+    terms["damper"] = body.c_phi * float(np.sum(quad(7, 7)))
+    terms["lateral_work"] = body.W_h * float(np.sum(run.inputs.a_y[:n] * (X[1:, 6] - X[:-1, 6])))
+
+    def stored(x):
+        e = 0.5 * body.I_x * x[7] ** 2 + 0.5 * (body.K_c - body.W_gh) * x[6] ** 2
+        for a, p in enumerate(acts):
+            b = 3 * a
+            e += 0.5 * p.L * x[b] ** 2 + 0.5 * p.J * x[b + 1] ** 2 + x[b + 2] ** 2 / (2.0 * p.kappa)
+        return float(e)
+
+    terms["d_stored"] = stored(X[-1]) - stored(X[0])
+    terms["residual"] = (
+        terms["electrical"]
+        + terms["lateral_work"]
+        - (terms["copper"] + terms["viscous"] + terms["gear"] + terms["damper"] + terms["d_stored"])
+    )
+    return terms

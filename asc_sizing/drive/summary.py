@@ -1,0 +1,219 @@
+"""Figures of a drive: roll against lateral acceleration (Fig. 22), energy (Figs. 23-24)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from asc_sizing.drive import kernel as K
+from asc_sizing.drive.simulate import AXLES, DriveRun
+
+TARGET_WINDOW = 0.25  # half-width of the |a_y| window of the roll at the target [m/s^2]
+HYSTERESIS_MIN_PEAK = 1.0  # half-waves of |a_y| below this peak are left out [m/s^2]
+
+
+def folded(a_y, phi):
+    """``|a_y|`` and the roll angle signed like ``a_y`` (left and right turns on one curve)."""
+    sgn = np.where(a_y < 0, -1.0, 1.0)
+    return np.abs(a_y), phi * sgn
+
+
+def roll_at(a_abs, phi_f, target: float, window: float = TARGET_WINDOW) -> float | None:
+    """Roll angle at ``|a_y| = target`` [rad]: a straight line fitted to the samples within
+    ``window`` of it, evaluated there; None when fewer than 3 samples or no spread."""
+    sel = np.abs(a_abs - target) <= window
+    if np.count_nonzero(sel) < 3:
+        return None
+    x, y = a_abs[sel], phi_f[sel]
+    if np.ptp(x) < 0.2 * window:
+        return float(np.mean(y))
+    slope, icpt = np.polyfit(x - target, y, 1)
+    return float(icpt)
+
+
+def roll_gradient(a_abs, phi_f, limit: float) -> float | None:
+    """Least-squares roll gradient through the origin of the samples with ``|a_y| <= limit``
+    [rad/(m/s^2)]; None when there are none."""
+    sel = (a_abs <= limit) & (a_abs > 0.05 * limit)
+    if np.count_nonzero(sel) < 3:
+        return None
+    x, y = a_abs[sel], phi_f[sel]
+    return float(np.dot(x, y) / np.dot(x, x))
+
+
+def hysteresis_width(a_y, phi, min_peak: float = HYSTERESIS_MIN_PEAK) -> float | None:
+    """Largest roll difference between loading and unloading at equal ``|a_y|`` [rad].
+
+    Every half-wave of ``a_y`` (between sign changes) whose peak ``|a_y|`` reaches ``min_peak``
+    is split at its peak; the loading and unloading branches are interpolated at common levels
+    between 20 % and 95 % of the peak, and the largest ``|difference|`` over all half-waves is
+    returned (None without such a half-wave).
+    """
+    a_abs, phi_f = folded(a_y, phi)
+    sign = np.sign(a_y)
+    cuts = np.flatnonzero(np.diff(sign) != 0) + 1
+    bounds = np.concatenate([[0], cuts, [a_y.size]])
+    best = None
+    for s0, s1 in zip(bounds[:-1], bounds[1:]):
+        seg_a, seg_p = a_abs[s0:s1], phi_f[s0:s1]
+        if seg_a.size < 5 or seg_a.max() < min_peak:
+            continue
+        k = int(np.argmax(seg_a))
+        up_a, up_p = seg_a[: k + 1], seg_p[: k + 1]
+        dn_a, dn_p = seg_a[k:][::-1], seg_p[k:][::-1]
+        peak = seg_a[k]
+        levels = np.linspace(0.2 * peak, 0.95 * peak, 40)
+        if up_a.size < 2 or dn_a.size < 2:
+            continue
+        up = np.interp(levels, np.maximum.accumulate(up_a), up_p)
+        dn = np.interp(levels, np.maximum.accumulate(dn_a), dn_p)
+        w = float(np.max(np.abs(up - dn)))
+        best = w if best is None else max(best, w)
+    return best
+
+
+RECORD_RATE = 100.0  # [Hz] record rate of long drives (longer than RECORD_FULL_RATE_UP_TO)
+RECORD_FULL_RATE_UP_TO = 600.0  # [s]
+
+
+def record_step(inputs) -> int:
+    """Steps between recorded samples: every step up to 10 minutes of driving, else 100 Hz."""
+    if inputs.n_steps * inputs.dt <= RECORD_FULL_RATE_UP_TO:
+        return 1
+    return max(1, int(round(1.0 / (RECORD_RATE * inputs.dt))))
+
+
+def _num(x, digits: int = 6):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return None
+    return float(f"{x:.{digits}g}")
+
+
+def summarize(run: DriveRun) -> dict:
+    """The JSON summary of a run (SI unless a name says otherwise)."""
+    cfg, drive, inp = run.cfg, run.drive, run.inputs
+    idx = np.arange(0, inp.n_steps, run.rec_every)
+    a_y = inp.a_y[idx]
+    phi = run.rec[:, K.REC_PHI]
+    a_abs, phi_f = folded(a_y, phi)
+    duration = inp.n_steps * inp.dt
+    target_a = cfg.targets.roll_angle_at
+    r_t = roll_at(a_abs, phi_f, target_a)
+    grad = roll_gradient(a_abs, phi_f, cfg.targets.blend_start)
+    hyst = hysteresis_width(a_y, phi)
+    acc = run.acc
+    total_e = float(acc[:, :, K.ACC_E].sum())
+    distance = inp.distance
+    axles = {}
+    for a, axle in enumerate(AXLES):
+        t_tot = float(acc[:, a, K.ACC_TIME].sum())
+        axles[axle] = {
+            "mean_power": _num(float(acc[:, a, K.ACC_E].sum()) / duration),
+            "energy": _num(float(acc[:, a, K.ACC_E].sum())),
+            "regenerated_energy": _num(float(acc[:, a, K.ACC_REGEN].sum())),
+            "peak_current": _num(float(acc[:, a, K.ACC_IPEAK].max())),
+            "rms_current": _num(math.sqrt(float(acc[:, a, K.ACC_I2].sum()) / t_tot)),
+            "holding_share": _num(float(acc[:, a, K.ACC_HELD].sum()) / t_tot),
+            "peak_torque": _num(float(np.max(np.abs(run.rec[:, K.REC_T0 + a])))),
+        }
+    out = {
+        "manoeuvre": inp.name,
+        "mode": "passive" if run.passive else ("active" if run.reduction else "active, no reduction"),
+        "duration": _num(duration),
+        "control_dt": _num(inp.dt),
+        "kernel": "numba" if run.compiled else "python",
+        "target_roll_deg": _num(math.degrees(cfg.targets.roll_angle)),
+        "target_lateral_acceleration": _num(target_a),
+        "roll_at_target_deg": _num(math.degrees(r_t)) if r_t is not None else None,
+        "roll_gradient_deg_per_mps2": _num(math.degrees(grad)) if grad is not None else None,
+        "hysteresis_width_deg": _num(math.degrees(hyst)) if hyst is not None else None,
+        "peak_lateral_acceleration": _num(float(np.max(np.abs(inp.a_y)))),
+        "peak_roll_deg": _num(math.degrees(float(np.max(np.abs(phi))))),
+        "mean_power": _num(total_e / duration),
+        "energy": _num(total_e),
+        "regenerated_energy": _num(float(acc[:, :, K.ACC_REGEN].sum())),
+        "peak_current": _num(float(acc[:, :, K.ACC_IPEAK].max())),
+        "rms_current": _num(math.sqrt(float(acc[:, :, K.ACC_I2].sum()) / float(acc[:, :, K.ACC_TIME].sum()))),
+        "holding_share": _num(float(acc[:, :, K.ACC_HELD].sum()) / float(acc[:, :, K.ACC_TIME].sum())),
+        "distance": _num(distance) if distance is not None else None,
+        "energy_per_distance": _num(total_e / 3600.0 / (distance / 1000.0)) if distance else None,
+        "hydraulic_baseline_power": _num(drive.hydraulic_baseline_power),
+        "hydraulic_baseline_source": drive.hydraulic_baseline_source,
+        "hydraulic_ratio": _num(drive.hydraulic_baseline_power / (total_e / duration)) if total_e > 0 else None,
+        "axles": axles,
+    }
+    if len(inp.segments) > 1 or inp.name == "roads":
+        roads = []
+        for j, name in enumerate(inp.segments):
+            t_j = float(acc[j, 0, K.ACC_TIME])
+            sel = inp.segment == j
+            dist = float(np.sum(inp.speed[sel]) * inp.dt) if inp.speed is not None else None
+            e_j = float(acc[j, :, K.ACC_E].sum())
+            roads.append(
+                {
+                    "name": name,
+                    "distance": _num(dist) if dist is not None else None,
+                    "duration": _num(t_j),
+                    "mean_power": _num(e_j / t_j) if t_j > 0 else None,
+                    "energy": _num(e_j),
+                    "peak_lateral_acceleration": _num(float(np.max(np.abs(inp.a_y[sel])))) if sel.any() else None,
+                }
+            )
+        out["roads"] = roads
+    out["units"] = {
+        "mean_power": "W",
+        "energy": "J",
+        "current": "A",
+        "distance": "m",
+        "duration": "s",
+        "energy_per_distance": "Wh/km",
+        "lateral_acceleration": "m/s^2",
+        "torque": "N*m",
+    }
+    return out
+
+
+CSV_COLUMNS = (
+    ("time", "s"),
+    ("lateral_acceleration", "m/s^2"),
+    ("target_roll", "deg"),
+    ("roll", "deg"),
+    ("front_target_angle", "deg"),
+    ("front_angle", "deg"),
+    ("front_torque", "N*m"),
+    ("front_current", "A"),
+    ("front_power", "W"),
+    ("rear_target_angle", "deg"),
+    ("rear_angle", "deg"),
+    ("rear_torque", "N*m"),
+    ("rear_current", "A"),
+    ("rear_power", "W"),
+)
+
+
+def series_csv(run: DriveRun) -> str:
+    """The recorded series as CSV (actuator angles are output angles)."""
+    inp = run.inputs
+    idx = np.arange(0, inp.n_steps, run.rec_every)
+    rec = run.rec
+    deg = 180.0 / math.pi
+    cols = [
+        idx * inp.dt,
+        inp.a_y[idx],
+        run.phi_target[idx] * deg,
+        rec[:, K.REC_PHI] * deg,
+    ]
+    for a in range(2):
+        n = run.acts[a].n
+        cols += [
+            run.theta_ref[idx, a] / n * deg,
+            rec[:, K.REC_TH0 + a] * deg,
+            rec[:, K.REC_T0 + a],
+            rec[:, K.REC_I0 + a],
+            rec[:, K.REC_P0 + a],
+        ]
+    data = np.column_stack(cols)
+    lines = [",".join(f"{name} [{unit}]" for name, unit in CSV_COLUMNS)]
+    lines += [",".join(f"{v:.7g}" for v in row) for row in data]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,208 @@
+"""Roll-plane vehicle and single-track lateral model around the two actuators (Sec. 3, Fig. 17).
+
+Roll plane
+----------
+The sprung mass rolls about the roll axis (Eq. 1 with inertia and damping added):
+
+    I_x*phi'' = W_s*h_s*a_y + W_s*g*h_s*phi - K_c*phi - c_phi*phi' - sum_axles(T_bar/gamma)
+
+``K_c`` is the roll stiffness of the coil springs of both axles and ``T_bar`` the torque in each
+stabilizer. The bar of one axle twists by the actuator's output angle plus the roll-induced twist
+``phi/gamma`` (the same ``gamma`` as Eqs. 12-15), ``T_bar = k_out*(theta_out + phi/gamma)``
+with ``k_out`` the actuator's total stiffness (Table 2): a held actuator adds the roll stiffness
+``k_out/gamma**2`` (:func:`bar_roll_stiffness`), and the coil part of each axle is what is left
+of the axle roll stiffness ``K_phi`` (:func:`coil_roll_stiffness`), so that a vehicle with held
+actuators has exactly the roll stiffness ``K_phi_f + K_phi_r`` of Eq. (1). (Table 1's
+``2*k_c_phi + 2*k_t_phi`` = 50400 N*m/rad differs from its ``K_phi_f`` = 48380 N*m/rad, and its
+``2*k_t_phi*gamma**2`` from Table 2's 49 N*m/deg; the model keeps ``K_phi`` and ``k_out``.)
+
+Single track
+------------
+Lateral acceleration and steering angle of the built-in manoeuvres come from the linear
+single-track model at constant speed (:func:`single_track_matrices`), with the steady-state
+relations :func:`understeer_gradient` and :func:`steer_for_curvature`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.engine.roll import G0
+
+
+def bar_roll_stiffness(k_out, gamma):
+    """Roll stiffness of a held actuator's stabilizer: ``k_out/gamma**2`` [N*m/rad].
+
+    The bar twists by ``phi/gamma`` for a roll angle ``phi`` and its torque acts on the body
+    with the lever ``1/gamma`` (virtual work with Eq. 12), see :func:`asc_sizing.engine.stiffness.actuator_total_stiffness`.
+
+    Parameters
+    ----------
+    k_out : actuator total stiffness, both bar ends fixed (Table 2) [N*m/rad]
+    gamma : roll moment to actuator torque ratio (Eqs. 12-13) [-]
+
+    Returns
+    -------
+    roll stiffness of the bar [N*m/rad]
+    """
+    return np.asarray(k_out, dtype=float) / np.asarray(gamma, dtype=float) ** 2
+
+
+def coil_roll_stiffness(K_phi, k_out, gamma):
+    """Roll stiffness of one axle's coil springs: ``K_phi - k_out/gamma**2`` (Eq. 2) [N*m/rad].
+
+    Parameters
+    ----------
+    K_phi : axle roll stiffness (Table 1) [N*m/rad]
+    k_out : actuator total stiffness [N*m/rad]
+    gamma : [-]
+
+    Returns
+    -------
+    coil-spring roll stiffness of the axle [N*m/rad]
+    """
+    return np.asarray(K_phi, dtype=float) - bar_roll_stiffness(k_out, gamma)
+
+
+def roll_acceleration(phi, phi_dot, a_y, bar_torques, gammas, I_x, c_phi, K_c, W_s, h_s, g=G0):
+    """Roll acceleration of the sprung mass: Eq. (1) with roll inertia and damping [rad/s^2].
+
+    ``I_x*phi'' = W_s*h_s*a_y + W_s*g*h_s*phi - K_c*phi - c_phi*phi' - sum(T_bar/gamma)``
+
+    Parameters
+    ----------
+    phi : roll angle [rad];  phi_dot : roll rate [rad/s];  a_y : lateral acceleration [m/s^2]
+    bar_torques : torque in each axle's stabilizer [N*m] (sequence)
+    gammas : each axle's gamma [-] (sequence)
+    I_x : roll inertia [kg*m^2];  c_phi : roll damping [N*m*s/rad]
+    K_c : coil roll stiffness of both axles [N*m/rad];  W_s : sprung mass [kg];  h_s : roll arm [m]
+    g : [m/s^2]
+
+    Returns
+    -------
+    phi'' [rad/s^2]
+    """
+    bars = sum(T / gm for T, gm in zip(bar_torques, gammas))
+    return (W_s * h_s * a_y + W_s * g * h_s * phi - K_c * phi - c_phi * phi_dot - bars) / I_x
+
+
+@dataclass(frozen=True)
+class RollPlane:
+    """Roll-plane data of the vehicle, SI.
+
+    Attributes
+    ----------
+    I_x : roll inertia [kg*m^2];  c_phi : roll damping [N*m*s/rad]
+    K_c : coil roll stiffness of both axles [N*m/rad]
+    W_h : ``W_s*h_s`` [kg*m];  W_gh : ``W_s*g*h_s`` [N*m/rad]
+    K_phi : ``K_phi_f + K_phi_r`` [N*m/rad]
+    gamma : (front, rear) [-]
+    """
+
+    I_x: float
+    c_phi: float
+    K_c: float
+    W_h: float
+    W_gh: float
+    K_phi: float
+    gamma: tuple[float, float]
+
+    @classmethod
+    def from_config(cls, cfg, drive) -> RollPlane:
+        v = cfg.vehicle
+        K_c = 0.0
+        for axle in ("front", "rear"):
+            a = v.axle(axle)
+            k = float(coil_roll_stiffness(a.roll_stiffness, cfg.actuator(axle).stiffness.total, a.transmission_ratio))
+            if k < 0:
+                raise ValueError(
+                    f"{axle}: the actuator's roll stiffness k_out/gamma^2 exceeds the axle roll stiffness K_phi; "
+                    "the coil springs would need a negative rate"
+                )
+            K_c += k
+        return cls(
+            I_x=drive.roll_inertia,
+            c_phi=drive.roll_damping,
+            K_c=K_c,
+            W_h=v.sprung_mass * v.roll_arm,
+            W_gh=v.sprung_mass * G0 * v.roll_arm,
+            K_phi=v.front.roll_stiffness + v.rear.roll_stiffness,
+            gamma=(v.front.transmission_ratio, v.rear.transmission_ratio),
+        )
+
+
+# ---------------------------------------------------------------------------- single track
+def understeer_gradient(m, l_f, l_r, C_f, C_r):
+    """Understeer gradient of the linear single-track model [rad/(m/s^2)].
+
+    ``K_us = m/l*(l_r/C_f - l_f/C_r)`` with ``l = l_f + l_r``.
+
+    Parameters
+    ----------
+    m : vehicle mass [kg];  l_f, l_r : centre of gravity to front / rear axle [m]
+    C_f, C_r : axle cornering stiffnesses [N/rad]
+
+    Returns
+    -------
+    K_us [rad/(m/s^2)]
+    """
+    return m / (l_f + l_r) * (l_r / C_f - l_f / C_r)
+
+
+def steer_for_curvature(v, kappa, l, K_us):
+    """Steady-state road-wheel angle of the single-track model: ``delta = (l + K_us*v**2)*kappa`` [rad].
+
+    Parameters
+    ----------
+    v : speed [m/s];  kappa : path curvature [1/m];  l : wheelbase [m];  K_us : [rad/(m/s^2)]
+
+    Returns
+    -------
+    delta [rad]
+    """
+    return (l + K_us * np.asarray(v, dtype=float) ** 2) * kappa
+
+
+def steady_lateral_acceleration(v, delta, l, K_us):
+    """Steady-state lateral acceleration from the road-wheel angle: ``v**2*delta/(l + K_us*v**2)`` [m/s^2].
+
+    Parameters
+    ----------
+    v : speed [m/s];  delta : road-wheel angle [rad];  l : wheelbase [m];  K_us : [rad/(m/s^2)]
+
+    Returns
+    -------
+    a_y [m/s^2]
+    """
+    v2 = np.asarray(v, dtype=float) ** 2
+    return v2 * delta / (l + K_us * v2)
+
+
+def single_track_matrices(v, m, I_z, l_f, l_r, C_f, C_r):
+    """Linear single-track model at speed ``v``: ``x' = A x + B delta``, ``x = (v_y, r)``.
+
+    ``m*(v_y' + v*r) = F_f + F_r``, ``I_z*r' = l_f*F_f - l_r*F_r``, ``F_f = C_f*(delta - (v_y +
+    l_f*r)/v)``, ``F_r = -C_r*(v_y - l_r*r)/v``; lateral acceleration ``a_y = (F_f + F_r)/m =
+    C x + D delta``.
+
+    Parameters
+    ----------
+    v : speed [m/s];  m : mass [kg];  I_z : yaw inertia [kg*m^2]
+    l_f, l_r : [m];  C_f, C_r : [N/rad]
+
+    Returns
+    -------
+    A : (2, 2) [1/s];  B : (2,) ;  C : (2,) ;  D : float
+    """
+    A = np.array(
+        [
+            [-(C_f + C_r) / (m * v), (C_r * l_r - C_f * l_f) / (m * v) - v],
+            [(C_r * l_r - C_f * l_f) / (I_z * v), -(C_f * l_f**2 + C_r * l_r**2) / (I_z * v)],
+        ]
+    )
+    B = np.array([C_f / m, C_f * l_f / I_z])
+    C = np.array([-(C_f + C_r) / (m * v), (C_r * l_r - C_f * l_f) / (m * v)])
+    D = C_f / m
+    return A, B, C, D
