@@ -25,7 +25,8 @@ class Manoeuvre(str, Enum):
 def drive(
     log: Path = typer.Argument(
         None,
-        help="Drive log CSV: 'time [s]', 'lateral_acceleration [m/s^2]', optional 'speed [km/h]', 'steering_angle [deg]'.",
+        help="Drive log CSV: 'time [s]', 'lateral_acceleration [m/s^2]', optional 'speed [km/h]', "
+        "'steering_angle [deg]'.",
         show_default=False,
     ),
     config: Path = typer.Option(None, "--config", "-c", help="Spec YAML. Omitted: the embedded reference vehicle."),
@@ -35,7 +36,9 @@ def drive(
     no_reduction: bool = typer.Option(False, "--no-reduction", help="Holding-current reduction off."),
     fmt: Format = typer.Option(Format.table, "--format", "-f", help="Summary format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE."),
-    python: bool = typer.Option(False, "--python", help="Run the Python reference kernel even where numba is installed."),
+    python: bool = typer.Option(
+        False, "--python", help="Run the Python reference kernel even where numba is installed."
+    ),
 ) -> None:
     """Drive the vehicle with both actuators in the loop; print the roll and energy summary.
 
@@ -73,7 +76,9 @@ def drive(
             inputs = manoeuvres.iso3888(cfg, spec, None if speed is None else speed / 3.6)
         elif manoeuvre is Manoeuvre.iso7401:
             if speed is not None:
-                spec = spec.model_copy(update={"manoeuvres": spec.manoeuvres.model_copy(update={"step_speed": speed / 3.6})})
+                spec = spec.model_copy(
+                    update={"manoeuvres": spec.manoeuvres.model_copy(update={"step_speed": speed / 3.6})}
+                )
             inputs = manoeuvres.iso7401(cfg, spec)
         else:
             inputs = manoeuvres.iso4138(cfg, spec)

@@ -80,7 +80,9 @@ def steering_lateral_acceleration(cfg, drive, speed, steering_wheel_angle):
     K_us = understeer_gradient(
         drive.vehicle_mass, v.l_f, v.l_r, drive.cornering_stiffness_front, drive.cornering_stiffness_rear
     )
-    return steady_lateral_acceleration(speed, np.asarray(steering_wheel_angle) / drive.steering_ratio, v.wheelbase, K_us)
+    return steady_lateral_acceleration(
+        speed, np.asarray(steering_wheel_angle) / drive.steering_ratio, v.wheelbase, K_us
+    )
 
 
 def targets(cfg, drive, a_ctrl):

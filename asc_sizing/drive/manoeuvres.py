@@ -97,7 +97,6 @@ def lane_change_path(X, offset):
     x1 = LEAD_IN + s1
     x2 = x1 + s2
     x3 = x2 + s3
-    x4 = x3 + s4
     X = np.asarray(X, dtype=float)
     up = 0.5 * offset * (1.0 - np.cos(np.pi * np.clip((X - x1) / s2, 0.0, 1.0)))
     down = 0.5 * offset * (1.0 - np.cos(np.pi * np.clip((X - x3) / s4, 0.0, 1.0)))

@@ -63,7 +63,9 @@ def road_mix(cfg, drive) -> DriveInputs:
     for j, c in enumerate(mix.classes):
         n = max(2, int(round(c.share * mix.distance / DS)))
         kap.append(gauss_markov(rng, n, c.curvature_sd, c.curvature_correlation_length))
-        vw.append(np.maximum(c.speed_mean + gauss_markov(rng, n, c.speed_sd, c.speed_correlation_length), 0.1 * c.speed_mean))
+        vw.append(
+            np.maximum(c.speed_mean + gauss_markov(rng, n, c.speed_sd, c.speed_correlation_length), 0.1 * c.speed_mean)
+        )
         alat.append(np.full(n, c.max_lateral_acceleration))
         cls.append(np.full(n, j, dtype=np.int64))
     kappa = np.concatenate(kap)

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from asc_sizing.drive import kernel as K
+from asc_sizing.drive import kernel
 from asc_sizing.drive.control import controller_lateral_acceleration, steering_lateral_acceleration, targets
 from asc_sizing.drive.discrete import ActuatorData, StepMatrices, step_matrices
 from asc_sizing.drive.inputs import DriveInputs
@@ -50,20 +50,25 @@ def parameter_table(cfg, drive: DriveSpec, acts) -> np.ndarray:
 
     s = cfg.simulation
     dt = drive.control_dt
-    P = np.zeros((2, K.NP))
+    P = np.zeros((2, kernel.NP))
     for a, p in enumerate(acts):
         K_p, K_i, K_d = pid_gains(p.J, p.D, p.k_out / (p.n**2 * p.eta_p), s.controller_bandwidth)
         row = P[a]
-        row[K.R], row[K.L], row[K.KT], row[K.J], row[K.N] = p.R, p.L, p.K_t, p.J, p.n
-        row[K.ETA_P], row[K.ETA_N], row[K.TAU_B], row[K.KAPPA] = p.eta_p, p.eta_n, p.tau_b, p.kappa
-        row[K.V], row[K.I_MAX], row[K.GAMMA] = p.V, p.I_max, p.gamma
-        row[K.KP], row[K.KI], row[K.KD], row[K.B] = float(K_p), float(K_i), float(K_d), drive.setpoint_weight
-        row[K.BAND] = p.n * s.hold_dead_band
-        row[K.RATE_DT] = s.hold_reduction_rate * dt
-        row[K.SLIP] = p.n * s.hold_slip
-        row[K.MARGIN] = s.hold_margin
-        row[K.STILL] = p.n * drive.hold_target_rate * dt
-        row[K.DT] = dt
+        row[kernel.R], row[kernel.L], row[kernel.KT], row[kernel.J], row[kernel.N] = p.R, p.L, p.K_t, p.J, p.n
+        row[kernel.ETA_P], row[kernel.ETA_N], row[kernel.TAU_B], row[kernel.KAPPA] = p.eta_p, p.eta_n, p.tau_b, p.kappa
+        row[kernel.V], row[kernel.I_MAX], row[kernel.GAMMA] = p.V, p.I_max, p.gamma
+        row[kernel.KP], row[kernel.KI], row[kernel.KD], row[kernel.B] = (
+            float(K_p),
+            float(K_i),
+            float(K_d),
+            drive.setpoint_weight,
+        )
+        row[kernel.BAND] = p.n * s.hold_dead_band
+        row[kernel.RATE_DT] = s.hold_reduction_rate * dt
+        row[kernel.SLIP] = p.n * s.hold_slip
+        row[kernel.MARGIN] = s.hold_margin
+        row[kernel.STILL] = p.n * drive.hold_target_rate * dt
+        row[kernel.DT] = dt
     return P
 
 
@@ -107,12 +112,12 @@ def prepare(cfg, inputs: DriveInputs, compiled: bool | None = None):
     body = RollPlane.from_config(cfg, drive)
     mats = step_matrices(acts, body, drive.control_dt)
     P = parameter_table(cfg, drive, acts)
-    use = K.numba_available() if compiled is None else compiled
+    use = kernel.numba_available() if compiled is None else compiled
     a_steer = None
     if inputs.steering is not None and inputs.speed is not None:
         a_steer = steering_lateral_acceleration(cfg, drive, inputs.speed, inputs.steering)
     a_ctrl = controller_lateral_acceleration(
-        inputs.a_y, a_steer, drive.feedforward_gain, drive.lateral_lag, inputs.dt, K.loop("lowpass", use)
+        inputs.a_y, a_steer, drive.feedforward_gain, drive.lateral_lag, inputs.dt, kernel.loop("lowpass", use)
     )
     phi_t, theta_ref = targets(cfg, drive, a_ctrl)
     return drive, acts, body, mats, P, a_ctrl, phi_t, np.ascontiguousarray(theta_ref), use
@@ -143,12 +148,12 @@ def run_drive(
     """
     drive, acts, body, mats, P, a_ctrl, phi_t, theta_ref, use = prepared or prepare(cfg, inputs, compiled)
     n = inputs.n_steps
-    rec = np.zeros(((n + rec_every - 1) // rec_every, K.N_REC))
-    acc = np.zeros((len(inputs.segments), 2, K.N_ACC))
+    rec = np.zeros(((n + rec_every - 1) // rec_every, kernel.N_REC))
+    acc = np.zeros((len(inputs.segments), 2, kernel.N_ACC))
     m = n if full else 0
     X = np.zeros((m + 1 if full else 0, 8))
     U, S, MODE, STICK = np.zeros((m, 2)), np.zeros((m, 2)), np.zeros((m, 2), dtype=np.int64), np.zeros((m, 2))
-    fn = K.loop("drive_loop", use)
+    fn = kernel.loop("drive_loop", use)
     fn(
         mats.T,
         P,

@@ -136,9 +136,9 @@ class ManoeuvreSpec(_Model):
 class DriveChecksSpec(_Model):
     """Sheet checks of the vehicle in the loop."""
 
-    roll_target_tolerance: Q("rad", "allowed roll deviation from the target at the target lateral acceleration", gt=0) = (
-        0.001745329251994330  # 0.1 deg, ASSUMED
-    )
+    roll_target_tolerance: Q(
+        "rad", "allowed roll deviation from the target at the target lateral acceleration", gt=0
+    ) = 0.001745329251994330  # 0.1 deg, ASSUMED
     mean_power_limit: Q("W", "largest mean electrical power of both actuators over the road mix (ASSUMED)", gt=0) = 20.0
 
 
@@ -146,14 +146,14 @@ class DriveSpec(_Model):
     """Vehicle in the loop (Secs. 3.4-4, Figs. 20-24)."""
 
     roll_inertia: Q("kg*m^2", "I_x: sprung-mass roll inertia about the roll axis (ASSUMED)", gt=0) = 600.0
-    roll_damping: Q("N*m*s/rad", "c_phi: roll damping of the dampers (ASSUMED, about 0.35 of critical)", ge=0) = (
-        5000.0
-    )
+    roll_damping: Q("N*m*s/rad", "c_phi: roll damping of the dampers (ASSUMED, about 0.35 of critical)", ge=0) = 5000.0
     vehicle_mass: Q("kg", "m: total vehicle mass for the single-track model (ASSUMED: W_s + 200 kg)", gt=0) = 1962.0
     yaw_inertia: Q("kg*m^2", "I_z: yaw inertia for the single-track model (ASSUMED)", gt=0) = 3500.0
     cornering_stiffness_front: Q("N/rad", "C_f: front axle cornering stiffness (ASSUMED)", gt=0) = 120_000.0
     cornering_stiffness_rear: Q("N/rad", "C_r: rear axle cornering stiffness (ASSUMED)", gt=0) = 150_000.0
-    steering_ratio: float = Field(default=15.0, gt=0, description="steering-wheel angle per road-wheel angle (ASSUMED) [-]")
+    steering_ratio: float = Field(
+        default=15.0, gt=0, description="steering-wheel angle per road-wheel angle (ASSUMED) [-]"
+    )
     control_dt: Q("s", "control and integration step of the drive (1 kHz)", gt=0, le=0.01) = 0.001
     beta: float | None = Field(
         default=None,

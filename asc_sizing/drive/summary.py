@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from asc_sizing.drive import kernel as K
+from asc_sizing.drive import kernel
 from asc_sizing.drive.simulate import AXLES, DriveRun
 
 TARGET_WINDOW = 0.25  # half-width of the |a_y| window of the roll at the target [m/s^2]
@@ -95,7 +95,7 @@ def summarize(run: DriveRun) -> dict:
     cfg, drive, inp = run.cfg, run.drive, run.inputs
     idx = np.arange(0, inp.n_steps, run.rec_every)
     a_y = inp.a_y[idx]
-    phi = run.rec[:, K.REC_PHI]
+    phi = run.rec[:, kernel.REC_PHI]
     a_abs, phi_f = folded(a_y, phi)
     duration = inp.n_steps * inp.dt
     target_a = cfg.targets.roll_angle_at
@@ -103,19 +103,19 @@ def summarize(run: DriveRun) -> dict:
     grad = roll_gradient(a_abs, phi_f, cfg.targets.blend_start)
     hyst = hysteresis_width(a_y, phi)
     acc = run.acc
-    total_e = float(acc[:, :, K.ACC_E].sum())
+    total_e = float(acc[:, :, kernel.ACC_E].sum())
     distance = inp.distance
     axles = {}
     for a, axle in enumerate(AXLES):
-        t_tot = float(acc[:, a, K.ACC_TIME].sum())
+        t_tot = float(acc[:, a, kernel.ACC_TIME].sum())
         axles[axle] = {
-            "mean_power": _num(float(acc[:, a, K.ACC_E].sum()) / duration),
-            "energy": _num(float(acc[:, a, K.ACC_E].sum())),
-            "regenerated_energy": _num(float(acc[:, a, K.ACC_REGEN].sum())),
-            "peak_current": _num(float(acc[:, a, K.ACC_IPEAK].max())),
-            "rms_current": _num(math.sqrt(float(acc[:, a, K.ACC_I2].sum()) / t_tot)),
-            "holding_share": _num(float(acc[:, a, K.ACC_HELD].sum()) / t_tot),
-            "peak_torque": _num(float(np.max(np.abs(run.rec[:, K.REC_T0 + a])))),
+            "mean_power": _num(float(acc[:, a, kernel.ACC_E].sum()) / duration),
+            "energy": _num(float(acc[:, a, kernel.ACC_E].sum())),
+            "regenerated_energy": _num(float(acc[:, a, kernel.ACC_REGEN].sum())),
+            "peak_current": _num(float(acc[:, a, kernel.ACC_IPEAK].max())),
+            "rms_current": _num(math.sqrt(float(acc[:, a, kernel.ACC_I2].sum()) / t_tot)),
+            "holding_share": _num(float(acc[:, a, kernel.ACC_HELD].sum()) / t_tot),
+            "peak_torque": _num(float(np.max(np.abs(run.rec[:, kernel.REC_T0 + a])))),
         }
     out = {
         "manoeuvre": inp.name,
@@ -132,10 +132,10 @@ def summarize(run: DriveRun) -> dict:
         "peak_roll_deg": _num(math.degrees(float(np.max(np.abs(phi))))),
         "mean_power": _num(total_e / duration),
         "energy": _num(total_e),
-        "regenerated_energy": _num(float(acc[:, :, K.ACC_REGEN].sum())),
-        "peak_current": _num(float(acc[:, :, K.ACC_IPEAK].max())),
-        "rms_current": _num(math.sqrt(float(acc[:, :, K.ACC_I2].sum()) / float(acc[:, :, K.ACC_TIME].sum()))),
-        "holding_share": _num(float(acc[:, :, K.ACC_HELD].sum()) / float(acc[:, :, K.ACC_TIME].sum())),
+        "regenerated_energy": _num(float(acc[:, :, kernel.ACC_REGEN].sum())),
+        "peak_current": _num(float(acc[:, :, kernel.ACC_IPEAK].max())),
+        "rms_current": _num(math.sqrt(float(acc[:, :, kernel.ACC_I2].sum()) / float(acc[:, :, kernel.ACC_TIME].sum()))),
+        "holding_share": _num(float(acc[:, :, kernel.ACC_HELD].sum()) / float(acc[:, :, kernel.ACC_TIME].sum())),
         "distance": _num(distance) if distance is not None else None,
         "energy_per_distance": _num(total_e / 3600.0 / (distance / 1000.0)) if distance else None,
         "hydraulic_baseline_power": _num(drive.hydraulic_baseline_power),
@@ -146,10 +146,10 @@ def summarize(run: DriveRun) -> dict:
     if len(inp.segments) > 1 or inp.name == "roads":
         roads = []
         for j, name in enumerate(inp.segments):
-            t_j = float(acc[j, 0, K.ACC_TIME])
+            t_j = float(acc[j, 0, kernel.ACC_TIME])
             sel = inp.segment == j
             dist = float(np.sum(inp.speed[sel]) * inp.dt) if inp.speed is not None else None
-            e_j = float(acc[j, :, K.ACC_E].sum())
+            e_j = float(acc[j, :, kernel.ACC_E].sum())
             roads.append(
                 {
                     "name": name,
@@ -202,16 +202,16 @@ def series_csv(run: DriveRun) -> str:
         idx * inp.dt,
         inp.a_y[idx],
         run.phi_target[idx] * deg,
-        rec[:, K.REC_PHI] * deg,
+        rec[:, kernel.REC_PHI] * deg,
     ]
     for a in range(2):
         n = run.acts[a].n
         cols += [
             run.theta_ref[idx, a] / n * deg,
-            rec[:, K.REC_TH0 + a] * deg,
-            rec[:, K.REC_T0 + a],
-            rec[:, K.REC_I0 + a],
-            rec[:, K.REC_P0 + a],
+            rec[:, kernel.REC_TH0 + a] * deg,
+            rec[:, kernel.REC_T0 + a],
+            rec[:, kernel.REC_I0 + a],
+            rec[:, kernel.REC_P0 + a],
         ]
     data = np.column_stack(cols)
     lines = [",".join(f"{name} [{unit}]" for name, unit in CSV_COLUMNS)]

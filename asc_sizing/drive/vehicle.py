@@ -36,7 +36,8 @@ def bar_roll_stiffness(k_out, gamma):
     """Roll stiffness of a held actuator's stabilizer: ``k_out/gamma**2`` [N*m/rad].
 
     The bar twists by ``phi/gamma`` for a roll angle ``phi`` and its torque acts on the body
-    with the lever ``1/gamma`` (virtual work with Eq. 12), see :func:`asc_sizing.engine.stiffness.actuator_total_stiffness`.
+    with the lever ``1/gamma`` (virtual work with Eq. 12), as in
+    :func:`asc_sizing.engine.stiffness.actuator_total_stiffness`.
 
     Parameters
     ----------

@@ -74,7 +74,11 @@ def to_table(s: dict):
             rd.add_column(c, justify="left" if c == "road" else "right")
         for r in s["roads"]:
             rd.add_row(
-                r["name"], _fmt(r["distance"]), _fmt(r["duration"]), _fmt(r["mean_power"]), _fmt(r["peak_lateral_acceleration"])
+                r["name"],
+                _fmt(r["distance"]),
+                _fmt(r["duration"]),
+                _fmt(r["mean_power"]),
+                _fmt(r["peak_lateral_acceleration"]),
             )
         parts.append(rd)
     return Group(*parts)
@@ -89,7 +93,11 @@ def to_markdown(s: dict) -> str:
     for key, unit in AXLE_ROWS:
         lines.append(f"| {key} | {_fmt(s['axles']['front'][key])} | {_fmt(s['axles']['rear'][key])} | {unit} |")
     if "roads" in s:
-        lines += ["", "| road | distance [m] | duration [s] | mean power [W] | peak a_y [m/s^2] |", "| --- | ---: | ---: | ---: | ---: |"]
+        lines += [
+            "",
+            "| road | distance [m] | duration [s] | mean power [W] | peak a_y [m/s^2] |",
+            "| --- | ---: | ---: | ---: | ---: |",
+        ]
         for r in s["roads"]:
             lines.append(
                 f"| {r['name']} | {_fmt(r['distance'])} | {_fmt(r['duration'])} | {_fmt(r['mean_power'])} | "

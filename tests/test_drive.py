@@ -1,0 +1,249 @@
+"""Vehicle in the loop (asc drive): checks against analytic cases, the paper's equations and
+both kernel paths. Runs are short (a few thousand steps) to keep the suite fast."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from asc_sizing.drive import kernel, manoeuvres, roads, simulate, summary
+from asc_sizing.drive.inputs import DriveInputs, read_log
+from asc_sizing.drive.spec import DriveSpec, RoadMixSpec
+from asc_sizing.spec.loader import InputError, load_config
+
+G0 = 9.80665
+HAS_NUMBA = kernel.numba_available()
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return load_config(None)[0]
+
+
+def _with(cfg, **drive_fields):
+    base = cfg.drive or DriveSpec()
+    man = drive_fields.pop("manoeuvres", {})
+    d = base.model_copy(update={**drive_fields, "manoeuvres": base.manoeuvres.model_copy(update=man)})
+    return cfg.model_copy(update={"drive": d}), d
+
+
+def _ramp(cfg, d, a_end, rate, hold=0.0):
+    """a_y ramp from 0 at ``rate`` to ``a_end``, then held for ``hold`` seconds."""
+    n1 = int(round(a_end / rate / d.control_dt))
+    a = np.concatenate([np.arange(n1) * d.control_dt * rate, np.full(int(round(hold / d.control_dt)), a_end)])
+    return DriveInputs("ramp", d.control_dt, a)
+
+
+def test_passive_step_response_is_the_damped_roll_oscillator(cfg):
+    # Held actuators: the body is I*phi'' + c*phi' + (K_f + K_r - W_s*g*h_s)*phi = W_s*h_s*a_y.
+    # The closed-form step response, written out here from Table 1 and the drive defaults, must
+    # match the stepped coupled model (exact zero-order hold) to rounding.
+    c, d = _with(cfg)
+    W_s, h_s = 1762.0, 0.452
+    k = 48380.0 + 44330.0 - W_s * G0 * h_s
+    I, damping = d.roll_inertia, d.roll_damping
+    a0 = 3.0
+    n = 1500
+    inp = DriveInputs("step", d.control_dt, np.full(n, a0))
+    run = simulate.run_drive(c, inp, passive=True)
+    t = np.arange(n) * d.control_dt
+    wn = math.sqrt(k / I)
+    zeta = damping / (2.0 * math.sqrt(k * I))
+    wd = wn * math.sqrt(1.0 - zeta**2)
+    phi_ss = W_s * h_s * a0 / k
+    expected = phi_ss * (1.0 - np.exp(-zeta * wn * t) * (np.cos(wd * t) + zeta * wn / wd * np.sin(wd * t)))
+    np.testing.assert_allclose(run.rec[:, kernel.REC_PHI], expected, rtol=0, atol=1e-9 * phi_ss)
+
+
+def test_passive_roll_gradient_matches_eq1(cfg):
+    # W_s*h_s/(K_phi_f + K_phi_r - W_s*g*h_s) with Table 1: 1762*0.452/(92710 - 7810.4) rad per m/s^2
+    c, d = _with(cfg)
+    expected = math.degrees(1762 * 0.452 / (48380 + 44330 - 1762 * G0 * 0.452))
+    assert expected == pytest.approx(0.5375, abs=1e-4)
+    run = simulate.run_drive(c, _ramp(c, d, 5.0, 1.0), passive=True)
+    # On a ramp the second-order body follows G*r*(t - 2*zeta/wn) once the transient has died
+    # away: the slope of roll against a_y is G itself.
+    a = run.inputs.a_y
+    sel = a >= 2.0
+    slope = np.polyfit(a[sel], np.degrees(run.rec[sel, kernel.REC_PHI]), 1)[0]
+    assert slope == pytest.approx(expected, rel=1e-3)
+    # the summary's gradient is a fit through the origin: the lag of ~0.06 s shows as a few %
+    s = summary.summarize(run)
+    assert s["roll_gradient_deg_per_mps2"] == pytest.approx(expected, rel=0.03)
+
+
+def test_iso4138_quasi_static_roll_follows_the_target_curve(cfg):
+    # Target of Fig. 4 with the reference numbers: 1 deg at 5 m/s^2, linear from the origin up to
+    # the blend start (5 m/s^2). Ramp at 0.5 m/s^3 (the standard asks quasi-static).
+    c, d = _with(cfg, manoeuvres={"ramp_rate": 0.5, "ramp_end": 5.0})
+    inp = manoeuvres.iso4138(c, d)
+    run = simulate.run_drive(c, inp)
+    a = inp.a_y
+    phi = np.degrees(run.rec[:, kernel.REC_PHI])
+    sel = (a >= 0.5) & (a <= 4.9)
+    target = 1.0 / 5.0 * a[sel]
+    assert np.max(np.abs(phi[sel] - target)) < 0.05
+    s = summary.summarize(run)
+    assert s["roll_at_target_deg"] == pytest.approx(1.0, abs=0.05)
+
+
+def test_holding_current_with_reduction_is_eta_p_eta_n_times_the_driving_current(cfg):
+    # Eq. (18): tau_m2 = eta_p*eta_n*tau_m1, tau_m1 the motor torque that drives the bar torque
+    # (Eq. 16: q/eta_p at the motor). The reduction lowers the current until the bar starts to
+    # back-drive the gear, then adds the spec's margin (5 %). Without reduction the held current
+    # is whatever the controller commanded on reaching the dead band: inside the stuck band.
+    c, d = _with(cfg)
+    inp = _ramp(c, d, 3.0, 3.0, hold=3.0)
+    on = simulate.run_drive(c, inp, reduction=True)
+    off = simulate.run_drive(c, inp, reduction=False)
+    eta_p, eta_n, K_t = 0.73, 0.51, 0.15
+    margin = c.simulation.hold_margin
+    for a, n in ((0, 200.0), (1, 160.0)):
+        q = on.rec[-1, kernel.REC_T0 + a] / n
+        i_drive = q / (eta_p * K_t)
+        ratio = on.rec[-1, kernel.REC_I0 + a] / i_drive
+        assert eta_p * eta_n <= ratio <= eta_p * eta_n * (1 + margin + 0.02), (a, ratio)
+        assert on.rec[-1, kernel.REC_H0 + a] == 1.0
+        q_off = off.rec[-1, kernel.REC_T0 + a] / n
+        i_off = off.rec[-1, kernel.REC_I0 + a]
+        assert eta_n * q_off <= K_t * i_off <= q_off / eta_p
+    assert on.acc[0, :, kernel.ACC_E].sum() < off.acc[0, :, kernel.ACC_E].sum()
+
+
+@pytest.mark.parametrize("tau_b", [0.0, 0.02])
+def test_energy_balance_over_a_drive(cfg, tau_b):
+    # electrical + lateral work = copper + viscous + gear + damper + d(stored): the issue asks
+    # 0.5 %; the exact step integrals close it to rounding.
+    gear = cfg.actuators.front.gear.model_copy(update={"loss_constant": tau_b})
+    fr = cfg.actuators.front.model_copy(update={"gear": gear})
+    motor = fr.motor.model_copy(update={"viscous_damping": 1e-5})
+    fr = fr.model_copy(update={"motor": motor})
+    c0 = cfg.model_copy(update={"actuators": cfg.actuators.model_copy(update={"front": fr})})
+    c, d = _with(c0, manoeuvres={"step_duration": 2.0})
+    inp = manoeuvres.iso7401(c, d)
+    run = simulate.run_drive(c, inp, full=True)
+    e = simulate.energy_balance(run)
+    assert e["electrical"] > 10.0
+    assert abs(e["residual"]) <= 0.005 * e["electrical"]
+    assert abs(e["residual"]) <= 1e-6 * e["electrical"]
+    assert e["gear"] > 0 and e["copper"] > 0
+    assert e["electrical"] == pytest.approx(run.acc[0, :, kernel.ACC_E].sum(), rel=1e-9)
+
+
+@pytest.mark.skipif(not HAS_NUMBA, reason="numba not installed")
+def test_compiled_and_python_kernels_agree(cfg):
+    c, d = _with(cfg, manoeuvres={"step_duration": 1.5})
+    inp = manoeuvres.iso7401(c, d)
+    fast = simulate.run_drive(c, inp, compiled=True)
+    ref = simulate.run_drive(c, inp, compiled=False)
+    np.testing.assert_allclose(fast.rec, ref.rec, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(fast.acc, ref.acc, rtol=1e-12, atol=1e-12)
+    a, b = summary.summarize(fast), summary.summarize(ref)
+    a.pop("kernel"), b.pop("kernel")
+    assert a == b
+
+
+def test_active_lane_change_rolls_less_with_less_hysteresis_than_passive(cfg):
+    # Fig. 22's findings on the built-in ISO 3888-1 course at 60 km/h
+    c, d = _with(cfg)
+    inp = manoeuvres.iso3888(c, d)
+    act = summary.summarize(simulate.run_drive(c, inp))
+    pas = summary.summarize(simulate.run_drive(c, inp, passive=True))
+    assert act["peak_lateral_acceleration"] > 4.0
+    assert act["hysteresis_width_deg"] < pas["hysteresis_width_deg"]
+    assert act["roll_gradient_deg_per_mps2"] == pytest.approx(0.2, abs=0.02)
+    assert pas["roll_gradient_deg_per_mps2"] == pytest.approx(0.5375, rel=0.05)
+
+
+def test_road_mix_shares_and_per_class_table(cfg):
+    c, d = _with(cfg, roads=RoadMixSpec(distance=1000.0, seed=3))
+    inp = roads.road_mix(c, d)
+    s = summary.summarize(simulate.run_drive(c, inp, rec_every=10))
+    names = [r["name"] for r in s["roads"]]
+    assert names == [k.name for k in d.roads.classes]
+    for r, k in zip(s["roads"], d.roads.classes):
+        assert r["distance"] == pytest.approx(k.share * 1000.0, abs=0.02 * 1000.0)
+        assert r["peak_lateral_acceleration"] <= k.max_lateral_acceleration * 1.001
+    assert s["distance"] == pytest.approx(1000.0, rel=0.02)
+    total = sum(r["energy"] for r in s["roads"])
+    assert total == pytest.approx(s["energy"], rel=1e-5)  # both rounded to 6 digits
+    # seeded: the same spec gives the same drive
+    assert np.array_equal(roads.road_mix(c, d).a_y, inp.a_y)
+
+
+def test_gauss_markov_statistics():
+    rng = np.random.default_rng(0)
+    x = roads.gauss_markov(rng, 200_000, 2.0, 10.0)
+    assert np.std(x) == pytest.approx(2.0, rel=0.05)
+    lag = 10
+    r = np.corrcoef(x[:-lag], x[lag:])[0, 1]
+    assert r == pytest.approx(math.exp(-1.0), abs=0.03)
+
+
+def test_drive_log_units_and_errors(tmp_path):
+    p = tmp_path / "log.csv"
+    t = np.arange(0, 2.0, 0.01)
+    rows = ["time [s],lateral_acceleration [g0],speed [km/h],steering_angle [deg]"]
+    rows += [f"{x:.3f},{0.2 * math.sin(x):.6f},72,{10 * math.sin(x):.5f}" for x in t]
+    p.write_text("\n".join(rows) + "\n")
+    inp = read_log(p, 0.001)
+    assert inp.n_steps == 1991  # 0 ... 1.99 s at 1 ms
+    assert inp.speed[0] == pytest.approx(20.0)
+    assert inp.a_y[1000] == pytest.approx(0.2 * G0 * math.sin(1.0), rel=1e-4)
+    assert inp.steering[1000] == pytest.approx(math.radians(10 * math.sin(1.0)), rel=1e-4)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time [s],lateral_acceleration [m/s^2]\n0,1\n0.1,x\n")
+    with pytest.raises(InputError) as err:
+        read_log(bad, 0.001)
+    assert "bad.csv:3" in str(err.value.problems[0])
+    unitless = tmp_path / "nounit.csv"
+    unitless.write_text("time [s],lateral_acceleration\n0,1\n0.1,1\n")
+    with pytest.raises(InputError):
+        read_log(unitless, 0.001)
+
+
+def test_cli_drive_json_and_csv(tmp_path):
+    from typer.testing import CliRunner
+
+    from asc_sizing.cli.app import app
+
+    out = tmp_path / "run.csv"
+    res = CliRunner().invoke(app, ["drive", "-m", "iso7401", "-f", "json", "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    s = json.loads(res.stdout)
+    for key in (
+        "roll_at_target_deg",
+        "roll_gradient_deg_per_mps2",
+        "hysteresis_width_deg",
+        "peak_lateral_acceleration",
+        "mean_power",
+        "energy",
+        "regenerated_energy",
+        "peak_current",
+        "rms_current",
+        "holding_share",
+        "distance",
+        "energy_per_distance",
+        "hydraulic_baseline_power",
+    ):
+        assert key in s
+    assert set(s["axles"]) == {"front", "rear"}
+    header = out.read_text().splitlines()[0]
+    assert header.startswith("time [s],lateral_acceleration [m/s^2],target_roll [deg],roll [deg]")
+    res = CliRunner().invoke(app, ["drive", "-m", "iso7401", "-f", "json"])
+    assert json.loads(res.stdout) == s  # deterministic
+
+
+def test_cli_drive_usage_errors(tmp_path):
+    from typer.testing import CliRunner
+
+    from asc_sizing.cli.app import app
+
+    r = CliRunner()
+    assert r.invoke(app, ["drive"]).exit_code == 2
+    assert r.invoke(app, ["drive", "-m", "iso4138", "--speed", "50"]).exit_code == 2
+    missing = r.invoke(app, ["drive", str(tmp_path / "nope.csv")])
+    assert missing.exit_code == 2
