@@ -78,7 +78,7 @@ def drive_loop(T, P, theta_ref, a_y, segment, passive, reduce, acc, rec, rec_eve
     n_steps = a_y.shape[0]
     full = X.shape[0] > 0
     x = np.zeros(8)
-    y = np.zeros(12)
+    y = np.zeros(10)  # end state and charges (rows 10-11 of T, the rotor turns, serve the energy terms)
     s = np.zeros(2)  # turning direction, 0 at rest
     mode = np.zeros(2, dtype=np.int64)
     z = np.zeros(2)
@@ -123,7 +123,7 @@ def drive_loop(T, P, theta_ref, a_y, segment, passive, reduce, acc, rec, rec_eve
         c0 = s[0] * P[0, TAU_B]
         c1 = s[1] * P[1, TAU_B]
         # 2. end state without drive voltage
-        for r in range(12):
+        for r in range(10):
             acc_r = T[m, r, 10] * c0 + T[m, r, 11] * c1 + T[m, r, 12] * ay
             for j in range(8):
                 acc_r += T[m, r, j] * x[j]
@@ -180,7 +180,7 @@ def drive_loop(T, P, theta_ref, a_y, segment, passive, reduce, acc, rec, rec_eve
             ua = (i_cmd[a] - y[base]) / T[m, base, 8 + a]
             va = P[a, V]
             u[a] = min(max(ua, -va), va)
-        for r in range(12):
+        for r in range(10):
             y[r] += T[m, r, 8] * u[0] + T[m, r, 9] * u[1]
         # 3. stops, integral action, accumulators
         for a in range(2):

@@ -250,3 +250,45 @@ def energy_balance(run: DriveRun) -> dict[str, float]:
         - (terms["copper"] + terms["viscous"] + terms["gear"] + terms["damper"] + terms["d_stored"])
     )
     return terms
+
+
+TARGET_FIELDS = frozenset({"n", "k_out", "gamma"})  # actuator data the target angles depend on
+
+
+def run_variants(
+    cfg, inputs: DriveInputs, changes, passive=False, reduction=True, compiled=None, rec_every=None, workers=None
+):
+    """Drive ``inputs`` once per parameter variant; the targets are computed once.
+
+    ``changes`` is a sequence of ``{"front": {field: value}, "rear": {...}}`` over the fields of
+    :class:`~asc_sizing.drive.discrete.ActuatorData` other than ``n``, ``k_out``, ``gamma``
+    (those change the target angles: give a changed spec instead). The compiled kernel releases
+    the GIL, so variants run on ``workers`` threads (default: the machine's cores); the Python
+    path runs them one after the other. Returns one :class:`DriveRun` per variant, in order.
+    """
+    import dataclasses
+    import os
+    from concurrent.futures import ThreadPoolExecutor
+
+    from asc_sizing.drive.summary import record_step
+
+    drive, acts, body, _mats, _P, a_ctrl, phi_t, theta_ref, use = prepare(cfg, inputs, compiled)
+    step = record_step(inputs) if rec_every is None else rec_every
+    jobs = []
+    for ch in changes:
+        bad = sorted(set().union(*(set(ch.get(axle, {})) for axle in AXLES)) & TARGET_FIELDS)
+        if bad:
+            raise ValueError(f"variants may not change {', '.join(bad)} (the target angles depend on them)")
+        new = tuple(dataclasses.replace(a, **ch.get(axle, {})) for a, axle in zip(acts, AXLES))
+        mats = step_matrices(new, body, drive.control_dt)
+        P = parameter_table(cfg, drive, new)
+        jobs.append((drive, new, body, mats, P, a_ctrl, phi_t, theta_ref, use))
+
+    def one(prepared):
+        return run_drive(cfg, inputs, passive, reduction, rec_every=step, prepared=prepared)
+
+    n_workers = (os.cpu_count() or 1) if workers is None else int(workers)
+    if not use or n_workers <= 1 or len(jobs) <= 1:
+        return [one(j) for j in jobs]
+    with ThreadPoolExecutor(max_workers=n_workers) as pool:
+        return list(pool.map(one, jobs))
