@@ -20,14 +20,16 @@ def folded(a_y, phi):
 
 
 def roll_at(a_abs, phi_f, target: float, window: float = TARGET_WINDOW) -> float | None:
-    """Roll angle at ``|a_y| = target`` [rad]: a straight line fitted to the samples within
-    ``window`` of it, evaluated there; None when fewer than 3 samples or no spread."""
-    sel = np.abs(a_abs - target) <= window
+    """Roll angle at ``|a_y| = target`` [rad], approached from below: a straight line fitted to
+    the samples with ``target - 2*window <= |a_y| <= target`` (the target curve has a kink at
+    the blend start, which is often the target point), evaluated at the target; None when fewer
+    than 3 samples or when they do not reach within ``window`` of the target."""
+    sel = (a_abs >= target - 2.0 * window) & (a_abs <= target)
     if np.count_nonzero(sel) < 3:
         return None
     x, y = a_abs[sel], phi_f[sel]
-    if np.ptp(x) < 0.2 * window:
-        return float(np.mean(y))
+    if x.max() < target - window or np.ptp(x) < 0.2 * window:
+        return None
     slope, icpt = np.polyfit(x - target, y, 1)
     return float(icpt)
 

@@ -21,6 +21,15 @@ def _model_of(annotation) -> type[BaseModel] | None:
     return None
 
 
+def _item_model(annotation) -> type[BaseModel] | None:
+    """The section type of a ``tuple[Section, ...]`` / ``list[Section]`` field, else None."""
+    if typing.get_origin(annotation) in (list, tuple):
+        args = [a for a in typing.get_args(annotation) if a is not Ellipsis]
+        if len(args) == 1:
+            return _model_of(args[0])
+    return None
+
+
 def _type_name(annotation) -> str:
     origin = typing.get_origin(annotation)
     if origin is typing.Literal:
@@ -42,6 +51,8 @@ def _default(field) -> str:
         value = field.default_factory()
         return "(section)" if isinstance(value, BaseModel) else f"`{value!r}`"
     value = field.default
+    if isinstance(value, (list, tuple)) and value and isinstance(value[0], BaseModel):
+        return f"{len(value)} built-in entries"
     if value is PydanticUndefined or value is None:
         return "—"
     if isinstance(value, BaseModel):
@@ -70,6 +81,11 @@ def rows(model: type[BaseModel], prefix: str = "") -> list[tuple[str, str, str, 
         sub = _model_of(field.annotation)
         if sub is not None:
             out += rows(sub, path + ".")
+            continue
+        item = _item_model(field.annotation)
+        if item is not None:  # a list of sections: one row for the list, then the item's fields
+            out.append((path, f"list of {item.__name__}", _default(field), " ".join((field.description or "").split())))
+            out += rows(item, path + "[].")
             continue
         unit, desc = _unit_and_description(field)
         kind = f"quantity [{unit}]" if unit else _type_name(field.annotation)
