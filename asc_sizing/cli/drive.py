@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 import math
-import sys
 from enum import Enum
 from pathlib import Path
 
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_PASS, Format, input_error, render_rich, usage_error, write_output
+from asc_sizing.cli.common import EXIT_PASS, emit, input_error, usage_error, write_output
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
+
+DriveFormat = format_enum("drive", "DriveFormat")
 
 
 class Manoeuvre(str, Enum):
@@ -34,7 +36,7 @@ def drive(
     speed: float = typer.Option(None, "--speed", help="iso3888-1 / iso7401: speed [km/h]."),
     passive: bool = typer.Option(False, "--passive", help="Actuators held: normal stabilizers."),
     no_reduction: bool = typer.Option(False, "--no-reduction", help="Holding-current reduction off."),
-    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Summary format."),
+    fmt: DriveFormat = typer.Option(DriveFormat.table, "--format", "-f", help="Summary format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE."),
     python: bool = typer.Option(
         False, "--python", help="Run the Python reference kernel even where numba is installed."
@@ -62,7 +64,6 @@ def drive(
         input_error(err)
 
     from asc_sizing.drive import manoeuvres, roads, simulate, summary
-    from asc_sizing.render.drive import RENDERERS
 
     spec = simulate.drive_spec(cfg)
     try:
@@ -98,9 +99,5 @@ def drive(
     result = summary.summarize(run)
     if output is not None:
         write_output(summary.series_csv(run), output)
-    produced = RENDERERS[fmt.value](result)
-    if isinstance(produced, str):
-        sys.stdout.write(produced)
-    else:
-        sys.stdout.write(render_rich(produced))
+    emit("drive", result, fmt, None)
     raise typer.Exit(EXIT_PASS)

@@ -11,7 +11,7 @@ Step (``dt`` = control period; the step matrices come from :mod:`asc_sizing.driv
 1. Gear mode of each actuator at the start of the step (the rules of
    :mod:`asc_sizing.model._integrator`): a resting rotor breaks away when the motor torque
    ``K_t*i`` leaves the stuck band ``[backdrive, push]`` of the present bar torque (Table 5
-   solved for ``tau_w``, :func:`asc_sizing.model._gear.turning_threshold`); a turning rotor is on
+   solved for ``tau_w``, :func:`asc_sizing.gear.turning_threshold`); a turning rotor is on
    the forward branch when ``s*q + tau_b >= 0``. A passive (held) actuator never breaks away.
 2. The state at the end of the step with zero drive voltage, from the exact step matrix of the
    mode pair; the angle controller and hold logic give each current command; the deadbeat drive

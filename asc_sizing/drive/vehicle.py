@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from asc_sizing.engine.roll import G0
+from asc_sizing.constants import G0
 
 
 def bar_roll_stiffness(k_out, gamma):

@@ -105,5 +105,3 @@ def to_markdown(s: dict) -> str:
             )
     return "\n".join(lines) + "\n"
 
-
-RENDERERS = {"table": to_table, "json": to_json, "markdown": to_markdown}
