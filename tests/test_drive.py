@@ -247,3 +247,27 @@ def test_cli_drive_usage_errors(tmp_path):
     assert r.invoke(app, ["drive", "-m", "iso4138", "--speed", "50"]).exit_code == 2
     missing = r.invoke(app, ["drive", str(tmp_path / "nope.csv")])
     assert missing.exit_code == 2
+
+
+def _sheet_checks(cfg):
+    from asc_sizing.sheet import build_sheet
+
+    sheet = build_sheet(cfg, "test.yaml", b"test")
+    return {c.id: c for a in sheet.actuators for c in a.checks}, sheet
+
+
+def test_sheet_has_drive_checks_only_with_a_drive_section(cfg):
+    from asc_sizing.drive.spec import RoadMixSpec
+
+    checks, _ = _sheet_checks(cfg)
+    assert "roll_target" not in checks and "mean_power" not in checks
+    c, d = _with(cfg, manoeuvres={"ramp_rate": 0.5, "ramp_end": 5.5}, roads=RoadMixSpec(distance=500.0))
+    checks, sheet = _sheet_checks(c)
+    rt, mp = checks["roll_target"], checks["mean_power"]
+    assert rt.passed and rt.limit == pytest.approx(1.0) and abs(rt.value - 1.0) <= 0.1
+    assert mp.passed is (mp.value <= 20.0) and mp.limit == 20.0
+    assert [ch.id for ch in sheet.actuator("rear").checks].count("roll_target") == 0  # listed once
+    strict = d.checks.model_copy(update={"mean_power_limit": 1e-3})
+    c2 = c.model_copy(update={"drive": d.model_copy(update={"checks": strict})})
+    checks2, sheet2 = _sheet_checks(c2)
+    assert checks2["mean_power"].passed is False and not sheet2.passed

@@ -104,4 +104,3 @@ def to_markdown(s: dict) -> str:
                 f"{_fmt(r['peak_lateral_acceleration'])} |"
             )
     return "\n".join(lines) + "\n"
-

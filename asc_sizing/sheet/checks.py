@@ -318,6 +318,45 @@ def motor_fit(ctx: AxleContext) -> list[Check]:
     return [make_check("motor_fit", False, _mm(best.housing_diameter), limit, "mm", expr, terms, (best.label,))]
 
 
+@axle_check
+def drive_checks(ctx: AxleContext) -> list[Check]:
+    """The vehicle in the loop (Figs. 20-24), only for specs with a ``drive`` section: roll at the
+    target lateral acceleration on the ISO 4138 ramp and mean power on the road mix. Both judge
+    the vehicle (both actuators) and are listed once, on the front actuator."""
+    if ctx.cfg.drive is None or ctx.axle != "front":
+        return []
+    from asc_sizing.drive.checks import drive_figures
+
+    f = drive_figures(ctx.cfg)
+    roll = f.roll_at_target_deg
+    a_t = ctx.cfg.targets.roll_angle_at
+    roll_terms = (
+        Term("tolerance", f.tolerance_deg, "deg"),
+        Term("a_y", a_t, "m/s^2"),
+        Term("ramp_rate", f.ramp_rate, "m/s^3"),
+    )
+    notes = () if roll is not None else ("the ISO 4138 ramp does not reach the target lateral acceleration",)
+    passed = roll is not None and abs(roll - f.target_roll_deg) <= f.tolerance_deg
+    power_terms = (
+        Term("distance", f.distance, "m"),
+        Term("hydraulic_baseline_power", f.hydraulic_baseline_power, "W"),
+    )
+    return [
+        make_check(
+            "roll_target", passed, roll, f.target_roll_deg, "deg", "phi(a_y target), ISO 4138", roll_terms, notes
+        ),
+        make_check(
+            "mean_power",
+            f.mean_power <= f.mean_power_limit,
+            f.mean_power,
+            f.mean_power_limit,
+            "W",
+            "mean P_el, road mix",
+            power_terms,
+        ),
+    ]
+
+
 def override_checks(requirements) -> list[Check]:
     """A warning for every override that asks for less than the engine computed (fails under --strict)."""
     return [

@@ -32,7 +32,8 @@ class CheckDef:
         Equation/figure reference of the relation.
     source : str
         What computes it: ``"engine"`` (Eqs. 1-19), ``"model"`` (the transient model, Eqs. 20-31),
-        ``"motor"`` (Sec. 2.2.2) or ``"spec"``.
+        ``"motor"`` (Sec. 2.2.2), ``"drive"`` (the vehicle in the loop, Figs. 20-24; only for specs with ``drive:``) or
+        ``"spec"``.
     """
 
     id: str
@@ -71,6 +72,15 @@ CHECKS: dict[str, CheckDef] = {
         CheckDef("response_45deg", "45 deg response frequency (transient model)", "info", ">=", "Fig. 16", "model"),
         CheckDef("holding_current_ratio", "Holding current ratio (transient model)", "info", ">=", "Sec. 3.5", "model"),
         CheckDef("motor_fit", "Motor fits the packaging diameter", "required", "<=", "Sec. 2.2.2 a", "motor"),
+        CheckDef(
+            "roll_target",
+            "Roll at the target lateral acceleration, ISO 4138 ramp (vehicle)",
+            "required",
+            "within",
+            "Fig. 4, Eqs. (1)-(13), Sec. 4.1",
+            "drive",
+        ),
+        CheckDef("mean_power", "Mean electrical power on the road mix (vehicle)", "required", "<=", "Fig. 24", "drive"),
         CheckDef("override", "Override weaker than computed", "warning", ">=", "", "spec"),
     )
 }

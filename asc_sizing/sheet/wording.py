@@ -185,3 +185,22 @@ def requirement_line(r: Requirement) -> str:
     else:
         text = f"{r.kind}. {r.value:.4g} {r.unit}"
     return f"{text} {r.condition.text}" if r.condition is not None else text
+
+
+@describes("roll_target")
+def _roll_target(c: Check) -> str:
+    if c.value is None:
+        return f"the ISO 4138 ramp does not reach {c.term('a_y'):.3g} m/s^2"
+    return (
+        f"roll {c.value:.4g} deg at {c.term('a_y'):.3g} m/s^2 on the ISO 4138 ramp ({c.term('ramp_rate'):.3g} m/s^3) "
+        f"{'within' if c.passed else 'outside'} {c.limit:.4g} +/- {c.term('tolerance'):.3g} deg of the target"
+    )
+
+
+@describes("mean_power")
+def _mean_power(c: Check) -> str:
+    return (
+        f"mean electrical power of both actuators {c.value:.4g} W over {c.term('distance') / 1000:.3g} km of the "
+        f"road mix {'<=' if c.passed else '>'} limit {c.limit:.4g} W "
+        f"(hydraulic baseline {c.term('hydraulic_baseline_power'):.4g} W)"
+    )
