@@ -259,28 +259,33 @@ def _condition(key: str, table: Table, defaults: dict[str, str]) -> float | None
     return value
 
 
-def _trace(table: Table, defaults: dict[str, str]) -> Trace:
-    import numpy as np
+def channel_columns(table: Table, channels: dict[str, str], norm) -> tuple[dict[str, tuple[int, float]], list[str]]:
+    """The known channels of a trace-style header: ``{channel: (field index, SI factor)}`` and
+    the header texts of the columns left out.
 
+    A column is ``name [unit]`` (or ``name (unit)``); ``norm`` maps the name to a channel key,
+    ``channels`` maps the keys to their SI units. Raises :class:`InputError` for a known channel
+    without a unit, with a unit of the wrong dimension, or given twice.
+    """
     file = table.file
     problems: list[Problem] = []
-    columns: dict[str, tuple[int, float]] = {}  # channel -> (field index, SI factor)
+    columns: dict[str, tuple[int, float]] = {}
     ignored: list[str] = []
     for j, c in enumerate(table.header):
         m = _HEADER.match(c.text)
-        name = _norm(m.group(1) if m else c.text)
-        if name not in CHANNELS:
+        name = norm(m.group(1) if m else c.text)
+        if name not in channels:
             ignored.append(c.text)
             continue
         if not m:
             problems.append(
                 Problem(
-                    file, c.line, c.column, c.text, f"column {name!r} needs its unit, e.g. '{name} [{CHANNELS[name]}]'"
+                    file, c.line, c.column, c.text, f"column {name!r} needs its unit, e.g. '{name} [{channels[name]}]'"
                 )
             )
             continue
         unit_text = (m.group(2) if m.group(2) is not None else m.group(3)).strip()
-        why = _unit_problem(unit_text, CHANNELS[name]) if unit_text else f"empty unit, expected e.g. {CHANNELS[name]}"
+        why = _unit_problem(unit_text, channels[name]) if unit_text else f"empty unit, expected e.g. {channels[name]}"
         if why:
             problems.append(Problem(file, c.line, c.column, c.text, why))
             continue
@@ -290,6 +295,15 @@ def _trace(table: Table, defaults: dict[str, str]) -> Trace:
         columns[name] = (j, parse_unit(unit_text).factor)
     if problems:
         raise InputError(problems)
+    return columns, ignored
+
+
+def _trace(table: Table, defaults: dict[str, str]) -> Trace:
+    import numpy as np
+
+    file = table.file
+    columns, ignored = channel_columns(table, CHANNELS, _norm)
+    problems: list[Problem] = []
 
     # test kind
     h = table.header[0]

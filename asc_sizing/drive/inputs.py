@@ -77,35 +77,22 @@ def read_log(path: str | Path, dt: float) -> DriveInputs:
     Raises :class:`~asc_sizing.spec.loader.InputError` on a missing file, a missing or
     unit-less column, a bad number, or a time column that does not increase.
     """
+    import re
+
     from asc_sizing.bench._csv import MAX_PROBLEMS, number_problem, read_table
-    from asc_sizing.bench.readers import _HEADER, _unit_problem
+    from asc_sizing.bench.readers import channel_columns
     from asc_sizing.spec.loader import InputError, Problem
-    from asc_sizing.units import parse_unit
+
+    def norm(name: str) -> str:
+        key = re.sub(r"[\s\-]+", "_", name.strip().lower())
+        return _ALIASES.get(key, key)
 
     table = read_table(path, frozenset())
     file = table.file
+    columns, _ignored = channel_columns(table, LOG_CHANNELS, norm)
     problems: list[Problem] = []
-    columns: dict[str, tuple[int, float]] = {}
-    for j, c in enumerate(table.header):
-        m = _HEADER.match(c.text)
-        raw = (m.group(1) if m else c.text).strip().lower().replace(" ", "_").replace("-", "_")
-        name = _ALIASES.get(raw, raw)
-        if name not in LOG_CHANNELS:
-            continue
-        if not m:
-            problems.append(Problem(file, c.line, c.column, c.text, f"column {name!r} needs its unit in brackets"))
-            continue
-        unit_text = (m.group(2) if m.group(2) is not None else m.group(3)).strip()
-        why = _unit_problem(unit_text, LOG_CHANNELS[name]) if unit_text else "empty unit"
-        if why:
-            problems.append(Problem(file, c.line, c.column, c.text, why))
-            continue
-        if name in columns:
-            problems.append(Problem(file, c.line, c.column, c.text, f"channel {name!r} appears twice"))
-            continue
-        columns[name] = (j, parse_unit(unit_text).factor)
     for need in ("time", "lateral_acceleration"):
-        if need not in columns and not problems:
+        if need not in columns:
             h = table.header[0]
             problems.append(
                 Problem(file, h.line, None, need, f"a drive log needs a '{need} [{LOG_CHANNELS[need]}]' column")
