@@ -271,3 +271,25 @@ def test_sheet_has_drive_checks_only_with_a_drive_section(cfg):
     c2 = c.model_copy(update={"drive": d.model_copy(update={"checks": strict})})
     checks2, sheet2 = _sheet_checks(c2)
     assert checks2["mean_power"].passed is False and not sheet2.passed
+
+
+@pytest.mark.parametrize("blend, schedule", [("hold", None), ("smooth", ((0.0, 0.52), (5.0, 0.7)))])
+def test_target_table_matches_the_chain_of_eqs_1_to_13(cfg, blend, schedule):
+    from asc_sizing.drive import control
+    from asc_sizing.engine.torques import actuator_torques, roll_curve
+
+    c0 = cfg.model_copy(update={"targets": cfg.targets.model_copy(update={"blend": blend})})
+    c, d = _with(c0, beta_schedule=schedule)
+    a = np.random.default_rng(0).uniform(-8.0, 8.0, 20_000)
+    phi, theta = control.targets(c, d, a)
+    beta = control.beta_of(d, c.vehicle.alpha, np.abs(a))
+    tq = actuator_torques(c.vehicle, c.targets, a, beta)
+    for j, axle in enumerate(("front", "rear")):
+        act = c.actuator(axle)
+        direct = act.gear.ratio * tq.axle(axle).m_a / act.stiffness.total
+        # rotor angle [rad]. Exact where the chain is piecewise linear; with the beta schedule it
+        # is quadratic in a_y: linear interpolation errs by step^2/8*theta'' ~ 1e-5 rad at the
+        # rotor (5e-8 rad at the output)
+        tol = 1e-9 if schedule is None else 2e-5
+        np.testing.assert_allclose(theta[:, j], direct, rtol=0, atol=tol)
+    np.testing.assert_allclose(phi, roll_curve(c.vehicle, c.targets, a), rtol=0, atol=1e-9)

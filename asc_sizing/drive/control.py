@@ -85,16 +85,45 @@ def steering_lateral_acceleration(cfg, drive, speed, steering_wheel_angle):
     )
 
 
-def targets(cfg, drive, a_ctrl):
-    """Target roll angle [rad] and target rotor angles (N, 2) [rad] of both actuators."""
+TABLE_STEP = 0.002  # lateral-acceleration step of the target table [m/s^2]
+
+
+def target_table(cfg, drive, a_max: float):
+    """The chain of Eqs. (1)-(13) tabulated over ``[-a_max, a_max]``: grid [m/s^2], target roll
+    [rad], target rotor angles (M, 2) [rad].
+
+    The grid has a step of :data:`TABLE_STEP` and contains the kinks of the target curve (0, the
+    blend start and the end of the control range, both signs), so that linear interpolation is
+    exact where the curve is piecewise linear (``blend: hold`` with a fixed beta) and within
+    ``TABLE_STEP**2/8`` times the curvature elsewhere (below 1e-7 rad of roll with the reference
+    data).
+    """
     from asc_sizing.engine.torques import roll_curve
 
-    a_ctrl = np.asarray(a_ctrl, dtype=float)
-    beta = beta_of(drive, cfg.vehicle.alpha, np.abs(a_ctrl))
-    tq = actuator_torques(cfg.vehicle, cfg.targets, a_ctrl, beta)
-    phi_t = np.asarray(roll_curve(cfg.vehicle, cfg.targets, a_ctrl), dtype=float)
-    theta = np.empty((a_ctrl.shape[0], 2))
+    t = cfg.targets
+    a_max = max(float(a_max), t.control_range_end) + TABLE_STEP
+    n = int(np.ceil(a_max / TABLE_STEP))
+    half = np.arange(n + 1) * TABLE_STEP
+    kinks = np.array([t.blend_start, t.control_range_end])
+    half = np.union1d(half, kinks[kinks < half[-1]])
+    grid = np.concatenate([-half[:0:-1], half])
+    beta = beta_of(drive, cfg.vehicle.alpha, np.abs(grid))
+    tq = actuator_torques(cfg.vehicle, t, grid, beta)
+    phi_t = np.asarray(roll_curve(cfg.vehicle, t, grid), dtype=float)
+    theta = np.empty((grid.shape[0], 2))
     for j, axle in enumerate(("front", "rear")):
         act = cfg.actuator(axle)
         theta[:, j] = act.gear.ratio * target_output_angle(tq.axle(axle).m_a, act.stiffness.total)
+    return grid, phi_t, theta
+
+
+def targets(cfg, drive, a_ctrl):
+    """Target roll angle [rad] and target rotor angles (N, 2) [rad] of both actuators at the
+    controller's lateral acceleration ``a_ctrl`` (interpolated in :func:`target_table`)."""
+    a_ctrl = np.asarray(a_ctrl, dtype=float)
+    grid, phi_g, theta_g = target_table(cfg, drive, float(np.max(np.abs(a_ctrl), initial=0.0)))
+    phi_t = np.interp(a_ctrl, grid, phi_g)
+    theta = np.empty((a_ctrl.shape[0], 2))
+    for j in range(2):
+        theta[:, j] = np.interp(a_ctrl, grid, theta_g[:, j])
     return phi_t, theta
