@@ -292,4 +292,5 @@ def test_target_table_matches_the_chain_of_eqs_1_to_13(cfg, blend, schedule):
         # rotor (5e-8 rad at the output)
         tol = 1e-9 if schedule is None else 2e-5
         np.testing.assert_allclose(theta[:, j], direct, rtol=0, atol=tol)
-    np.testing.assert_allclose(phi, roll_curve(c.vehicle, c.targets, a), rtol=0, atol=1e-9)
+    # the smooth blend is a quartic between blend start and control-range end: step^2/8*phi''
+    np.testing.assert_allclose(phi, roll_curve(c.vehicle, c.targets, a), rtol=0, atol=1e-9 if blend == "hold" else 1e-7)
