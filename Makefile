@@ -27,6 +27,8 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/model_bench.py
 	$(BIN)/python benchmarks/bench_identification.py
 	$(BIN)/python benchmarks/motor_study.py
+	$(BIN)/python benchmarks/drive_bench.py
+	$(BIN)/python benchmarks/drive_study.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info

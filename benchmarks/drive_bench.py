@@ -23,13 +23,19 @@ import time
 import numpy as np
 
 
-def best_of(fn, repeat):
-    best = math.inf
+def best_of(fn, repeat, cpu=None):
+    """Smallest wall time of ``repeat`` runs (and, with ``cpu`` a list, its smallest CPU time,
+    all threads of the process, appended to it)."""
+    best = best_cpu = math.inf
     out = None
     for _ in range(repeat):
+        c = time.process_time()
         t = time.perf_counter()
         out = fn()
         best = min(best, time.perf_counter() - t)
+        best_cpu = min(best_cpu, time.process_time() - c)
+    if cpu is not None:
+        cpu.append(best_cpu)
     return best, out
 
 
@@ -64,11 +70,15 @@ def main() -> None:
         r = simulate.run_drive(c, inp, rec_every=summary.record_step(inp))
         return summary.summarize(r)
 
-    t_whole, s = best_of(whole, args.repeat)
+    cpu_whole: list[float] = []
+    t_whole, s = best_of(whole, args.repeat, cpu_whole)
     steps = inputs.n_steps
     print(f"1. road mix: {inputs.n_steps * inputs.dt:.0f} s of driving ({hours:.3f} h), {steps} steps of 1 ms")
     print(f"   kernel {t_kernel:.3f} s ({steps / t_kernel / 1e6:.2f} M steps/s), whole run {t_whole:.3f} s")
-    print(f"   real-time factor {inputs.n_steps * inputs.dt / t_whole:.0f}x; one hour in {t_whole / hours:.2f} s")
+    print(
+        f"   real-time factor {inputs.n_steps * inputs.dt / t_whole:.0f}x; one hour in {t_whole / hours:.2f} s", end=""
+    )
+    print(f" ({cpu_whole[0] / hours:.2f} s CPU)")
     print(f"   mean power {s['mean_power']:.3g} W")
 
     # 2. batch of 100 variants over 10 minutes
@@ -86,9 +96,11 @@ def main() -> None:
         }
         for _ in range(100)
     ]
-    t_batch, runs = best_of(lambda: simulate.run_variants(c, log, changes, compiled=True), max(1, args.repeat - 1))
+    cpu: list[float] = []
+    t_batch, runs = best_of(lambda: simulate.run_variants(c, log, changes, compiled=True), max(1, args.repeat - 1), cpu)
     powers = [summary.summarize(r)["mean_power"] for r in runs]
-    print(f"2. 100 variants x 10 min: {t_batch:.2f} s ({100 * n10 / t_batch / 1e6:.2f} M steps/s); ", end="")
+    print(f"2. 100 variants x 10 min: {t_batch:.2f} s wall, {cpu[0]:.2f} s CPU over all threads ", end="")
+    print(f"({100 * n10 / t_batch / 1e6:.2f} M steps/s wall); ", end="")
     print(f"mean power {np.min(powers):.3g} .. {np.max(powers):.3g} W")
 
     # 3. Python reference on a 60 s slice
