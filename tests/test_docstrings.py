@@ -21,6 +21,8 @@ MODULES = [
     "asc_sizing.motor.cogging",
     "asc_sizing.motor.inertia",
     "asc_sizing.motor.winding",
+    "asc_sizing.drive.vehicle",
+    "asc_sizing.drive.control",
 ]
 ENTRY = re.compile(r"^(\*{0,2}[A-Za-z_]\w*) : \S")
 

@@ -30,18 +30,37 @@ def target_output_angle(m_a, k_out):
 
     Parameters
     ----------
-    m_a : active actuator torque (Eqs. 12-13) [N*m];  k_out : total stiffness [N*m/rad]
+    m_a : float or ndarray
+        Active actuator torque (Eqs. 12-13) [N*m]
+    k_out : float
+        Actuator total stiffness [N*m/rad]
 
     Returns
     -------
-    theta_a [rad]
+    float or ndarray
+        Target output angle theta_a [rad]
     """
     return np.asarray(m_a, dtype=float) / k_out
 
 
 def beta_of(drive, alpha: float, a_abs):
-    """Load split ``beta`` at ``|a_y|``: the schedule (linear, held at its ends), the fixed
-    value, or ``alpha`` [-]."""
+    """Load split ``beta`` at ``|a_y|`` (Eqs. 8-9): the schedule (linear, held at its ends), the
+    fixed value, or ``alpha``.
+
+    Parameters
+    ----------
+    drive : DriveSpec
+        The drive section (``beta``, ``beta_schedule``).
+    alpha : float
+        Roll-stiffness ratio, the default split [-]
+    a_abs : ndarray
+        Magnitude of the lateral acceleration [m/s^2]
+
+    Returns
+    -------
+    ndarray
+        beta [-], the shape of ``a_abs``
+    """
     if drive.beta_schedule is not None:
         pts = np.asarray(drive.beta_schedule, dtype=float)
         return np.interp(a_abs, pts[:, 0], pts[:, 1])
@@ -57,13 +76,23 @@ def controller_lateral_acceleration(a_meas, a_steer, gain, lag, dt, lowpass):
 
     Parameters
     ----------
-    a_meas : measured lateral acceleration [m/s^2];  a_steer : steering estimate [m/s^2] or None
-    gain : feed-forward weight [-];  lag : lateral lag [s];  dt : sample time [s]
-    lowpass : the kernel ``lowpass(x, alpha, out)``
+    a_meas : ndarray
+        Measured lateral acceleration [m/s^2]
+    a_steer : ndarray or None
+        Steering-based estimate [m/s^2]
+    gain : float
+        Feed-forward weight [-]
+    lag : float
+        Lateral lag [s]
+    dt : float
+        Sample time [s]
+    lowpass : callable
+        The kernel ``lowpass(x, alpha, out)``
 
     Returns
     -------
-    a_ctrl [m/s^2]
+    ndarray
+        Lateral acceleration the controller acts on [m/s^2]
     """
     a_meas = np.asarray(a_meas, dtype=float)
     if a_steer is None or gain == 0.0:
@@ -74,8 +103,24 @@ def controller_lateral_acceleration(a_meas, a_steer, gain, lag, dt, lowpass):
 
 
 def steering_lateral_acceleration(cfg, drive, speed, steering_wheel_angle):
-    """Single-track steady-state estimate of the lateral acceleration [m/s^2] from speed [m/s]
-    and steering-wheel angle [rad]."""
+    """Single-track steady-state estimate of the lateral acceleration from speed and steering.
+
+    Parameters
+    ----------
+    cfg : Config
+        The spec (wheelbase, l_f, l_r).
+    drive : DriveSpec
+        Mass, cornering stiffnesses, steering ratio.
+    speed : ndarray
+        Speed [m/s]
+    steering_wheel_angle : ndarray
+        Steering-wheel angle [rad]
+
+    Returns
+    -------
+    ndarray
+        Lateral acceleration [m/s^2]
+    """
     v = cfg.vehicle
     K_us = understeer_gradient(
         drive.vehicle_mass, v.l_f, v.l_r, drive.cornering_stiffness_front, drive.cornering_stiffness_rear
@@ -97,6 +142,24 @@ def target_table(cfg, drive, a_max: float):
     exact where the curve is piecewise linear (``blend: hold`` with a fixed beta) and within
     ``TABLE_STEP**2/8`` times the curvature elsewhere (below 1e-7 rad of roll with the reference
     data).
+
+    Parameters
+    ----------
+    cfg : Config
+        The spec (vehicle, targets, actuators).
+    drive : DriveSpec
+        The drive section (beta).
+    a_max : float
+        Largest ``|a_y|`` to cover [m/s^2]
+
+    Returns
+    -------
+    grid : ndarray (M,)
+        Lateral acceleration [m/s^2]
+    phi_t : ndarray (M,)
+        Target roll angle [rad]
+    theta : ndarray (M, 2)
+        Target rotor angles, front and rear [rad]
     """
     from asc_sizing.engine.torques import roll_curve
 
@@ -118,8 +181,24 @@ def target_table(cfg, drive, a_max: float):
 
 
 def targets(cfg, drive, a_ctrl):
-    """Target roll angle [rad] and target rotor angles (N, 2) [rad] of both actuators at the
-    controller's lateral acceleration ``a_ctrl`` (interpolated in :func:`target_table`)."""
+    """Target roll angle and target rotor angles of both actuators (interpolated in :func:`target_table`).
+
+    Parameters
+    ----------
+    cfg : Config
+        The spec.
+    drive : DriveSpec
+        The drive section.
+    a_ctrl : ndarray (N,)
+        Lateral acceleration the controller acts on [m/s^2]
+
+    Returns
+    -------
+    phi_t : ndarray (N,)
+        Target roll angle [rad]
+    theta : ndarray (N, 2)
+        Target rotor angles, front and rear [rad]
+    """
     a_ctrl = np.asarray(a_ctrl, dtype=float)
     grid, phi_g, theta_g = target_table(cfg, drive, float(np.max(np.abs(a_ctrl), initial=0.0)))
     phi_t = np.interp(a_ctrl, grid, phi_g)

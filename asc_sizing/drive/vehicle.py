@@ -41,12 +41,15 @@ def bar_roll_stiffness(k_out, gamma):
 
     Parameters
     ----------
-    k_out : actuator total stiffness, both bar ends fixed (Table 2) [N*m/rad]
-    gamma : roll moment to actuator torque ratio (Eqs. 12-13) [-]
+    k_out : float or ndarray
+        Actuator total stiffness, both bar ends fixed (Table 2) [N*m/rad]
+    gamma : float or ndarray
+        Roll moment to actuator torque ratio (Eqs. 12-13) [-]
 
     Returns
     -------
-    roll stiffness of the bar [N*m/rad]
+    float or ndarray
+        Roll stiffness of the bar [N*m/rad]
     """
     return np.asarray(k_out, dtype=float) / np.asarray(gamma, dtype=float) ** 2
 
@@ -56,13 +59,17 @@ def coil_roll_stiffness(K_phi, k_out, gamma):
 
     Parameters
     ----------
-    K_phi : axle roll stiffness (Table 1) [N*m/rad]
-    k_out : actuator total stiffness [N*m/rad]
-    gamma : [-]
+    K_phi : float or ndarray
+        Axle roll stiffness (Table 1) [N*m/rad]
+    k_out : float or ndarray
+        Actuator total stiffness [N*m/rad]
+    gamma : float or ndarray
+        Roll moment to actuator torque ratio [-]
 
     Returns
     -------
-    coil-spring roll stiffness of the axle [N*m/rad]
+    float or ndarray
+        Coil-spring roll stiffness of the axle [N*m/rad]
     """
     return np.asarray(K_phi, dtype=float) - bar_roll_stiffness(k_out, gamma)
 
@@ -74,16 +81,33 @@ def roll_acceleration(phi, phi_dot, a_y, bar_torques, gammas, I_x, c_phi, K_c, W
 
     Parameters
     ----------
-    phi : roll angle [rad];  phi_dot : roll rate [rad/s];  a_y : lateral acceleration [m/s^2]
-    bar_torques : torque in each axle's stabilizer [N*m] (sequence)
-    gammas : each axle's gamma [-] (sequence)
-    I_x : roll inertia [kg*m^2];  c_phi : roll damping [N*m*s/rad]
-    K_c : coil roll stiffness of both axles [N*m/rad];  W_s : sprung mass [kg];  h_s : roll arm [m]
-    g : [m/s^2]
+    phi : float or ndarray
+        Roll angle [rad]
+    phi_dot : float or ndarray
+        Roll rate [rad/s]
+    a_y : float or ndarray
+        Lateral acceleration [m/s^2]
+    bar_torques : sequence of float or ndarray
+        Torque in each axle's stabilizer [N*m]
+    gammas : sequence of float
+        Each axle's gamma [-]
+    I_x : float
+        Roll inertia [kg*m^2]
+    c_phi : float
+        Roll damping [N*m*s/rad]
+    K_c : float
+        Coil roll stiffness of both axles [N*m/rad]
+    W_s : float
+        Sprung mass [kg]
+    h_s : float
+        Roll arm [m]
+    g : float
+        Gravitational acceleration [m/s^2]
 
     Returns
     -------
-    phi'' [rad/s^2]
+    float or ndarray
+        Roll acceleration phi'' [rad/s^2]
     """
     bars = sum(T / gm for T, gm in zip(bar_torques, gammas))
     return (W_s * h_s * a_y + W_s * g * h_s * phi - K_c * phi - c_phi * phi_dot - bars) / I_x
@@ -142,12 +166,21 @@ def understeer_gradient(m, l_f, l_r, C_f, C_r):
 
     Parameters
     ----------
-    m : vehicle mass [kg];  l_f, l_r : centre of gravity to front / rear axle [m]
-    C_f, C_r : axle cornering stiffnesses [N/rad]
+    m : float
+        Vehicle mass [kg]
+    l_f : float
+        Centre of gravity to front axle [m]
+    l_r : float
+        Centre of gravity to rear axle [m]
+    C_f : float
+        Front axle cornering stiffness [N/rad]
+    C_r : float
+        Rear axle cornering stiffness [N/rad]
 
     Returns
     -------
-    K_us [rad/(m/s^2)]
+    float
+        Understeer gradient K_us [rad/(m/s^2)]
     """
     return m / (l_f + l_r) * (l_r / C_f - l_f / C_r)
 
@@ -157,11 +190,19 @@ def steer_for_curvature(v, kappa, l, K_us):
 
     Parameters
     ----------
-    v : speed [m/s];  kappa : path curvature [1/m];  l : wheelbase [m];  K_us : [rad/(m/s^2)]
+    v : float or ndarray
+        Speed [m/s]
+    kappa : float or ndarray
+        Path curvature [1/m]
+    l : float
+        Wheelbase [m]
+    K_us : float
+        Understeer gradient [rad/(m/s^2)]
 
     Returns
     -------
-    delta [rad]
+    float or ndarray
+        Road-wheel angle delta [rad]
     """
     return (l + K_us * np.asarray(v, dtype=float) ** 2) * kappa
 
@@ -171,11 +212,19 @@ def steady_lateral_acceleration(v, delta, l, K_us):
 
     Parameters
     ----------
-    v : speed [m/s];  delta : road-wheel angle [rad];  l : wheelbase [m];  K_us : [rad/(m/s^2)]
+    v : float or ndarray
+        Speed [m/s]
+    delta : float or ndarray
+        Road-wheel angle [rad]
+    l : float
+        Wheelbase [m]
+    K_us : float
+        Understeer gradient [rad/(m/s^2)]
 
     Returns
     -------
-    a_y [m/s^2]
+    float or ndarray
+        Lateral acceleration a_y [m/s^2]
     """
     v2 = np.asarray(v, dtype=float) ** 2
     return v2 * delta / (l + K_us * v2)
@@ -190,12 +239,31 @@ def single_track_matrices(v, m, I_z, l_f, l_r, C_f, C_r):
 
     Parameters
     ----------
-    v : speed [m/s];  m : mass [kg];  I_z : yaw inertia [kg*m^2]
-    l_f, l_r : [m];  C_f, C_r : [N/rad]
+    v : float
+        Speed [m/s]
+    m : float
+        Vehicle mass [kg]
+    I_z : float
+        Yaw inertia [kg*m^2]
+    l_f : float
+        Centre of gravity to front axle [m]
+    l_r : float
+        Centre of gravity to rear axle [m]
+    C_f : float
+        Front axle cornering stiffness [N/rad]
+    C_r : float
+        Rear axle cornering stiffness [N/rad]
 
     Returns
     -------
-    A : (2, 2) [1/s];  B : (2,) ;  C : (2,) ;  D : float
+    A : ndarray (2, 2)
+        State matrix of ``(v_y [m/s], r [rad/s])`` [1/s, m/s, ...]
+    B : ndarray (2,)
+        Input vector of the road-wheel angle [m/s^2/rad, 1/s^2]
+    C : ndarray (2,)
+        Lateral acceleration from the state [1/s, m/s]
+    D : float
+        Lateral acceleration per road-wheel angle [m/s^2/rad]
     """
     A = np.array(
         [
