@@ -294,3 +294,46 @@ def test_target_table_matches_the_chain_of_eqs_1_to_13(cfg, blend, schedule):
         np.testing.assert_allclose(theta[:, j], direct, rtol=0, atol=tol)
     # the smooth blend is a quartic between blend start and control-range end: step^2/8*phi''
     np.testing.assert_allclose(phi, roll_curve(c.vehicle, c.targets, a), rtol=0, atol=1e-9 if blend == "hold" else 1e-7)
+
+
+def test_clamped_body_reproduces_the_bench_integrator(cfg):
+    # With a body that cannot roll (inertia 1e30) both bar ends are fixed, as on the bench of
+    # Fig. 14. The coupled kernel with the hold logic off must then follow the bench model's own
+    # integrator and PID controller (asc_sizing.model) on the same rotor-angle reference: the
+    # same motor, gear branches, stuck band and deadbeat drive, built independently.
+    from asc_sizing.drive import discrete
+    from asc_sizing.model._control import BenchController, pid_gains
+    from asc_sizing.model._integrator import discretize, integrate
+    from asc_sizing.model.params import ActuatorParams
+
+    c, d = _with(cfg, roll_inertia=1e30)
+    acts = tuple(simulate.actuator_data(c, axle) for axle in ("front", "rear"))
+    body = simulate.RollPlane.from_config(c, d)
+    mats = discrete.step_matrices(acts, body, d.control_dt)
+    P = simulate.parameter_table(c, d, acts)
+    P[:, kernel.STILL] = -1.0  # target never counts as constant: no hold
+    n = 1500
+    t = np.arange(n + 1) * d.control_dt
+    shape = np.clip(t / 0.3, 0.0, 1.0) - np.clip((t - 0.8) / 0.3, 0.0, 1.0)  # up, hold, back down
+    amp = np.array([200.0 * 400.0 / acts[0].k_out, 160.0 * 250.0 / acts[1].k_out])  # 400 / 250 N*m
+    theta_ref = np.ascontiguousarray(shape[:n, None] * amp[None, :])
+    acc = np.zeros((1, 2, kernel.N_ACC))
+    rec = np.zeros((n, kernel.N_REC))
+    X = np.zeros((n + 1, 8))
+    U, S, MODE, STICK = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2), dtype=np.int64), np.zeros((n, 2))
+    kernel.loop("drive_loop", False)(
+        mats.T, P, theta_ref, np.zeros(n), np.zeros(n, dtype=np.int64), 0, 1, acc, rec, 1, X, U, S, MODE, STICK
+    )
+    assert np.max(np.abs(X[:, 6])) < 1e-20  # the body did not roll
+    pf = ActuatorParams.stack([ActuatorParams.from_config(c, axle) for axle in ("front", "rear")])
+    fc = c.simulation.controller_bandwidth
+    gains = pid_gains(pf.J, pf.D, pf.k_out / (pf.n**2 * pf.eta_p), fc)
+    dt = np.full(2, d.control_dt)
+    ctrl = BenchController(pf, dt, gains, np.ones(2), np.zeros(2), pf.V, a_hold=amp, hold_shape=shape)
+    bench = integrate(pf, discretize(pf, dt), ctrl, n, record=True)
+    for a in (0, 1):
+        # equal to rounding (front bit for bit, rear ~1e-10 A: the 17x17 matrix exponential)
+        np.testing.assert_allclose(X[:, 3 * a], bench.record.i[:, a], rtol=0, atol=1e-8)
+        np.testing.assert_allclose(X[:, 3 * a + 2], bench.record.q[:, a], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(U[:, a], bench.record.u[:, a], rtol=0, atol=1e-8)
+    assert np.count_nonzero(MODE == 2) > 0 and np.count_nonzero(MODE == 0) > 0  # reverse branch and stuck seen
