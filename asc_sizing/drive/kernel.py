@@ -119,14 +119,14 @@ def drive_loop(T, P, theta_ref, a_y, segment, passive, reduce, acc, rec, rec_eve
                 mode[a] = 1
             else:
                 mode[a] = 2
-        m = 3 * mode[0] + mode[1]
+        Tm = T[3 * mode[0] + mode[1]]
         c0 = s[0] * P[0, TAU_B]
         c1 = s[1] * P[1, TAU_B]
         # 2. end state without drive voltage
         for r in range(10):
-            acc_r = T[m, r, 10] * c0 + T[m, r, 11] * c1 + T[m, r, 12] * ay
+            acc_r = Tm[r, 10] * c0 + Tm[r, 11] * c1 + Tm[r, 12] * ay
             for j in range(8):
-                acc_r += T[m, r, j] * x[j]
+                acc_r += Tm[r, j] * x[j]
             y[r] = acc_r
         # controller and hold logic
         for a in range(2):
@@ -177,11 +177,11 @@ def drive_loop(T, P, theta_ref, a_y, segment, passive, reduce, acc, rec, rec_eve
         # deadbeat drive voltages
         for a in range(2):
             base = 3 * a
-            ua = (i_cmd[a] - y[base]) / T[m, base, 8 + a]
+            ua = (i_cmd[a] - y[base]) / Tm[base, 8 + a]
             va = P[a, V]
             u[a] = min(max(ua, -va), va)
         for r in range(10):
-            y[r] += T[m, r, 8] * u[0] + T[m, r, 9] * u[1]
+            y[r] += Tm[r, 8] * u[0] + Tm[r, 9] * u[1]
         # 3. stops, integral action, accumulators
         for a in range(2):
             base = 3 * a

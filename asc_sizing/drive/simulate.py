@@ -264,7 +264,8 @@ def run_variants(
     :class:`~asc_sizing.drive.discrete.ActuatorData` other than ``n``, ``k_out``, ``gamma``
     (those change the target angles: give a changed spec instead). The compiled kernel releases
     the GIL, so variants run on ``workers`` threads (default: the machine's cores); the Python
-    path runs them one after the other. Returns one :class:`DriveRun` per variant, in order.
+    path runs them one after the other. Records are kept at 100 Hz unless ``rec_every`` says
+    otherwise. Returns one :class:`DriveRun` per variant, in order.
     """
     import dataclasses
     import os
@@ -273,7 +274,8 @@ def run_variants(
     from asc_sizing.drive.summary import record_step
 
     drive, acts, body, _mats, _P, a_ctrl, phi_t, theta_ref, use = prepare(cfg, inputs, compiled)
-    step = record_step(inputs) if rec_every is None else rec_every
+    # a batch keeps every run: record at 100 Hz by default (10 bytes per step and variant)
+    step = max(record_step(inputs), int(round(0.01 / inputs.dt))) if rec_every is None else rec_every
     jobs = []
     for ch in changes:
         bad = sorted(set().union(*(set(ch.get(axle, {})) for axle in AXLES)) & TARGET_FIELDS)
