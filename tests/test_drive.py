@@ -141,9 +141,8 @@ def test_compiled_and_python_kernels_agree(cfg):
     ref = simulate.run_drive(c, inp, compiled=False)
     np.testing.assert_allclose(fast.rec, ref.rec, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(fast.acc, ref.acc, rtol=1e-12, atol=1e-12)
-    a, b = summary.summarize(fast), summary.summarize(ref)
-    a.pop("kernel"), b.pop("kernel")
-    assert a == b
+    # the summary (JSON) does not say which path ran: it is the same
+    assert summary.summarize(fast) == summary.summarize(ref)
 
 
 def test_active_lane_change_rolls_less_with_less_hysteresis_than_passive(cfg):

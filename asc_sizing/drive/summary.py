@@ -124,7 +124,6 @@ def summarize(run: DriveRun) -> dict:
         "mode": "passive" if run.passive else ("active" if run.reduction else "active, no reduction"),
         "duration": _num(duration),
         "control_dt": _num(inp.dt),
-        "kernel": "numba" if run.compiled else "python",
         "target_roll_deg": _num(math.degrees(cfg.targets.roll_angle)),
         "target_lateral_acceleration": _num(target_a),
         "roll_at_target_deg": _num(math.degrees(r_t)) if r_t is not None else None,

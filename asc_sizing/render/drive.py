@@ -42,7 +42,7 @@ def _fmt(v) -> str:
 
 
 def _title(s: dict) -> str:
-    return f"asc drive: {s['manoeuvre']} ({s['mode']}, {s['duration']:.4g} s, {s['kernel']} kernel)"
+    return f"asc drive: {s['manoeuvre']} ({s['mode']}, {s['duration']:.4g} s)"
 
 
 def to_json(s: dict) -> str:
