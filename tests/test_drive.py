@@ -234,6 +234,8 @@ def test_cli_drive_json_and_csv(tmp_path):
     assert header.startswith("time [s],lateral_acceleration [m/s^2],target_roll [deg],roll [deg]")
     res = CliRunner().invoke(app, ["drive", "-m", "iso7401", "-f", "json"])
     assert json.loads(res.stdout) == s  # deterministic
+    ref = CliRunner().invoke(app, ["drive", "-m", "iso7401", "-f", "json", "--python"])
+    assert ref.exit_code == 0 and ref.stdout == res.stdout  # the same bytes from the reference path
 
 
 def test_cli_drive_usage_errors(tmp_path):
