@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -338,3 +339,23 @@ def test_clamped_body_reproduces_the_bench_integrator(cfg):
         np.testing.assert_allclose(X[:, 3 * a + 2], bench.record.q[:, a], rtol=0, atol=1e-9)
         np.testing.assert_allclose(U[:, a], bench.record.u[:, a], rtol=0, atol=1e-8)
     assert np.count_nonzero(MODE == 2) > 0 and np.count_nonzero(MODE == 0) > 0  # reverse branch and stuck seen
+
+
+def test_bad_drive_section_is_a_clear_input_error(tmp_path):
+    from typer.testing import CliRunner
+
+    from asc_sizing.cli.app import app
+
+    ref = (Path(__file__).resolve().parents[1] / "configs" / "reference.yaml").read_text()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(
+        ref
+        + "\ndrive:\n  roll_inertia: -3 kg*m^2\n  roads:\n    classes:\n"
+        + "      - {name: a, share: 0.5, speed_mean: 50 km/h, speed_sd: 5 km/h, curvature_sd: 0.01 1/m,\n"
+        + "         curvature_correlation_length: 50 m, max_lateral_acceleration: 3 m/s^2}\n"
+    )
+    res = CliRunner().invoke(app, ["drive", "-m", "iso7401", "--config", str(bad)])
+    assert res.exit_code == 2
+    err = res.stderr if hasattr(res, "stderr") else res.output
+    assert "drive.roll_inertia" in err and "drive.roads.classes" in err and "add up to 1" in err
+    assert "Traceback" not in err
