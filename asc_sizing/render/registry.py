@@ -11,7 +11,8 @@ Result kinds: ``"sheet"`` (:class:`~asc_sizing.sheet.types.Sheet`, ``asc size``)
 (:class:`~asc_sizing.sheet.diff.DiffReport`, ``asc diff``), ``"motor"``
 (:class:`~asc_sizing.motor.study.MotorStudy`, ``asc motor``), ``"explore"``
 (:class:`~asc_sizing.design.explore.ExploreResult`, ``asc explore``), ``"tolerance"``
-(:class:`~asc_sizing.design.tolerance.ToleranceResult`, ``asc tolerance``).
+(:class:`~asc_sizing.design.tolerance.ToleranceResult`, ``asc tolerance``), ``"drive"`` (the
+summary dict of :func:`asc_sizing.drive.summary.summarize`, ``asc drive``).
 
 To add a format, e.g. JUnit for ``asc size``, add one function here::
 
@@ -178,3 +179,23 @@ def _design(kind: str, fmt: str) -> None:
 for _kind in ("explore", "tolerance"):
     for _fmt in ("table", "json", "markdown"):
         _design(_kind, _fmt)
+# ---------------------------------------------------------------- asc drive: summary dict
+@renderer("drive", "table")
+def _drive_table(summary):
+    from asc_sizing.render import drive
+
+    return drive.to_table(summary)
+
+
+@renderer("drive", "json")
+def _drive_json(summary):
+    from asc_sizing.render import drive
+
+    return drive.to_json(summary)
+
+
+@renderer("drive", "markdown")
+def _drive_markdown(summary):
+    from asc_sizing.render import drive
+
+    return drive.to_markdown(summary)

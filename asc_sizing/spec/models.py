@@ -11,6 +11,7 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from asc_sizing.constants import G0
+from asc_sizing.drive.spec import DriveSpec
 from asc_sizing.model.spec import SimulationSpec
 from asc_sizing.motor.spec import MotorDesignSpec
 from asc_sizing.spec.quantity import Q
@@ -353,6 +354,7 @@ class Config(_Model):
                 if 1.0 + coef * (T - t.reference) <= 0:
                     raise ValueError(f"the {name} would not stay positive at {T:g} degC with {coef:g} /K")
         return self
+    drive: DriveSpec | None = None
 
     def actuator(self, axle: str) -> ActuatorSpec:
         return self.actuators.front if axle == "front" else self.actuators.rear
