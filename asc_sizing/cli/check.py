@@ -2,21 +2,13 @@
 
 from __future__ import annotations
 
-from enum import Enum
 from pathlib import Path
 
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, ReportFormat, emit, input_error
 from asc_sizing.spec.loader import InputError
-
-
-class ReportFormat(str, Enum):
-    table = "table"
-    json = "json"
-    markdown = "markdown"
-    junit = "junit"
 
 
 def _renderers():

@@ -23,6 +23,15 @@ class Format(str, Enum):
     markdown = "markdown"
 
 
+class ReportFormat(str, Enum):
+    """Formats of the commands that judge (size, check, diff): JUnit XML feeds a CI test report."""
+
+    table = "table"
+    json = "json"
+    markdown = "markdown"
+    junit = "junit"
+
+
 def input_error(err: InputError) -> NoReturn:
     """Print every problem on stderr, one per line, and exit 2."""
     n = len(err.problems)

@@ -7,8 +7,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.check import ReportFormat
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, ReportFormat, emit, input_error
 from asc_sizing.spec.loader import InputError
 
 

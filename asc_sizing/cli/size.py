@@ -7,14 +7,19 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, ReportFormat, emit, input_error
 from asc_sizing.spec.loader import InputError
 
 
 def _renderers():
-    from asc_sizing.render import sheet_json, sheet_markdown, sheet_table
+    from asc_sizing.render import junit, sheet_json, sheet_markdown, sheet_table
 
-    return {"table": sheet_table.render, "json": sheet_json.render, "markdown": sheet_markdown.render}
+    return {
+        "table": sheet_table.render,
+        "json": sheet_json.render,
+        "markdown": sheet_markdown.render,
+        "junit": junit.render_sheet,
+    }
 
 
 @app.command("size")
@@ -22,7 +27,9 @@ def size(
     config: Path = typer.Argument(
         None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
     ),
-    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    fmt: ReportFormat = typer.Option(
+        ReportFormat.table, "--format", "-f", help="Output format (junit: one test case per requirement and check)."
+    ),
     output: Path = typer.Option(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),

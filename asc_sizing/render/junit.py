@@ -1,8 +1,11 @@
-"""JUnit XML for CI test reporting: one test case per requirement (``asc check``, ``asc diff``).
+"""JUnit XML for CI test reporting: one test case per requirement (``asc check``, ``asc diff``),
+per requirement and sheet check (``asc size``).
 
 A passing requirement is a passing case, a failing one a ``<failure>``, a requirement without
-bench evidence a ``<skipped>`` case (a ``<failure>`` under ``--strict``). No timestamps, so the
-same input gives the same bytes.
+bench evidence a ``<skipped>`` case (a ``<failure>`` under ``--strict``). A sheet check that fails
+the verdict is a ``<failure>``; a failed warning check (which fails only under ``--strict``) is a
+``<skipped>`` case, so a report shows it without failing the run. No timestamps, so the same
+input gives the same bytes.
 """
 
 from __future__ import annotations
@@ -59,6 +62,43 @@ def junit_xml(suites: list[tuple[str, list[Case]]], name: str, properties: dict[
     root.set("errors", "0")
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _sheet_requirement_case(r, axle: str) -> Case:
+    from asc_sizing.render.sheet_text import computed_text
+
+    lines = [f"{r.label}: {requirement_text(r)} {r.unit} ({r.condition})"]
+    if r.computed is not None:
+        lines.append(f"computed {computed_text(r)} {r.unit}")
+    if r.override:
+        lines.append(f"override: {r.override_reason}")
+    lines.append(f"source: {r.source}")
+    return Case(f"asc.size.{axle}.requirement", r.id, "pass", text="\n".join(lines))
+
+
+def _sheet_check_case(c, axle: str, strict: bool) -> Case:
+    from asc_sizing.render.sheet_text import check_relation
+
+    relation = check_relation(c)
+    text = f"{relation}: {c.detail}" if relation else c.detail
+    cls = f"asc.size.{axle}.check"
+    if c.fails(strict):
+        return Case(cls, c.id, "fail", f"{c.id} ({axle}) fails: {text}", text)
+    if c.passed is False:
+        return Case(cls, c.id, "skip", f"warning, fails under --strict: {text}", text)
+    return Case(cls, c.id, "pass", text=text)
+
+
+def render_sheet(sheet) -> str:
+    """JUnit XML of an ``asc size`` sheet (:class:`~asc_sizing.sheet.Sheet`): per actuator, one
+    case per requirement row (the row and its source; it passes) and one per sheet check."""
+    suites = []
+    for a in sheet.actuators:
+        cases = [_sheet_requirement_case(r, a.axle) for r in a.requirements]
+        cases += [_sheet_check_case(c, a.axle, sheet.strict) for c in a.checks]
+        suites.append((f"asc size: {a.axle} actuator", cases))
+    props = {"config": sheet.config_path, "config_sha256": sheet.config_sha256}
+    return junit_xml(suites, "asc size", props)
 
 
 def _check_case(r, strict: bool, prefix: str) -> Case:
