@@ -1,0 +1,50 @@
+"""pre-commit hooks (``.pre-commit-hooks.yaml``): ``asc-size`` validates and sizes each staged spec,
+``asc-check`` checks the staged bench records against a spec.
+
+Each file is judged by the ``asc`` of the hook's environment, so a spec error is caught before it
+is committed; the exit code is the worst of the runs (0 pass, 1 fail, 2 bad input, 3 internal error).
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+from collections.abc import Sequence
+
+from asc_sizing.ci_gate import EXIT_INPUT, EXIT_INTERNAL, verdict_code, worst
+
+ASC = (sys.executable, "-m", "asc_sizing")
+
+
+def _run(args: Sequence[str], label: str) -> int:
+    code = verdict_code(subprocess.run([*ASC, *args], check=False).returncode)
+    if code == EXIT_INTERNAL:
+        print(f"{label}: internal error of asc-sizing (exit 3): a bug in the tool, not a verdict on the file")
+    return code
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m asc_sizing.precommit", description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="hook", required=True)
+    size = sub.add_parser("size", help="asc size on each spec file")
+    size.add_argument("files", nargs="*")
+    size.add_argument("--strict", action="store_true")
+    check = sub.add_parser("check", help="asc check of the bench files against --config")
+    check.add_argument("files", nargs="*")
+    check.add_argument("--config", help="The spec the bench records belong to.")
+    check.add_argument("--strict", action="store_true")
+    a = p.parse_args(argv)
+    strict = ["--strict"] if a.strict else []
+    if not a.files:
+        return 0
+    if a.hook == "size":
+        return worst([_run(["size", f, *strict], f) for f in a.files])
+    if not a.config:
+        print("asc-check needs the spec the bench records belong to: args: [--config, configs/NAME.yaml]")
+        return EXIT_INPUT
+    return _run(["check", *a.files, "--config", a.config, "--no-model", *strict], " ".join(a.files))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
