@@ -12,15 +12,25 @@ import subprocess
 import sys
 from collections.abc import Sequence
 
-from asc_sizing.ci_gate import EXIT_INPUT, EXIT_INTERNAL, verdict_code, worst
+from asc_sizing.ci_gate import EXIT_FAIL, EXIT_INPUT, EXIT_INTERNAL, EXIT_PASS, verdict_code, worst
 
 ASC = (sys.executable, "-m", "asc_sizing")
 
 
 def _run(args: Sequence[str], label: str) -> int:
-    code = verdict_code(subprocess.run([*ASC, *args], check=False).returncode)
+    """``asc ARGS``: one line when it passes, its whole output when it does not."""
+    proc = subprocess.run([*ASC, *args], capture_output=True, text=True, check=False)
+    code = verdict_code(proc.returncode)
+    if code == EXIT_PASS:
+        print(f"{label}: pass")
+        return code
+    sys.stdout.write(proc.stdout)
+    sys.stdout.write(proc.stderr)
     if code == EXIT_INTERNAL:
         print(f"{label}: internal error of asc-sizing (exit 3): a bug in the tool, not a verdict on the file")
+    else:
+        print(f"{label}: {'fail' if code == EXIT_FAIL else 'bad input'} (exit {code})")
+    sys.stdout.flush()
     return code
 
 
