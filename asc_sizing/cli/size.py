@@ -7,19 +7,11 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, ReportFormat, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
-
-def _renderers():
-    from asc_sizing.render import junit, sheet_json, sheet_markdown, sheet_table
-
-    return {
-        "table": sheet_table.render,
-        "json": sheet_json.render,
-        "markdown": sheet_markdown.render,
-        "junit": junit.render_sheet,
-    }
+SheetFormat = format_enum("sheet", "SheetFormat")
 
 
 @app.command("size")
@@ -27,8 +19,8 @@ def size(
     config: Path = typer.Argument(
         None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
     ),
-    fmt: ReportFormat = typer.Option(
-        ReportFormat.table, "--format", "-f", help="Output format (junit: one test case per requirement and check)."
+    fmt: SheetFormat = typer.Option(
+        SheetFormat.table, "--format", "-f", help="Output format (junit: one test case per requirement and check)."
     ),
     output: Path = typer.Option(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
@@ -36,7 +28,7 @@ def size(
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
-    from asc_sizing.engine.sheet import build_sheet
+    from asc_sizing.sheet.build import build_sheet
     from asc_sizing.spec.loader import load_config
 
     try:
@@ -44,5 +36,5 @@ def size(
     except InputError as err:
         input_error(err)
     sheet = build_sheet(cfg, path, raw, strict=strict)
-    emit(sheet, fmt, output, _renderers())
+    emit("sheet", sheet, fmt, output)
     raise typer.Exit(EXIT_PASS if sheet.passed else EXIT_FAIL)

@@ -67,7 +67,7 @@ def junit_xml(suites: list[tuple[str, list[Case]]], name: str, properties: dict[
 def _sheet_requirement_case(r, axle: str) -> Case:
     from asc_sizing.render.sheet_text import computed_text
 
-    lines = [f"{r.label}: {requirement_text(r)} {r.unit} ({r.condition})"]
+    lines = [f"{r.label}: {requirement_text(r)} {r.unit} ({r.condition_text})"]
     if r.computed is not None:
         lines.append(f"computed {computed_text(r)} {r.unit}")
     if r.override:
@@ -105,7 +105,7 @@ def _check_case(r, strict: bool, prefix: str) -> Case:
     from asc_sizing.render.bench_check import margin_text, measured_text, row_status
 
     q = r.requirement
-    required = f"{requirement_text(q)} {q.unit} ({q.condition})"
+    required = f"{requirement_text(q)} {q.unit} ({q.condition_text})"
     st = row_status(r, strict)
     lines = [f"required {required}"]
     if r.decisive is not None:
@@ -129,7 +129,7 @@ def _check_case(r, strict: bool, prefix: str) -> Case:
 
 
 def render_check(report) -> str:
-    """JUnit XML of an ``asc check`` report (:class:`~asc_sizing.bench.verdict.CheckReport`)."""
+    """JUnit XML of an ``asc check`` report (:class:`~asc_sizing.sheet.verdict.CheckReport`)."""
     suites = []
     for actuator in dict.fromkeys(r.actuator for r in report.rows):
         cases = [_check_case(r, report.strict, "asc.check") for r in report.rows if r.actuator == actuator]
@@ -139,7 +139,7 @@ def render_check(report) -> str:
 
 
 def render_diff(report) -> str:
-    """JUnit XML of an ``asc diff`` report (:class:`~asc_sizing.bench.diff.DiffReport`): one case
+    """JUnit XML of an ``asc diff`` report (:class:`~asc_sizing.sheet.diff.DiffReport`): one case
     per requirement, plus one per actuator for the new spec's own checks."""
     suites = []
     for actuator in dict.fromkeys(c.actuator for c in report.changes):
