@@ -99,6 +99,9 @@ def parse_settings(argv: Sequence[str], env: Mapping[str, str]) -> tuple[Setting
     p.add_argument("--strict", action="store_true", default=_truthy(e("ASC_GATE_STRICT", "")))
     p.add_argument("--reports", default=e("ASC_GATE_REPORTS", "asc-reports"), help="Directory of the JUnit files.")
     p.add_argument("--asc", default=e("ASC_GATE_ASC", "asc"), help="The asc command (default: asc on PATH).")
+    p.add_argument("--before", default=e("ASC_GATE_BEFORE", ""), help="A push's before commit (zeros: first push).")
+    p.add_argument("--branch", default=e("ASC_GATE_BRANCH", "") or e("GITHUB_REF_NAME", ""), help="Pushed branch.")
+    p.add_argument("--default-branch", default=e("ASC_GATE_DEFAULT_BRANCH", ""), help="Default branch.")
     p.add_argument("--dry-run", action="store_true", help="Print the plan as JSON; run nothing.")
     a = p.parse_args(list(argv))
     payload = _event_payload(env)
@@ -113,9 +116,9 @@ def parse_settings(argv: Sequence[str], env: Mapping[str, str]) -> tuple[Setting
         asc=tuple(shlex.split(a.asc)),
         event=e("GITHUB_EVENT_NAME", ""),
         base_ref=e("GITHUB_BASE_REF", ""),
-        before=e("ASC_GATE_BEFORE", "") or str(payload.get("before") or ""),
-        ref_name=e("GITHUB_REF_NAME", ""),
-        default_branch=e("ASC_GATE_DEFAULT_BRANCH", "") or str(repo.get("default_branch") or ""),
+        before=a.before.strip() or str(payload.get("before") or ""),
+        ref_name=a.branch.strip(),
+        default_branch=a.default_branch.strip() or str(repo.get("default_branch") or ""),
         summary=Path(e("GITHUB_STEP_SUMMARY")) if e("GITHUB_STEP_SUMMARY") else None,
         outputs=Path(e("GITHUB_OUTPUT")) if e("GITHUB_OUTPUT") else None,
         annotate=e("GITHUB_ACTIONS", "") == "true",
