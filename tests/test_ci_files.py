@@ -4,9 +4,12 @@ variables the action passes are the ones the script reads."""
 
 from __future__ import annotations
 
+import os
 import re
+import subprocess
 from pathlib import Path
 
+import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -118,3 +121,39 @@ def test_docs_pre_commit_config_is_valid_and_names_the_manifest_hooks():
     assert {h["id"] for h in repo["hooks"]} == ids
     check = [h for h in repo["hooks"] if h["id"] == "asc-check"][0]
     assert check["args"][0] == "--config"
+
+
+@pytest.mark.parametrize(
+    ("tool", "expected_pip", "pin"),
+    [
+        ("asc-sizing.txt", "-m pip install --disable-pip-version-check -r asc-sizing.txt", "asc-sizing.txt"),
+        ("action", "-m pip install --disable-pip-version-check {action}", ""),
+        (
+            "asc-sizing @ git+https://github.com/ORG/asc-sizing@v0.2.0",
+            "-m pip install --disable-pip-version-check asc-sizing @ git+https://github.com/ORG/asc-sizing@v0.2.0",
+            "",
+        ),
+    ],
+)
+def test_the_install_step_installs_the_pin_and_reports_it(tmp_path, tool, expected_pip, pin):
+    # stand-ins for python and asc that record their arguments: the step's own shell logic is under test
+    (install,) = [s for s in ACTION["runs"]["steps"] if s.get("id") == "install"]
+    bin_dir, work = tmp_path / "bin", tmp_path / "work"
+    bin_dir.mkdir()
+    work.mkdir()
+    (work / "asc-sizing.txt").write_text("asc-sizing==0.1.0\n", encoding="utf-8")
+    calls = tmp_path / "calls.txt"
+    for name in ("python", "asc"):
+        (bin_dir / name).write_text(f'#!/bin/sh\necho "{name} $*" >> "{calls}"\n', encoding="utf-8")
+        (bin_dir / name).chmod(0o755)
+    out = tmp_path / "github_output"
+    env = {
+        "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}",
+        "TOOL": tool,
+        "GITHUB_OUTPUT": str(out),
+        "GITHUB_ACTION_PATH": str(ROOT),
+    }
+    proc = subprocess.run(["bash", "-c", install["run"]], cwd=work, env=env, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert calls.read_text().splitlines() == [f"python {expected_pip.format(action=ROOT)}", "asc --version"]
+    assert out.read_text() == f"pin={pin}\n"

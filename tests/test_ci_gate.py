@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import os
+import shlex
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -25,7 +26,6 @@ import pytest
 from asc_sizing.ci_gate import EXIT_INTERNAL, verdict_code, worst
 
 ROOT = Path(__file__).resolve().parents[1]
-GATE = ROOT / "asc_sizing" / "ci_gate.py"
 REFERENCE = ROOT / "configs" / "reference.yaml"
 TABLE4 = ROOT / "configs" / "bench" / "reference-table4.csv"
 ZERO = "0" * 40
@@ -108,8 +108,20 @@ class GateRun:
         return [c.strip() for c in line.strip("|").split("|")]
 
 
+def _gate_step() -> str:
+    import yaml
+
+    action = yaml.safe_load((ROOT / "action.yml").read_text(encoding="utf-8"))
+    (step,) = [s for s in action["runs"]["steps"] if s.get("id") == "gate"]
+    return step["run"]
+
+
+GATE_STEP = _gate_step()  # python "$GITHUB_ACTION_PATH/asc_sizing/ci_gate.py"
+
+
 def run_gate(work: Path, env: dict[str, str], *args: str) -> GateRun:
-    """Run the gate script by path, as the action's step does, with ``asc`` of this venv on PATH."""
+    """Run the action's gate step as its shell runs it (bash, the action's checkout in
+    GITHUB_ACTION_PATH), with ``python`` and ``asc`` of this venv first on PATH."""
     summary, outputs = work.parent / "summary.md", work.parent / "output.txt"
     base_env = {k: v for k, v in os.environ.items() if not k.startswith(("GITHUB_", "ASC_GATE_"))}
     full = {
@@ -121,9 +133,9 @@ def run_gate(work: Path, env: dict[str, str], *args: str) -> GateRun:
         "ASC_GATE_BENCH": BENCH,
         **env,
     }
-    proc = subprocess.run(
-        [sys.executable, str(GATE), *args], cwd=work, env=full, capture_output=True, text=True, timeout=300
-    )
+    full["GITHUB_ACTION_PATH"] = str(ROOT)
+    script = GATE_STEP + "".join(f" {shlex.quote(a)}" for a in args)
+    proc = subprocess.run(["bash", "-c", script], cwd=work, env=full, capture_output=True, text=True, timeout=300)
     text = summary.read_text(encoding="utf-8") if summary.exists() else ""
     out = dict(ln.split("=", 1) for ln in outputs.read_text().splitlines()) if outputs.exists() else {}
     return GateRun(proc.returncode, proc.stdout, proc.stderr, text, out)
@@ -216,17 +228,19 @@ def test_first_push_of_the_default_branch_sizes_and_checks_every_spec(origin, ch
         "configs/alpha.yaml": ["size", "check"],
         "configs/beta.yaml": ["size"],
     }
-    res = run_gate(work, {**env, "ASC_GATE_SPECS": "configs/alpha.yaml"})
+    res = run_gate(work, {**env, "ASC_GATE_SPECS": "configs/beta.yaml"})  # one spec keeps the run short
     assert res.code == 0, res.stderr
     assert res.summary.startswith("## Spec gate: PASS\n")
-    assert res.row("configs/alpha.yaml") == [
-        "`configs/alpha.yaml`",
+    assert "Base: first push of this branch: no base, every spec is new." in res.summary
+    assert res.row("configs/beta.yaml") == [
+        "`configs/beta.yaml`",
         "new",
         "✅ pass",
-        "✅ pass",
+        "— no bench records",
         "— new: nothing to compare",
     ]
-    assert "**Verdict: PASS (3 passed, 0 failed, 7 not verified)**" in res.summary
+    assert "**Verdict: PASS (all checks pass, 2 warning(s))**" in res.summary
+    assert sorted(p.name for p in (work / "asc-reports").glob("*.xml")) == ["configs-beta.yaml.size.xml"]
 
 
 def test_a_tool_pin_change_regates_every_spec(origin, checkout):
