@@ -37,7 +37,7 @@ import sys
 import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 EXIT_PASS, EXIT_FAIL, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 GIT_TIMEOUT = 60.0  # [s]
@@ -240,11 +240,12 @@ def resolve_base(s: Settings) -> Base:
 
 def bench_dir(s: Settings, spec: str) -> str:
     """The bench directory of ``spec`` (``{spec}`` replaced by the spec's name without suffix)."""
-    return s.bench.replace("{spec}", Path(spec).stem) if s.bench else ""
+    return s.bench.replace("{spec}", PurePosixPath(spec).stem) if s.bench else ""
 
 
 def _in_bench(path: str, directory: str) -> bool:
-    return bool(directory) and str(Path(path).parent) == directory and path.lower().endswith(".csv")
+    """True for a ``*.csv`` record directly in ``directory`` (git paths use ``/`` on every system)."""
+    return bool(directory) and str(PurePosixPath(path).parent) == directory and path.lower().endswith(".csv")
 
 
 @dataclass(frozen=True)
