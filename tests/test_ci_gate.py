@@ -119,14 +119,18 @@ def _gate_step() -> str:
 GATE_STEP = _gate_step()  # python "$GITHUB_ACTION_PATH/asc_sizing/ci_gate.py"
 
 
+def _clean_env() -> dict[str, str]:
+    """This process's environment without any GitHub or gate variable of its own."""
+    base = {k: v for k, v in os.environ.items() if not k.startswith(("GITHUB_", "ASC_GATE_"))}
+    return {**base, **GIT_ENV}
+
+
 def run_gate(work: Path, env: dict[str, str], *args: str) -> GateRun:
     """Run the action's gate step as its shell runs it (bash, the action's checkout in
     GITHUB_ACTION_PATH), with ``python`` and ``asc`` of this venv first on PATH."""
     summary, outputs = work.parent / "summary.md", work.parent / "output.txt"
-    base_env = {k: v for k, v in os.environ.items() if not k.startswith(("GITHUB_", "ASC_GATE_"))}
     full = {
-        **base_env,
-        **GIT_ENV,
+        **_clean_env(),
         "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}",
         "GITHUB_STEP_SUMMARY": str(summary),
         "GITHUB_OUTPUT": str(outputs),
@@ -254,6 +258,11 @@ def test_a_tool_pin_change_regates_every_spec(origin, checkout):
     }
     unpinned = plan(work, env)
     assert unpinned["pin_changed"] == [] and all(p["steps"] == [] for p in unpinned["specs"])
+    # the same plan from the installed module, as another CI runs it (python -m asc_sizing.ci_gate)
+    full = {**_clean_env(), **env, "ASC_GATE_BENCH": BENCH}
+    cmd = [sys.executable, "-m", "asc_sizing.ci_gate", "--dry-run", "--pin", "asc-sizing.txt"]
+    proc = subprocess.run(cmd, cwd=work, env=full, capture_output=True, text=True, check=True)
+    assert json.loads(proc.stdout) == {k: v for k, v in doc.items() if k != "by_spec"}
 
 
 def test_bench_record_change_and_rename(origin, checkout):
