@@ -19,7 +19,9 @@ def size(
     config: Path = typer.Argument(
         None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
     ),
-    fmt: SheetFormat = typer.Option(SheetFormat.table, "--format", "-f", help="Output format."),
+    fmt: SheetFormat = typer.Option(
+        SheetFormat.table, "--format", "-f", help="Output format (junit: one test case per requirement and check)."
+    ),
     output: Path = typer.Option(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),

@@ -14,7 +14,7 @@ Result kinds: ``"sheet"`` (:class:`~asc_sizing.sheet.types.Sheet`, ``asc size``)
 (:class:`~asc_sizing.design.tolerance.ToleranceResult`, ``asc tolerance``), ``"drive"`` (the
 summary dict of :func:`asc_sizing.drive.summary.summarize`, ``asc drive``).
 
-To add a format, e.g. JUnit for ``asc size``, add one function here::
+To add a format, add one function here, e.g.::
 
     @renderer("sheet", "junit")
     def _sheet_junit(sheet):
@@ -82,6 +82,13 @@ def _sheet_markdown(sheet):
     from asc_sizing.render import sheet_markdown
 
     return sheet_markdown.render(sheet)
+
+
+@renderer("sheet", "junit")
+def _sheet_junit(sheet):
+    from asc_sizing.render import junit
+
+    return junit.render_sheet(sheet)
 
 
 # ---------------------------------------------------------------- asc check: CheckReport
