@@ -63,7 +63,7 @@ def test_a_new_check_needs_a_registry_entry_and_one_function(reference, monkeypa
 
 
 def test_the_renderer_registry_lists_every_command_format():
-    assert renderers.formats("sheet") == ("table", "json", "markdown")
+    assert renderers.formats("sheet") == ("table", "json", "markdown", "junit")
     assert renderers.formats("check") == ("table", "json", "markdown", "junit")
     assert renderers.formats("diff") == ("table", "json", "markdown", "junit")
     assert renderers.formats("motor") == ("table", "json", "markdown")
