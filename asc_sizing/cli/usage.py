@@ -1,0 +1,174 @@
+"""``asc usage``: requirements from real-world driving (Figs. 5, 9, 10) out of fleet drive logs,
+and ``asc usage synth``: a synthetic fleet for tests, demos and benchmarks."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+from typer.core import TyperGroup
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.common import EXIT_PASS, Format, emit, input_error, usage_error, write_output
+from asc_sizing.spec.loader import InputError
+
+
+class _UsageGroup(TyperGroup):
+    """``asc usage LOGS...`` runs the statistics; ``asc usage synth ...`` the generator."""
+
+    def parse_args(self, ctx, args):
+        if args and args[0] not in self.commands and args[0] not in ("-h", "--help"):
+            args = ["run", *args]
+        return super().parse_args(ctx, args)
+
+
+usage_app = typer.Typer(
+    cls=_UsageGroup,
+    no_args_is_help=True,
+    help="Requirements from real-world driving: statistics of fleet drive logs (Figs. 5, 9, 10). "
+    "`asc usage LOGS...` (same as `asc usage run LOGS...`) or `asc usage synth -o DIR`.",
+)
+app.add_typer(usage_app, name="usage")
+
+
+def _renderers():
+    from asc_sizing.usage import render
+
+    return {"table": render.render_table, "json": render.render_json, "markdown": render.render_markdown}
+
+
+def _mapping(items: list[str] | None) -> dict[str, str]:
+    from asc_sizing.usage.sources import SI_UNITS
+
+    out = {}
+    for item in items or []:
+        name, sep, column = item.partition("=")
+        name = name.strip()
+        if not sep or name not in SI_UNITS or not column.strip():
+            usage_error(f"--channel {item!r}: expected CHANNEL=COLUMN with CHANNEL one of {', '.join(SI_UNITS)}")
+        out[name] = column.strip()
+    return out
+
+
+def _data_date(sources) -> str:
+    """SOURCE_DATE_EPOCH when set, else the newest modification time of the logs (UTC date)."""
+    import datetime as dt
+    import os
+
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    if epoch and epoch.strip().isdigit():
+        stamp = int(epoch)
+    else:
+        stamp = max(int(os.stat(f).st_mtime) for s in sources for f in s.files)
+    return dt.datetime.fromtimestamp(stamp, tz=dt.timezone.utc).strftime("%Y-%m-%d")
+
+
+@usage_app.command("run")
+def run(
+    logs: list[Path] = typer.Argument(..., help="Drive logs: Parquet files or directories (hive partitions), CSV."),
+    min_speed: float = typer.Option(10.0, "--min-speed", help="Leave out samples below this speed [km/h]."),
+    window: float = typer.Option(0.25, "--window", help="Savitzky-Golay window of the derivatives [s]."),
+    workers: int = typer.Option(None, "--workers", help="Run on a local Dask cluster of N worker processes."),
+    scheduler: str = typer.Option(None, "--scheduler", help="Run on an existing Dask cluster (tcp://HOST:PORT)."),
+    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
+    targets_out: Path = typer.Option(
+        None, "--targets-out", "-t", help="Write the targets fragment (YAML) for `asc size --targets`."
+    ),
+    channel: list[str] = typer.Option(
+        None, "--channel", help="Column of a channel: CHANNEL=COLUMN, e.g. 'steering_angle=SWA [deg]'."
+    ),
+    normal_use_quantile: float = typer.Option(
+        99.9, "--normal-use-quantile", help="Quantile of |a_y| written as normal_use_lateral_acceleration [%]."
+    ),
+    design_quantile: float = typer.Option(
+        97.7, "--design-quantile", help="Quantile of |steering rate| written as design_steering_rate [%]."
+    ),
+    bootstrap: int = typer.Option(1000, "--bootstrap", help="Bootstrap resamples over trips."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the bootstrap."),
+    figures: Path = typer.Option(None, "--figures", help="Draw Figs. 5, 9, 10 as PNG into DIR (needs matplotlib)."),
+) -> None:
+    """Distance-weighted statistics of lateral acceleration and steering rate, the jerk relation and
+    the targets they imply (exit 0 done, 2 bad input)."""
+    from asc_sizing import __version__
+    from asc_sizing.usage.params import KMH, UsageParams
+    from asc_sizing.usage.run import run as run_summaries
+    from asc_sizing.usage.sources import check_source, discover
+    from asc_sizing.usage.stats import merge
+
+    if workers is not None and scheduler:
+        usage_error("give --workers or --scheduler, not both")
+    if workers is not None and workers < 1:
+        usage_error("--workers must be at least 1")
+    for name, q in (("--normal-use-quantile", normal_use_quantile), ("--design-quantile", design_quantile)):
+        if not 0 < q < 100:
+            usage_error(f"{name} must lie between 0 and 100, got {q}")
+    if min_speed < 0 or window <= 0 or bootstrap < 10:
+        usage_error("need --min-speed >= 0, --window > 0 and --bootstrap >= 10")
+    params = UsageParams(
+        min_speed=min_speed * KMH,
+        sg_window=window,
+        normal_use_quantile=normal_use_quantile,
+        design_quantile=design_quantile,
+        bootstrap=bootstrap,
+        seed=seed,
+    )
+    mapping = _mapping(channel)
+    try:
+        sources = discover(logs)
+        check_source(sources[0], mapping)
+        summaries = run_summaries(sources, params, mapping, workers=workers, scheduler=scheduler)
+        result = merge(
+            summaries,
+            params,
+            dataset=[str(p) for p in logs],
+            tool=f"asc-sizing {__version__}",
+            date=_data_date(sources),
+        )
+    except InputError as err:
+        input_error(err)
+    if figures is not None:
+        from asc_sizing.usage.figures import draw_all
+
+        draw_all(result, figures)
+    if targets_out is not None:
+        from asc_sizing.usage.render import targets_yaml
+
+        write_output(targets_yaml(result), targets_out)
+    emit(result, fmt, output, _renderers())
+    raise typer.Exit(EXIT_PASS)
+
+
+@usage_app.command("synth")
+def synth(
+    output: Path = typer.Option(..., "-o", "--output", help="Directory to write the fleet into."),
+    vehicles: int = typer.Option(20, "--vehicles", help="Number of vehicles."),
+    hours: float = typer.Option(100.0, "--hours", help="Hours of driving of the whole fleet."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the generator."),
+    rate: float = typer.Option(50.0, "--rate", help="Sample rate [Hz]."),
+    config: Path = typer.Option(None, "--config", help="Spec whose vehicle is driven (default: the reference)."),
+) -> None:
+    """Write a synthetic fleet as partitioned Parquet (vehicle=.../trip=...), with its generating
+    parameters in DIR/_synth.json."""
+    import sys
+
+    from asc_sizing.spec.loader import load_config
+    from asc_sizing.usage.synth import Sensors, VehicleModel, plan_fleet, write_fleet
+
+    if vehicles < 1 or hours <= 0 or rate <= 0:
+        usage_error("need --vehicles >= 1, --hours > 0 and --rate > 0")
+    try:
+        import pyarrow  # noqa: F401
+    except ImportError:
+        usage_error("writing Parquet needs pyarrow: pip install 'asc-sizing[fleet]'")
+    if output.exists() and any(output.iterdir()):
+        usage_error(f"{output} exists and is not empty; choose a new directory")
+    try:
+        cfg, _, _ = load_config(config)
+    except InputError as err:
+        input_error(err)
+    plan = plan_fleet(vehicles, hours, seed, VehicleModel.from_spec(cfg), Sensors(rate=rate))
+    write_fleet(output, plan)
+    n = sum(int(p.duration * rate) for p in plan.trips)
+    sys.stderr.write(f"wrote {len(plan.trips)} trips of {vehicles} vehicles, about {n} samples, to {output}\n")
+    raise typer.Exit(EXIT_PASS)

@@ -1,0 +1,146 @@
+"""Running the per-trip summaries: in this process (streaming) or on a Dask cluster.
+
+Both paths call the same :func:`summarise_partition` on groups of trips; the merge
+(:func:`asc_sizing.usage.stats.merge`) sorts the trip summaries by key, so neither the grouping
+nor the order in which partitions finish changes the result.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+
+from asc_sizing.spec.loader import InputError, Problem
+from asc_sizing.usage.params import UsageParams
+from asc_sizing.usage.sources import TripSource, iter_blocks
+from asc_sizing.usage.trip import TripAccumulator, TripError, TripSummary
+
+
+def summarise_trip(src: TripSource, params: UsageParams, mapping: dict[str, str] | None = None) -> TripSummary:
+    """Stream one trip through a :class:`TripAccumulator`. A trip that cannot be used comes back
+    with ``vector=None`` and the reason as its note; a file with missing channels or wrong units
+    raises :class:`InputError`."""
+    acc = TripAccumulator(src.key, params)
+    try:
+        for block in iter_blocks(src, mapping):
+            acc.feed(block)
+        return acc.finish()
+    except TripError as exc:
+        return TripSummary(src.key, None, notes=(f"trip {src.key} skipped: {exc}",))
+
+
+def summarise_partition(
+    sources: list[TripSource], params: UsageParams, mapping: dict[str, str] | None = None
+) -> list[TripSummary]:
+    """The per-partition function: summaries of a group of trips."""
+    return [summarise_trip(s, params, mapping) for s in sources]
+
+
+def partitions(sources: list[TripSource], count: int) -> list[list[TripSource]]:
+    """Split trips into ``count`` contiguous groups of nearly equal size (order kept)."""
+    count = max(1, min(count, len(sources)))
+    size, extra = divmod(len(sources), count)
+    out, start = [], 0
+    for i in range(count):
+        stop = start + size + (1 if i < extra else 0)
+        out.append(sources[start:stop])
+        start = stop
+    return out
+
+
+Progress = Callable[[int], None]
+
+
+def run_local(sources, params: UsageParams, mapping=None, progress: Progress | None = None) -> list[TripSummary]:
+    """Summaries in this process, one trip after the other (memory: one block per trip)."""
+    out = []
+    for s in sources:
+        out.append(summarise_trip(s, params, mapping))
+        if progress:
+            progress(1)
+    return out
+
+
+def run_dask(
+    sources,
+    params: UsageParams,
+    mapping=None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    progress: Progress | None = None,
+    per_worker: int = 4,
+    processes: bool = True,
+) -> list[TripSummary]:
+    """Summaries on Dask: a local cluster of ``workers`` processes, or the scheduler at ``scheduler``.
+
+    Trips are split into ``per_worker`` partitions per worker thread; results are collected as
+    they finish."""
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        where = "--scheduler" if scheduler else "--workers"
+        raise InputError([Problem(where, None, None, "", "needs Dask: pip install 'asc-sizing[fleet]'")]) from None
+    cluster = None
+    if scheduler:
+        try:
+            client = Client(scheduler, timeout="10s")
+        except (OSError, TimeoutError) as exc:
+            raise InputError([Problem(scheduler, None, None, "", f"cannot reach the Dask scheduler: {exc}")]) from None
+    else:
+        cluster = LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=processes,
+            dashboard_address=None,
+            silence_logs=40,
+        )
+        client = Client(cluster)
+    try:
+        threads = sum(client.nthreads().values()) or 1
+        parts = partitions(list(sources), threads * per_worker)
+        futures = client.map(summarise_partition, parts, params=params, mapping=mapping, pure=False)
+        out: list[TripSummary] = []
+        for fut in as_completed(futures):
+            got = fut.result()
+            out.extend(got)
+            if progress:
+                progress(len(got))
+        return out
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def dask_available() -> bool:
+    try:
+        import distributed  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def run(sources, params, mapping=None, workers=None, scheduler=None, show_progress=None) -> list[TripSummary]:
+    """In-process by default; on Dask with ``workers`` or ``scheduler``. A progress bar is drawn
+    on stderr when it is a terminal (``show_progress=None``)."""
+    if show_progress is None:
+        show_progress = sys.stderr.isatty()
+    bar = None
+    tick = None
+    if show_progress:
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+        bar = Progress(TextColumn("trips"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(), transient=True)
+        task = bar.add_task("trips", total=len(sources))
+        bar.start()
+
+        def tick(k):
+            bar.advance(task, k)
+
+    try:
+        if workers or scheduler:
+            return run_dask(sources, params, mapping, workers=workers, scheduler=scheduler, progress=tick)
+        return run_local(sources, params, mapping, progress=tick)
+    finally:
+        if bar is not None:
+            bar.stop()

@@ -1,0 +1,242 @@
+"""Finding trips in fleet logs and streaming their samples (Parquet and CSV).
+
+* **Parquet**: a file, or a directory searched recursively for ``*.parquet``. Directory names of
+  the form ``key=value`` (hive partitions such as ``vehicle=V01/trip=T0007``) name the trip:
+  all files below the same partition values form one trip, read in file-name order. Without
+  partition directories each file is one trip. Files and directories whose name starts with
+  ``_`` or ``.`` are skipped (metadata, such as the generator's ``_synth.json``).
+* **CSV**: each file is one trip (the bench CSV reader: ``#`` comments, units in the header).
+
+Channels are found by name with the unit in the column name, as for bench traces:
+``time [s]``, ``speed [km/h]``, ``steering_angle [deg]``, ``lateral_acceleration [m/s^2]``; other
+columns are ignored. ``mapping`` renames columns (``{"steering_angle": "SWA [deg]"}``).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from asc_sizing.spec.loader import InputError, Problem
+from asc_sizing.units import UnitError, describe, parse_unit
+from asc_sizing.usage.trip import CHANNELS
+
+SI_UNITS = {"time": "s", "speed": "m/s", "steering_angle": "rad", "lateral_acceleration": "m/s^2"}
+EXAMPLE = {"time": "s", "speed": "km/h", "steering_angle": "deg", "lateral_acceleration": "m/s^2"}
+ALIASES = {
+    "t": "time",
+    "v": "speed",
+    "vehicle_speed": "speed",
+    "steering_wheel_angle": "steering_angle",
+    "ay": "lateral_acceleration",
+    "lateral_accel": "lateral_acceleration",
+}
+BATCH_ROWS = 65536
+_HEADER = re.compile(r"^\s*([^\[\]()]*?)\s*(?:\[([^\]]*)\]|\(([^)]*)\))\s*$")
+
+
+@dataclass(frozen=True)
+class TripSource:
+    """Where one trip's samples are: ``files`` read one after the other."""
+
+    key: str
+    kind: str  # "parquet" or "csv"
+    files: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Column:
+    name: str  # column name in the file
+    factor: float  # SI value = factor * file value
+
+
+def _norm(name: str) -> str:
+    key = re.sub(r"[\s\-]+", "_", name.strip().lower())
+    return ALIASES.get(key, key)
+
+
+def split_header(text: str) -> tuple[str, str | None]:
+    """``"speed [km/h]"`` -> ``("speed", "km/h")``; no unit gives ``(name, None)``."""
+    m = _HEADER.match(text)
+    if not m:
+        return _norm(text), None
+    unit = m.group(2) if m.group(2) is not None else m.group(3)
+    return _norm(m.group(1)), unit.strip()
+
+
+def resolve_columns(names: list[str], file: str, mapping: dict[str, str] | None = None) -> list[Column]:
+    """The four channels among a file's column names, with their SI factors.
+
+    ``mapping[channel]`` is a column name in the file, or ``"NAME [UNIT]"`` for a column ``NAME``
+    read in ``UNIT``. Raises :class:`InputError` for a missing channel or a unit of the wrong
+    dimension.
+    """
+    mapping = mapping or {}
+    found: dict[str, tuple[str, str | None]] = {}
+    problems: list[Problem] = []
+    for col in names:
+        ch, unit = split_header(col)
+        if ch in SI_UNITS and ch not in mapping:
+            if ch in found:
+                problems.append(Problem(file, None, None, col, f"channel {ch!r} appears twice"))
+            found[ch] = (col, unit)
+    for ch, target in mapping.items():
+        if target in names:
+            found[ch] = (target, split_header(target)[1])
+        else:
+            base, unit = split_header(target)
+            raw = [c for c in names if c.strip() == target.split("[")[0].split("(")[0].strip()]
+            if not raw:
+                problems.append(Problem(file, None, None, ch, f"mapped column {target!r} is not in the file"))
+                continue
+            found[ch] = (raw[0], unit)
+    out = []
+    for ch in CHANNELS:
+        if ch not in found:
+            problems.append(
+                Problem(
+                    file,
+                    None,
+                    None,
+                    ch,
+                    f"channel missing: expected a column '{ch} [{EXAMPLE[ch]}]' (columns: {', '.join(names)[:200]})",
+                )
+            )
+            continue
+        col, unit = found[ch]
+        if not unit:
+            problems.append(Problem(file, None, None, col, f"column needs its unit, e.g. '{ch} [{EXAMPLE[ch]}]'"))
+            continue
+        try:
+            u = parse_unit(unit)
+        except UnitError as exc:
+            problems.append(Problem(file, None, None, col, str(exc)))
+            continue
+        want = parse_unit(SI_UNITS[ch])
+        if u.dim != want.dim:
+            problems.append(
+                Problem(
+                    file,
+                    None,
+                    None,
+                    col,
+                    f"unit {unit!r} has dimension {describe(u.dim)}, expected {describe(want.dim)} "
+                    f"(e.g. {EXAMPLE[ch]})",
+                )
+            )
+            continue
+        out.append(Column(col, u.factor))
+    if problems:
+        raise InputError(problems)
+    return out
+
+
+# ---------------------------------------------------------------- discovery
+def _skipped(name: str) -> bool:
+    return name.startswith(("_", "."))
+
+
+def _partition_key(rel: Path) -> str | None:
+    parts = [p for p in rel.parent.parts if "=" in p]
+    return "/".join(parts) if parts else None
+
+
+def discover(paths: list[str | Path]) -> list[TripSource]:
+    """Trips in the given files and directories, sorted by key (the merge order)."""
+    trips: dict[str, list[str]] = {}
+    kinds: dict[str, str] = {}
+    for given in paths:
+        p = Path(given)
+        if not p.exists():
+            raise InputError([Problem(str(given), None, None, "", "no such file or directory")])
+        if p.is_dir():
+            files = []
+            for root, dirs, names in os.walk(p):
+                dirs[:] = sorted(d for d in dirs if not _skipped(d))
+                files += [Path(root) / n for n in sorted(names) if not _skipped(n) and n.endswith(".parquet")]
+            if not files:
+                raise InputError([Problem(str(given), None, None, "", "no .parquet files in this directory")])
+            for f in files:
+                rel = f.relative_to(p)
+                part = _partition_key(rel)
+                key = f"{p.name}/{part}" if part else f"{p.name}/{rel.as_posix()}"
+                trips.setdefault(key, []).append(str(f))
+                kinds[key] = "parquet"
+        else:
+            suffix = p.suffix.lower()
+            if suffix == ".parquet":
+                kind = "parquet"
+            elif suffix in (".csv", ".txt", ".tsv"):
+                kind = "csv"
+            else:
+                raise InputError(
+                    [Problem(str(given), None, None, "", "expected a .parquet or .csv drive log, or a directory")]
+                )
+            key = p.name
+            if key in trips:
+                key = str(p)
+            trips.setdefault(key, []).append(str(p))
+            kinds[key] = kind
+    return [TripSource(k, kinds[k], tuple(trips[k])) for k in sorted(trips)]
+
+
+# ---------------------------------------------------------------- reading
+def _parquet_file(path: str):
+    import pyarrow.parquet as pq
+
+    try:
+        return pq.ParquetFile(path)
+    except Exception as exc:  # pyarrow raises several kinds for a broken file
+        raise InputError([Problem(path, None, None, "", f"not a readable Parquet file: {exc}")]) from None
+
+
+def check_source(src: TripSource, mapping: dict[str, str] | None = None) -> None:
+    """Check the channels of a trip's first file (a quick look before the full run)."""
+    if src.kind == "parquet":
+        resolve_columns(_parquet_file(src.files[0]).schema_arrow.names, src.files[0], mapping)
+
+
+def iter_blocks(src: TripSource, mapping: dict[str, str] | None = None):
+    """Yield the trip's samples as ``(4, k)`` float64 SI blocks (rows as :data:`CHANNELS`)."""
+    if src.kind == "csv":
+        yield from _csv_blocks(src.files[0], mapping)
+        return
+    for path in src.files:
+        pf = _parquet_file(path)
+        cols = resolve_columns(pf.schema_arrow.names, path, mapping)
+        names = [c.name for c in cols]
+        factors = np.array([c.factor for c in cols])[:, None]
+        try:
+            for batch in pf.iter_batches(batch_size=BATCH_ROWS, columns=names, use_threads=False):
+                block = np.empty((4, batch.num_rows))
+                for i in range(4):
+                    block[i] = batch.column(i).to_numpy(zero_copy_only=False)
+                if (factors != 1.0).any():
+                    block *= factors
+                yield block
+        except (ValueError, TypeError, OSError) as exc:
+            raise InputError([Problem(path, None, None, "", f"cannot read the drive log: {exc}")]) from None
+
+
+def _csv_blocks(path: str, mapping):
+    from asc_sizing.bench._csv import number_problem, read_table
+
+    table = read_table(path, frozenset())
+    names = [c.text for c in table.header]
+    cols = resolve_columns(names, path, mapping)
+    index = [names.index(c.name) for c in cols]
+    block = np.empty((4, len(table.rows)))
+    for r, row in enumerate(table.rows):
+        for i, j in enumerate(index):
+            text = row[j].strip() if j < len(row) else ""
+            try:
+                block[i, r] = float(text) if text else np.nan
+            except ValueError:
+                why = number_problem(text) or f"not a number: {text!r}"
+                raise InputError([table.problem(r, j, why)]) from None
+    block *= np.array([c.factor for c in cols])[:, None]
+    yield block
