@@ -27,13 +27,21 @@ def size(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
+    targets: Path = typer.Option(
+        None, "--targets", help="Targets fragment (from `asc usage --targets-out`) laid over the spec's targets."
+    ),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
     from asc_sizing.engine.sheet import build_sheet
     from asc_sizing.spec.loader import load_config
 
     try:
-        cfg, path, raw = load_config(config)
+        if targets is not None:
+            from asc_sizing.spec.overlay import load_config_with_targets
+
+            cfg, path, raw = load_config_with_targets(config, targets)
+        else:
+            cfg, path, raw = load_config(config)
     except InputError as err:
         input_error(err)
     sheet = build_sheet(cfg, path, raw, strict=strict)

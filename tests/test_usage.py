@@ -1,0 +1,279 @@
+"""Fleet-log statistics (asc usage): Savitzky-Golay derivative, weighting and quantiles against
+hand calculations, merge invariance in-process and on a two-worker dask.distributed cluster,
+estimates against the synthetic generator's noise-free truth, bad logs, the targets overlay."""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+pa = pytest.importorskip("pyarrow")
+pq = pytest.importorskip("pyarrow.parquet")
+
+from asc_sizing.spec.loader import load_config  # noqa: E402
+from asc_sizing.usage.params import DEG, KMH, UsageParams  # noqa: E402
+from asc_sizing.usage.run import partitions, run_dask, summarise_partition  # noqa: E402
+from asc_sizing.usage.sg import derivative_coefficients, savgol_derivative  # noqa: E402
+from asc_sizing.usage.sources import discover  # noqa: E402
+from asc_sizing.usage.stats import histogram_quantiles, merge  # noqa: E402
+from asc_sizing.usage.synth import FleetPlan, Sensors, TripPlan, VehicleModel, logged, trip_signals, write_fleet  # noqa: E402
+from asc_sizing.usage.trip import TripAccumulator  # noqa: E402
+
+PARAMS = UsageParams(bootstrap=300, chunk=4096)
+COLS = ["time [s]", "speed [km/h]", "steering_angle [deg]", "lateral_acceleration [m/s^2]"]
+
+
+# ---------------------------------------------------------------- Savitzky-Golay
+def test_sg_coefficients_match_scipy():
+    signal = pytest.importorskip("scipy.signal")
+    for n, order in ((13, 3), (25, 3), (7, 2)):
+        ours = derivative_coefficients(n, order)
+        # scipy's "conv" coefficients are reversed relative to a dot product over the window
+        ref = signal.savgol_coeffs(n, order, deriv=1, use="dot")
+        np.testing.assert_allclose(ours, ref, atol=1e-12)
+
+
+def test_sg_derivative_against_analytic():
+    dt, n = 0.02, 13
+    t = np.arange(0, 10, dt)
+    c = derivative_coefficients(n, 3)
+    h = n // 2
+    # a cubic is reproduced exactly by a degree-3 fit
+    x = 0.3 * t**3 - 2 * t**2 + t
+    d = savgol_derivative(x, dt, c)
+    np.testing.assert_allclose(d, (0.9 * t**2 - 4 * t + 1)[h:-h], rtol=0, atol=1e-8)
+    # a 1 Hz steering sine (amplitude 30 deg: peak rate 188 deg/s): the degree-3 fit over
+    # 0.26 s misses the slope by the window's truncation error, which for a sine is
+    # (w h dt)^4 / 120 * (some O(1) factor); here below 0.2 % of the amplitude of the rate
+    w, A = 2 * math.pi, 30 * DEG
+    x = A * np.sin(w * t)
+    d = savgol_derivative(x, dt, c)
+    exact = (A * w * np.cos(w * t))[h:-h]
+    assert np.max(np.abs(d - exact)) < 2e-3 * A * w
+
+
+# ---------------------------------------------------------------- weighting, bins, quantiles
+def _csv(path, t, v_kmh, steer_deg, ay):
+    lines = [",".join(COLS)] + [f"{a:.6f},{b:.6f},{c:.6f},{d:.6f}" for a, b, c, d in zip(t, v_kmh, steer_deg, ay)]
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def test_distance_weighting_and_minimum_speed(tmp_path):
+    # three 10 s blocks at 50 Hz: 36 km/h with a_y 1.01, 72 km/h with 3.01, 5 km/h with 5.01
+    n = 500
+    t = np.arange(3 * n) * 0.02
+    v = np.repeat([36.0, 72.0, 5.0], n)
+    ay = np.repeat([1.01, 3.01, 5.01], n)
+    f = _csv(tmp_path / "hand.csv", t, v, np.zeros_like(t), ay)
+    res = merge(summarise_partition(discover([f]), PARAMS), PARAMS)
+    # distances: 10 m/s * 10 s = 100 m and 200 m; the 5 km/h block is below 10 km/h
+    assert res.distance_used == pytest.approx(300.0, rel=1e-12)
+    lat = res.lateral_acceleration
+    assert lat.mean == pytest.approx((1.01 * 100 + 3.01 * 200) / 300, rel=1e-12)
+    assert lat.sd == pytest.approx(math.sqrt(100 * 200) / 300 * 2.0, rel=1e-9)
+    # p50 lies in bin [3.00, 3.05) holding 2/3 of the distance: 3.00 + (0.5 - 1/3) / (2/3) * 0.05
+    assert lat.quantiles["p50"] == pytest.approx(3.0125, abs=1e-12)
+    share = np.array(lat.distance_share)
+    assert share[20] == pytest.approx(1 / 3) and share[60] == pytest.approx(2 / 3) and share[100] == 0
+
+
+def test_histogram_quantiles_hand_case():
+    H = np.zeros(10)
+    H[2], H[5] = 1.0, 3.0  # a quarter of the weight in [2, 3), three quarters in [5, 6)
+    q = histogram_quantiles(H, 1.0, [10.0, 25.0, 50.0, 100.0])
+    np.testing.assert_allclose(q, [2.4, 3.0, 5.0 + (0.5 - 0.25) / 0.75, 6.0], atol=1e-12)
+
+
+# ---------------------------------------------------------------- the jerk relation
+def test_jerk_relation_exact_line():
+    # a_y = c * delta at every sample, so jerk = c * omega and each event's peaks lie on y = c x
+    c = 3.0  # m/s^3 per rad/s
+    dt = 0.02
+    t = np.arange(0, 120, dt)
+    delta = np.zeros_like(t)
+    rng = np.random.default_rng(3)
+    for t0 in np.arange(5, 115, 6.0):
+        A, T = rng.uniform(0.2, 1.5), rng.uniform(1.0, 2.5)
+        m = (t >= t0) & (t <= t0 + T)
+        ph = 2 * math.pi * (t[m] - t0) / T
+        delta[m] += A * np.sin(ph) * np.sin(ph / 2) ** 2
+    acc = TripAccumulator("exact", PARAMS)
+    acc.feed(np.vstack([t, np.full_like(t, 60 * KMH), delta, c * delta]))
+    res = merge([acc.finish()], PARAMS)
+    j = res.jerk_relation
+    assert j.events >= 18
+    assert j.slope == pytest.approx(c * DEG, rel=1e-9)  # per deg/s
+    assert j.intercept == pytest.approx(0.0, abs=1e-9)
+
+
+# ---------------------------------------------------------------- synthetic fleet
+@pytest.fixture(scope="module")
+def fleet(tmp_path_factory):
+    """24 short trips (four road classes) of the reference vehicle at 25 Hz."""
+    cfg, _, _ = load_config(None)
+    roads = ["urban", "rural", "mountain", "highway"]
+    trips = [TripPlan(f"V{i % 4:03d}", f"T{i:04d}", roads[i % 4], 420.0 + 37 * i, (11, i % 4, i)) for i in range(24)]
+    plan = FleetPlan(VehicleModel.from_spec(cfg), Sensors(rate=25.0), trips, 11, 4.0)
+    out = write_fleet(tmp_path_factory.mktemp("fleet") / "fleet", plan)
+    return out, plan
+
+
+def _key_stats(res):
+    return (
+        res.lateral_acceleration.distance_share,
+        res.steering_rate.distance_share,
+        res.lateral_acceleration.quantiles,
+        res.steering_rate.quantiles,
+        res.lateral_acceleration.ci95,
+        res.steering_rate.ci95,
+        res.jerk_relation.slope,
+        res.jerk_relation.at_design_steering_rate,
+        res.distance,
+    )
+
+
+def test_merge_invariance(fleet, tmp_path):
+    out, _ = fleet
+    sources = discover([out])
+    assert len(sources) == 24
+    one = merge(summarise_partition(sources, PARAMS), PARAMS)
+    # 64 partitions (some empty), results shuffled
+    many = []
+    for part in partitions(sources, 64):
+        many += summarise_partition(part, PARAMS)
+    random.Random(5).shuffle(many)
+    shuffled = merge(many, PARAMS)
+    assert _key_stats(one) == _key_stats(shuffled)
+    # the same data written as 64 files: 20 trips cut at random rows into three parts
+    rng = np.random.default_rng(1)
+    split = tmp_path / "fleet"
+    files = 0
+    for i, src in enumerate(sources):
+        table = pq.read_table(src.files[0])
+        cuts = np.sort(rng.choice(np.arange(1, table.num_rows), 2, replace=False)) if i < 20 else []
+        bounds = [0, *cuts, table.num_rows]
+        d = split / src.key.split("/", 1)[1]
+        d.mkdir(parents=True)
+        for k in range(len(bounds) - 1):
+            piece = table.slice(bounds[k], bounds[k + 1] - bounds[k])
+            pq.write_table(piece, d / f"part-{k:03d}.parquet", row_group_size=777)
+            files += 1
+    assert files == 64
+    resplit = merge(summarise_partition(discover([split]), PARAMS), PARAMS)
+    assert _key_stats(one) == _key_stats(resplit)
+
+
+def test_dask_local_cluster_identical(fleet):
+    pytest.importorskip("distributed")
+    out, _ = fleet
+    sources = discover([out])
+    local = merge(summarise_partition(sources, PARAMS), PARAMS)
+    on_dask = merge(run_dask(sources, PARAMS, workers=2, processes=False), PARAMS)
+    assert _key_stats(local) == _key_stats(on_dask)
+
+
+def _weighted_quantile(x, w, q):
+    """Independent weighted quantile: sort, cumulate, interpolate (truth side of the test)."""
+    order = np.argsort(x)
+    xs, cw = x[order], np.cumsum(w[order])
+    return float(np.interp(q / 100 * cw[-1], cw, xs))
+
+
+def test_estimates_against_generator_truth(fleet):
+    out, plan = fleet
+    res = merge(summarise_partition(discover([out]), PARAMS), PARAMS)
+    a_all, r_all, w_all = [], [], []
+    for trip in plan.trips:
+        s = trip_signals(trip, plan)
+        _, keep = logged(trip, plan, s)
+        m = keep & (s["v"] >= PARAMS.min_speed)
+        a_all.append(np.abs(s["ay"][m]))
+        r_all.append(np.abs(s["omega"][m]) / DEG)
+        w_all.append(s["v"][m])  # equal time steps: distance weight proportional to speed
+    a, r, w = (np.concatenate(x) for x in (a_all, r_all, w_all))
+    for key, q in (("p50", 50), ("p90", 90), ("p97_7", 97.7), ("p99", 99)):
+        ta, tr = _weighted_quantile(a, w, q), _weighted_quantile(r, w, q)
+        lo, hi = res.lateral_acceleration.ci95[key]
+        assert lo <= ta <= hi, (key, ta, lo, hi)
+        # tighter: estimator error (bins of 0.05 m/s^2, sensor noise)
+        assert res.lateral_acceleration.quantiles[key] == pytest.approx(ta, abs=0.03 + 0.02 * ta)
+        if q < 90:
+            # the median steering rate (about 1 deg/s) is below the derivative's noise floor:
+            # 0.1 deg of angle noise through a 7-sample window at 25 Hz gives about 1 deg/s
+            continue
+        lo, hi = res.steering_rate.ci95[key]
+        assert lo <= tr <= hi, (key, tr, lo, hi)
+        # bins of 2 deg/s, the noise floor, SG smoothing of the peaks
+        assert res.steering_rate.quantiles[key] == pytest.approx(tr, abs=1.0 + 0.03 * tr)
+    assert res.lateral_acceleration.mean == pytest.approx(np.average(a, weights=w), rel=0.02)
+
+
+# ---------------------------------------------------------------- bad logs, CLI, overlay
+def test_bad_logs(tmp_path, run_cli):
+    t = np.arange(1000) * 0.02
+    v = np.full_like(t, 50.0)
+    good = _csv(tmp_path / "good.csv", t, v, 10 * np.sin(t), np.sin(t))
+    missing = tmp_path / "missing.csv"
+    missing.write_text("time [s],speed [km/h],lateral_acceleration [m/s^2]\n0,50,0\n0.02,50,0\n")
+    r = run_cli(["usage", missing])
+    assert r.exit_code == 2 and "steering_angle" in r.stderr and "missing.csv" in r.stderr
+    wrong = tmp_path / "wrong.csv"
+    wrong.write_text("time [s],speed [m],steering_angle [deg],lateral_acceleration [m/s^2]\n0,1,0,0\n")
+    r = run_cli(["usage", wrong])
+    assert r.exit_code == 2 and "speed [m]" in r.stderr and "expected m/s" in r.stderr
+    back = t.copy()
+    back[600:] -= 3.0  # time runs backwards: the trip is skipped with a note
+    _csv(tmp_path / "back.csv", back, v, 10 * np.sin(t), np.sin(t))
+    nan = np.sin(t)
+    nan[300:340] = np.nan  # a NaN run: those samples are left out
+    _csv(tmp_path / "nan.csv", t, v, 10 * np.sin(t), nan)
+    r = run_cli(["usage", good, tmp_path / "back.csv", tmp_path / "nan.csv", "-f", "json", "--bootstrap", "50"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    assert d["trips"] == 2 and d["trips_skipped"] == 1
+    assert any("back.csv skipped: time does not increase" in n for n in d["notes"])
+    assert d["samples_used"] == 2000 - 40 and d["gaps"] == 1
+    assert "Traceback" not in r.output
+
+
+def test_cli_json_and_targets_overlay(fleet, tmp_path, run_cli):
+    out, _ = fleet
+    frag = tmp_path / "targets.yaml"
+    r = run_cli(["usage", out, "-f", "json", "--bootstrap", "20", "-t", frag])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    for k in ("trips", "samples", "distance", "duration", "lateral_acceleration", "steering_rate", "targets"):
+        assert k in d
+    for k in ("p50", "p90", "p97_7", "p99", "p99_9"):
+        assert k in d["steering_rate"]["quantiles"] and len(d["steering_rate"]["ci95"][k]) == 2
+    assert set(d["jerk_relation"]) >= {"slope", "intercept", "unit", "at_design_steering_rate"}
+    r2 = run_cli(["usage", out, "-f", "json", "--bootstrap", "20"])
+    assert r2.stdout == r.stdout  # deterministic
+    # the fragment goes into asc size: the torque-rate inputs are the fragment's values
+    s = run_cli(["size", "--targets", frag, "-f", "json"])
+    assert s.exit_code in (0, 1), s.output
+    text = frag.read_text()
+    assert f"{d['targets']['targets']['design_steering_rate']}" in text
+    jerk = float(d["targets"]["targets"]["jerk_relation"]["jerk"].split()[0])
+    assert f"{jerk:.5g} m/s^3" in text
+    assert str(frag) in s.stdout
+    # a bad value in the fragment is reported at the fragment's line and column
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("targets:\n  design_steering_rate: -3 deg/s\n")
+    b = run_cli(["size", "--targets", bad])
+    assert b.exit_code == 2
+    assert f"{bad}:2:3: targets.design_steering_rate:" in b.stderr
+    bad.write_text("targets:\n  design_steering_rate: 150 deg/s\nextra: 1\n")
+    b = run_cli(["size", "--targets", bad])
+    assert b.exit_code == 2 and f"{bad}:3:1: extra:" in b.stderr
+
+
+def test_params_replace_keeps_defaults():
+    p = replace(PARAMS, min_speed=20 * KMH)
+    assert p.sg_window == 0.25 and p.lateral_bins.width == 0.05
