@@ -9,8 +9,11 @@ import typer
 from typer.core import TyperGroup
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_PASS, Format, emit, input_error, usage_error, write_output
+from asc_sizing.cli.common import EXIT_PASS, emit, input_error, usage_error, write_output
+from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
+
+UsageFormat = format_enum("usage", "UsageFormat")
 
 
 class _UsageGroup(TyperGroup):
@@ -29,12 +32,6 @@ usage_app = typer.Typer(
     "`asc usage LOGS...` (same as `asc usage run LOGS...`) or `asc usage synth -o DIR`.",
 )
 app.add_typer(usage_app, name="usage")
-
-
-def _renderers():
-    from asc_sizing.usage import render
-
-    return {"table": render.render_table, "json": render.render_json, "markdown": render.render_markdown}
 
 
 def _mapping(items: list[str] | None) -> dict[str, str]:
@@ -70,7 +67,7 @@ def run(
     window: float = typer.Option(0.25, "--window", help="Savitzky-Golay window of the derivatives [s]."),
     workers: int = typer.Option(None, "--workers", help="Run on a local Dask cluster of N worker processes."),
     scheduler: str = typer.Option(None, "--scheduler", help="Run on an existing Dask cluster (tcp://HOST:PORT)."),
-    fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
+    fmt: UsageFormat = typer.Option(UsageFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     targets_out: Path = typer.Option(
         None, "--targets-out", "-t", help="Write the targets fragment (YAML) for `asc size --targets`."
@@ -135,7 +132,7 @@ def run(
         from asc_sizing.usage.render import targets_yaml
 
         write_output(targets_yaml(result), targets_out)
-    emit(result, fmt, output, _renderers())
+    emit("usage", result, fmt, output)
     raise typer.Exit(EXIT_PASS)
 
 

@@ -9,7 +9,8 @@ nothing at start-up.
 Result kinds: ``"sheet"`` (:class:`~asc_sizing.sheet.types.Sheet`, ``asc size``), ``"check"``
 (:class:`~asc_sizing.sheet.verdict.CheckReport`, ``asc check``), ``"diff"``
 (:class:`~asc_sizing.sheet.diff.DiffReport`, ``asc diff``), ``"motor"``
-(:class:`~asc_sizing.motor.study.MotorStudy`, ``asc motor``).
+(:class:`~asc_sizing.motor.study.MotorStudy`, ``asc motor``), ``"usage"``
+(:class:`~asc_sizing.usage.stats.UsageResult`, ``asc usage``).
 
 To add a format, e.g. JUnit for ``asc size``, add one function here::
 
@@ -159,3 +160,25 @@ def _motor_markdown(study):
     from asc_sizing.render import motor_markdown
 
     return motor_markdown.render(study)
+
+
+# ---------------------------------------------------------------- asc usage: UsageResult
+@renderer("usage", "table")
+def _usage_table(result):
+    from asc_sizing.usage import render as usage_render
+
+    return usage_render.render_table(result)
+
+
+@renderer("usage", "json")
+def _usage_json(result):
+    from asc_sizing.usage import render as usage_render
+
+    return usage_render.render_json(result)
+
+
+@renderer("usage", "markdown")
+def _usage_markdown(result):
+    from asc_sizing.usage import render as usage_render
+
+    return usage_render.render_markdown(result)

@@ -16,25 +16,46 @@ Public API
 * synthetic fleets: ``plan_fleet``, ``write_fleet``, ``trip_signals``, ``load_plan``
 """
 
+from typing import TYPE_CHECKING
+
 from asc_sizing._lazy import lazy_exports
 
-_EXPORTS = {
-    "UsageParams": "params",
-    "discover": "sources",
-    "iter_blocks": "sources",
-    "TripSource": "sources",
-    "summarise_trip": "run",
-    "summarise_partition": "run",
-    "run": "run",
-    "merge": "stats",
-    "histogram_quantiles": "stats",
-    "UsageResult": "stats",
-    "TripSummary": "trip",
-    "savgol_derivative": "sg",
-    "derivative_coefficients": "sg",
-    "plan_fleet": "synth",
-    "write_fleet": "synth",
-    "trip_signals": "synth",
-    "load_plan": "synth",
-}
-__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
+if TYPE_CHECKING:
+    from asc_sizing.usage.params import UsageParams as UsageParams
+    from asc_sizing.usage.run import run as run
+    from asc_sizing.usage.run import summarise_partition as summarise_partition
+    from asc_sizing.usage.run import summarise_trip as summarise_trip
+    from asc_sizing.usage.sg import derivative_coefficients as derivative_coefficients
+    from asc_sizing.usage.sg import savgol_derivative as savgol_derivative
+    from asc_sizing.usage.sources import TripSource as TripSource
+    from asc_sizing.usage.sources import discover as discover
+    from asc_sizing.usage.sources import iter_blocks as iter_blocks
+    from asc_sizing.usage.stats import UsageResult as UsageResult
+    from asc_sizing.usage.stats import histogram_quantiles as histogram_quantiles
+    from asc_sizing.usage.stats import merge as merge
+    from asc_sizing.usage.synth import load_plan as load_plan
+    from asc_sizing.usage.synth import plan_fleet as plan_fleet
+    from asc_sizing.usage.synth import trip_signals as trip_signals
+    from asc_sizing.usage.synth import write_fleet as write_fleet
+    from asc_sizing.usage.trip import TripSummary as TripSummary
+
+__all__ = [
+    "TripSource",
+    "TripSummary",
+    "UsageParams",
+    "UsageResult",
+    "derivative_coefficients",
+    "discover",
+    "histogram_quantiles",
+    "iter_blocks",
+    "load_plan",
+    "merge",
+    "plan_fleet",
+    "run",
+    "savgol_derivative",
+    "summarise_partition",
+    "summarise_trip",
+    "trip_signals",
+    "write_fleet",
+]
+__getattr__, __dir__ = lazy_exports(__name__, __file__, globals())
