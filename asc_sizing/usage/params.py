@@ -51,7 +51,7 @@ class UsageParams:
     event_speed: tuple[float, float] = (40 * KMH, 100 * KMH)  # [m/s] speed band of events (Fig. 10)
     lateral_bins: Bins = field(default_factory=lambda: Bins(0.05, 300))  # [m/s^2] 0..15
     steering_bins: Bins = field(default_factory=lambda: Bins(2 * DEG, 750))  # [rad/s] 0..1500 deg/s
-    chunk: int = 65536  # [samples] fixed block length from the start of each trip
+    chunk: int = 16384  # [samples] fixed block length from the start of each trip (fits in cache)
     bootstrap: int = 1000  # [-] bootstrap resamples over trips
     seed: int = 0  # [-] seed of the bootstrap
     normal_use_quantile: float = 99.9  # [%] quantile of |a_y| written as normal_use_lateral_acceleration

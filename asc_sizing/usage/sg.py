@@ -50,6 +50,9 @@ def derivative_coefficients(n: int, order: int) -> np.ndarray:
 def savgol_derivative(x: np.ndarray, dt: float, coefficients: np.ndarray) -> np.ndarray:
     """Derivative of ``x`` at the samples whose whole window lies inside ``x``.
 
+    The centred derivative weights are odd (``c[h + k] = -c[h - k]``), so the sum is taken over
+    differences of mirrored samples: ``h`` multiply-adds per sample.
+
     Parameters
     ----------
     x : samples, uniformly spaced [any unit]
@@ -60,5 +63,28 @@ def savgol_derivative(x: np.ndarray, dt: float, coefficients: np.ndarray) -> np.
     -------
     derivative at samples ``h .. len(x) - h - 1`` (``len(x) - 2h`` values) [unit of x per s]
     """
-    # np.correlate(x, c, "valid")[j] = sum_k x[j + k] c[k]
-    return np.correlate(x, coefficients, mode="valid") / dt
+    h = coefficients.size // 2
+    n = x.size - 2 * h
+    out = np.zeros(max(n, 0))
+    if n <= 0:
+        return out
+    for k in range(1, h + 1):
+        out += coefficients[h + k] * (x[h + k : h + k + n] - x[h - k : h - k + n])
+    out *= 1.0 / dt
+    return out
+
+
+def savgol_at(x: np.ndarray, dt: float, coefficients: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """:func:`savgol_derivative` at the output positions ``idx`` only (sample ``idx + h`` of ``x``).
+
+    Returns
+    -------
+    derivative at those samples [unit of x per s]
+    """
+    h = coefficients.size // 2
+    centre = idx + h
+    out = np.zeros(idx.size)
+    for k in range(1, h + 1):
+        out += coefficients[h + k] * (x[centre + k] - x[centre - k])
+    out *= 1.0 / dt
+    return out

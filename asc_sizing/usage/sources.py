@@ -35,7 +35,7 @@ ALIASES = {
     "ay": "lateral_acceleration",
     "lateral_accel": "lateral_acceleration",
 }
-BATCH_ROWS = 65536
+BATCH_ROWS = 16384  # record-batch rows: one block of the trip kernel, small enough for the cache
 _HEADER = re.compile(r"^\s*([^\[\]()]*?)\s*(?:\[([^\]]*)\]|\(([^)]*)\))\s*$")
 
 
@@ -209,14 +209,15 @@ def iter_blocks(src: TripSource, mapping: dict[str, str] | None = None):
         pf = _parquet_file(path)
         cols = resolve_columns(pf.schema_arrow.names, path, mapping)
         names = [c.name for c in cols]
-        factors = np.array([c.factor for c in cols])[:, None]
         try:
             for batch in pf.iter_batches(batch_size=BATCH_ROWS, columns=names, use_threads=False):
                 block = np.empty((4, batch.num_rows))
-                for i in range(4):
-                    block[i] = batch.column(i).to_numpy(zero_copy_only=False)
-                if (factors != 1.0).any():
-                    block *= factors
+                for i, c in enumerate(cols):
+                    values = batch.column(i).to_numpy(zero_copy_only=False)
+                    if c.factor == 1.0:
+                        block[i] = values
+                    else:
+                        np.multiply(values, c.factor, out=block[i])
                 yield block
         except (ValueError, TypeError, OSError) as exc:
             raise InputError([Problem(path, None, None, "", f"cannot read the drive log: {exc}")]) from None

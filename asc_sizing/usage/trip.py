@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from asc_sizing.usage.params import UsageParams
-from asc_sizing.usage.sg import derivative_coefficients, savgol_derivative, window_samples
+from asc_sizing.usage.sg import derivative_coefficients, savgol_at, savgol_derivative, window_samples
 
 CHANNELS = ("time", "speed", "steering_angle", "lateral_acceleration")
 """Input channels, in the order of the rows of a block (SI: s, m/s, rad, m/s^2)."""
@@ -83,7 +83,7 @@ class TripSummary:
 
     key: str
     vector: np.ndarray | None  # None when the trip was skipped
-    events: np.ndarray = field(default_factory=lambda: np.empty((0, 3)))  # [peak |omega|, peak |jerk|, speed]
+    events: np.ndarray = field(default_factory=lambda: np.empty((0, 3)))  # peak |omega|, peak |jerk|, speed
     dt: float | None = None  # nominal sample interval [s]
     notes: tuple[str, ...] = ()
 
@@ -102,8 +102,8 @@ class TripAccumulator:
         self.h: int | None = None
         self.dt: float | None = None
         self.coef: np.ndarray | None = None
-        self.open_event: list[float] | None = None  # [peak x, peak y, speed at peak x]
-        self.events: list[tuple[float, float, float]] = []
+        self.open_event: list[float] | None = None  # [peak x, peak y, speed sum, samples]
+        self.events: list[np.ndarray] = []
         self.t_last = -np.inf
 
     # ---------------------------------------------------------------- input
@@ -134,7 +134,7 @@ class TripAccumulator:
         if buf.shape[1] > 2 * h:
             self._block(buf, final=True)
         self._close_event()
-        ev = np.array(self.events, dtype=float).reshape(-1, 3)
+        ev = np.concatenate(self.events) if self.events else np.empty((0, 3))
         return TripSummary(self.key, self.vec, ev, self.dt)
 
     def _take(self) -> np.ndarray:
@@ -162,103 +162,129 @@ class TripAccumulator:
     def _block(self, X: np.ndarray, final: bool = False) -> None:
         """Statistics of the centre samples ``X[:, h:-h]`` (the edges are context only)."""
         p, L, h, dt = self.p, self.layout, self.h, self.dt
-        t, v, d, a = X
         n = X.shape[1] - 2 * h
-        fin = np.isfinite(X).all(axis=0)
+        t = X[0]
+        # a sample counts when all four channels are finite (a sum is finite only then)
+        fin = np.isfinite(X[0] + X[1] + X[2] + X[3])
+        clean = bool(fin.all())
+        if not clean:
+            X = np.where(fin, X, 0.0)
+        _, v, d, a = X
         steps = np.diff(t)
-        both = fin[:-1] & fin[1:]
-        bad_order = both & ~(steps > 0)
-        if bad_order.any():
+        gap = p.gap_factor * dt
+        if clean:
+            lo, hi = steps.min(), steps.max()  # two passes instead of four comparisons
+            bad_order = steps <= 0 if lo <= 0 else None
+            broken = steps > gap if hi > gap else None
+        else:
+            both = fin[:-1] & fin[1:]
+            bad_order = both & ~(steps > 0)
+            # a pair of neighbours breaks a derivative window if either is missing or a gap lies between
+            broken = (steps > gap) | ~both
+        if bad_order is not None and bad_order.any():
             j = int(np.argmax(bad_order))
             raise TripError(f"time does not increase at t = {t[j]:.6g} s")
-        # a pair of neighbours breaks a derivative window if either is missing or a gap lies between
-        broken = ~both | (steps > p.gap_factor * dt)
-        cb = np.concatenate(([0], np.cumsum(broken)))
-        deriv_ok = (cb[2 * h : 2 * h + n] - cb[:n]) == 0
+        m = n - 1 if final else n  # pairs starting in this block (not the one into the end padding)
+        if broken is not None and broken.any():
+            starts = broken[h - 1 : h - 1 + m] & fin[h - 1 : h - 1 + m]
+            self.vec[L["gaps"]] += np.count_nonzero(starts)
+            cb = np.concatenate(([0], np.cumsum(broken)))
+            deriv_ok = (cb[2 * h : 2 * h + n] - cb[:n]) == 0
+        else:
+            deriv_ok = None
         c = slice(h, h + n)
-        vc, ac, fc = v[c], a[c], fin[c]
-        # gaps and NaN runs that start in this block, each counted once (not the end of the trip)
-        m = n - 1 if final else n
-        self.vec[L["gaps"]] += np.count_nonzero(broken[h - 1 : h - 1 + m] & fin[h - 1 : h - 1 + m])
-        self.vec[L["samples"]] += n
-        w = np.where(fc, vc, 0.0) * dt  # distance each sample covers [m]
-        used = fc & (vc >= p.min_speed)
+        vc, fc = v[c], fin[c]
+        used = vc >= p.min_speed
+        if not clean:
+            used &= fc
+        w = vc * dt  # distance each sample covers [m] (0 where a channel is missing)
         wu = np.where(used, w, 0.0)
-        abs_a = np.abs(np.where(fc, ac, 0.0))
+        abs_a = np.abs(a[c])
         self.vec[L.a_hist] += np.bincount(p.lateral_bins.index(abs_a), weights=wu, minlength=L.na)
 
-        x_d = np.where(fin, d, 0.0)
-        x_a = np.where(fin, a, 0.0)
-        omega = savgol_derivative(x_d, dt, self.coef)
-        jerk = savgol_derivative(x_a, dt, self.coef)
-        r_ok = used & deriv_ok
-        wr = np.where(r_ok, w, 0.0)
-        abs_r = np.abs(np.where(r_ok, omega, 0.0))
+        omega = savgol_derivative(d, dt, self.coef)
+        abs_r = np.abs(omega)
+        if deriv_ok is None:
+            r_ok, wr = used, wu
+        else:
+            r_ok = used & deriv_ok
+            wr = np.where(r_ok, w, 0.0)
         self.vec[L.r_hist] += np.bincount(p.steering_bins.index(abs_r), weights=wr, minlength=L.nr)
 
+        # weighted sums by einsum's own loops rather than ``@``: a BLAS dot product may wake its
+        # thread pool for every block, which costs more than the sum itself on a busy machine
         v_ = self.vec
-        v_[L["a_w"]] += wu.sum()
-        v_[L["a_w1"]] += wu @ abs_a
-        v_[L["a_w2"]] += wu @ (abs_a * abs_a)
-        v_[L["r_w"]] += wr.sum()
-        v_[L["r_w1"]] += wr @ abs_r
-        v_[L["r_w2"]] += wr @ (abs_r * abs_r)
-        v_[L["finite"]] += np.count_nonzero(fc)
-        v_[L["used"]] += np.count_nonzero(used)
+        dot = np.einsum
+        n_fin = n if clean else int(np.count_nonzero(fc))
+        n_used = int(np.count_nonzero(used))
+        sum_wu = wu.sum()
+        v_[L["a_w"]] += sum_wu
+        v_[L["a_w1"]] += dot("i,i->", wu, abs_a)
+        v_[L["a_w2"]] += dot("i,i,i->", wu, abs_a, abs_a)
+        v_[L["r_w"]] += wu.sum() if wr is wu else wr.sum()
+        v_[L["r_w1"]] += dot("i,i->", wr, abs_r)
+        v_[L["r_w2"]] += dot("i,i,i->", wr, abs_r, abs_r)
+        v_[L["samples"]] += n
+        v_[L["finite"]] += n_fin
+        v_[L["used"]] += n_used
         v_[L["distance"]] += w.sum()
-        v_[L["duration"]] += np.count_nonzero(fc) * dt
-        v_[L["distance_used"]] += wu.sum()
-        v_[L["duration_used"]] += np.count_nonzero(used) * dt
-        if used.any():
-            v_[L["a_max"]] = max(v_[L["a_max"]], float(abs_a[used].max()))
-        if r_ok.any():
-            v_[L["r_max"]] = max(v_[L["r_max"]], float(abs_r[r_ok].max()))
-        self._events(abs_r, np.abs(jerk), vc, r_ok)
+        v_[L["duration"]] += n_fin * dt
+        v_[L["distance_used"]] += sum_wu
+        v_[L["duration_used"]] += n_used * dt
+        if n_used:
+            v_[L["a_max"]] = max(v_[L["a_max"]], float((abs_a * used).max()))
+            v_[L["r_max"]] = max(v_[L["r_max"]], float((abs_r * r_ok).max()))
+        self._events(abs_r, a, vc, r_ok)
 
-    def _events(self, x: np.ndarray, y: np.ndarray, v: np.ndarray, ok: np.ndarray) -> None:
+    def _events(self, x: np.ndarray, a: np.ndarray, v: np.ndarray, ok: np.ndarray) -> None:
         """Steering events: maximal runs with |omega| >= threshold, speed in the event band and a
-        valid derivative; each gives (peak |omega|, peak |jerk| over the run, speed at the peak)."""
+        valid derivative; each gives (peak |omega|, peak |jerk| over the run, mean speed).
+
+        ``a`` is the block's lateral acceleration with its context; the jerk is only computed
+        at the event samples."""
         lo, hi = self.p.event_speed
         m = ok & (x >= self.p.event_threshold) & (v >= lo) & (v <= hi)
         if not m.any():
             self._close_event()
             return
+        idx = np.flatnonzero(m)
+        y = np.zeros_like(x)
+        y[idx] = np.abs(savgol_at(a, self.dt, self.coef, idx))
         edges = np.diff(np.concatenate(([0], m.view(np.int8), [0])))
         starts = np.flatnonzero(edges == 1)
         ends = np.flatnonzero(edges == -1)
         xm = np.where(m, x, 0.0)
-        ym = np.where(m, y, 0.0)
         px = np.maximum.reduceat(xm, starts)
-        py = np.maximum.reduceat(ym, starts)
-        # speed at each run's steering-rate peak
-        arg = np.array([s + int(np.argmax(xm[s:e])) for s, e in zip(starts, ends)])
-        pv = v[arg]
-        runs = [[float(px[k]), float(py[k]), float(pv[k])] for k in range(len(starts))]
+        py = np.maximum.reduceat(y, starts)
+        sv = np.add.reduceat(np.where(m, v, 0.0), starts)  # speed sums over each run
+        ns = (ends - starts).astype(float)
+        runs = np.column_stack([px, py, sv, ns])  # [peak x, peak y, speed sum, samples]
         if self.open_event is not None:
             if starts[0] == 0:  # the open event goes on into this block
-                first = runs[0]
-                prev = self.open_event
-                runs[0] = [max(prev[0], first[0]), max(prev[1], first[1]), prev[2] if prev[0] >= first[0] else first[2]]
+                o = self.open_event
+                runs[0] = [max(o[0], runs[0, 0]), max(o[1], runs[0, 1]), o[2] + runs[0, 2], o[3] + runs[0, 3]]
             else:
                 self._close_event()
         self.open_event = None
         if ends[-1] == len(m):  # the last run may go on into the next block
-            self.open_event = runs.pop()
-        for r in runs:
-            self._record(r)
+            self.open_event = runs[-1].tolist()
+            runs = runs[:-1]
+        self._record(runs)
 
     def _close_event(self) -> None:
         if self.open_event is not None:
-            self._record(self.open_event)
+            self._record(np.array([self.open_event]))
             self.open_event = None
 
-    def _record(self, r: list[float]) -> None:
-        x, y, _ = r
+    def _record(self, runs: np.ndarray) -> None:
+        if runs.shape[0] == 0:
+            return
+        x, y = runs[:, 0], runs[:, 1]
         L, v_ = self.layout, self.vec
-        v_[L["ev_n"]] += 1
-        v_[L["ev_x"]] += x
-        v_[L["ev_y"]] += y
-        v_[L["ev_xx"]] += x * x
-        v_[L["ev_xy"]] += x * y
-        v_[L["ev_yy"]] += y * y
-        self.events.append(tuple(r))
+        v_[L["ev_n"]] += runs.shape[0]
+        v_[L["ev_x"]] += x.sum()
+        v_[L["ev_y"]] += y.sum()
+        v_[L["ev_xx"]] += (x * x).sum()
+        v_[L["ev_xy"]] += (x * y).sum()
+        v_[L["ev_yy"]] += (y * y).sum()
+        self.events.append(np.column_stack([x, y, runs[:, 2] / runs[:, 3]]))
