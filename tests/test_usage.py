@@ -15,8 +15,9 @@ import pytest
 pa = pytest.importorskip("pyarrow")
 pq = pytest.importorskip("pyarrow.parquet")
 
+from asc_sizing.constants import RAD_PER_DEG  # noqa: E402
 from asc_sizing.spec.loader import load_config  # noqa: E402
-from asc_sizing.usage.params import DEG, KMH, UsageParams  # noqa: E402
+from asc_sizing.usage.params import KMH, UsageParams  # noqa: E402
 from asc_sizing.usage.run import partitions, run_dask, summarise_partition  # noqa: E402
 from asc_sizing.usage.sg import derivative_coefficients, savgol_derivative  # noqa: E402
 from asc_sizing.usage.sources import discover  # noqa: E402
@@ -50,7 +51,7 @@ def test_sg_derivative_against_analytic():
     # a 1 Hz steering sine (amplitude 30 deg: peak rate 188 deg/s): the degree-3 fit over
     # 0.26 s misses the slope by the window's truncation error, which for a sine is
     # (w h dt)^4 / 120 * (some O(1) factor); here below 0.2 % of the amplitude of the rate
-    w, A = 2 * math.pi, 30 * DEG
+    w, A = 2 * math.pi, 30 * RAD_PER_DEG
     x = A * np.sin(w * t)
     d = savgol_derivative(x, dt, c)
     exact = (A * w * np.cos(w * t))[h:-h]
@@ -108,7 +109,7 @@ def test_jerk_relation_exact_line():
     res = merge([acc.finish()], PARAMS)
     j = res.jerk_relation
     assert j.events >= 18
-    assert j.slope == pytest.approx(c * DEG, rel=1e-9)  # per deg/s
+    assert j.slope == pytest.approx(c * RAD_PER_DEG, rel=1e-9)  # per deg/s
     assert j.intercept == pytest.approx(0.0, abs=1e-9)
 
 
@@ -194,7 +195,7 @@ def test_estimates_against_generator_truth(fleet):
         _, keep = logged(trip, plan, s)
         m = keep & (s["v"] >= PARAMS.min_speed)
         a_all.append(np.abs(s["ay"][m]))
-        r_all.append(np.abs(s["omega"][m]) / DEG)
+        r_all.append(np.abs(s["omega"][m]) / RAD_PER_DEG)
         w_all.append(s["v"][m])  # equal time steps: distance weight proportional to speed
     a, r, w = (np.concatenate(x) for x in (a_all, r_all, w_all))
     for key, q in (("p50", 50), ("p90", 90), ("p97_7", 97.7), ("p99", 99)):

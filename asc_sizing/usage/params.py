@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-KMH = 1 / 3.6  # m/s per km/h
-DEG = math.pi / 180  # rad per deg
+from asc_sizing.constants import RAD_PER_DEG
 
-G0_PER = 9.80665  # standard gravity [m/s^2]; g0/s = G0_PER m/s^3
+KMH = 1 / 3.6  # m/s per km/h
 
 QUANTILES = (50.0, 90.0, 97.7, 99.0, 99.9)
 """Reported quantiles [%]; 97.7 is the one-sided "2 sigma" level of a normal distribution."""
@@ -47,10 +45,10 @@ class UsageParams:
     sg_window: float = 0.25  # [s] Savitzky-Golay window (rounded to an odd sample count)
     sg_order: int = 3  # [-] polynomial degree of the Savitzky-Golay fit
     gap_factor: float = 1.5  # [-] a time step above gap_factor * nominal step is a gap
-    event_threshold: float = 20 * DEG  # [rad/s] |steering rate| that starts and ends an event
+    event_threshold: float = 20 * RAD_PER_DEG  # [rad/s] |steering rate| that starts and ends an event
     event_speed: tuple[float, float] = (40 * KMH, 100 * KMH)  # [m/s] speed band of events (Fig. 10)
     lateral_bins: Bins = field(default_factory=lambda: Bins(0.05, 300))  # [m/s^2] 0..15
-    steering_bins: Bins = field(default_factory=lambda: Bins(2 * DEG, 750))  # [rad/s] 0..1500 deg/s
+    steering_bins: Bins = field(default_factory=lambda: Bins(2 * RAD_PER_DEG, 750))  # [rad/s] 0..1500 deg/s
     chunk: int = 16384  # [samples] fixed block length from the start of each trip (fits in cache)
     bootstrap: int = 1000  # [-] bootstrap resamples over trips
     seed: int = 0  # [-] seed of the bootstrap
@@ -64,13 +62,13 @@ class UsageParams:
             "savitzky_golay": {"window_s": self.sg_window, "order": self.sg_order},
             "gap_factor": self.gap_factor,
             "event": {
-                "threshold_deg_s": round(self.event_threshold / DEG, 9),
+                "threshold_deg_s": round(self.event_threshold / RAD_PER_DEG, 9),
                 "speed_kmh": [round(v / KMH, 9) for v in self.event_speed],
             },
             "bins": {
                 "lateral_acceleration_m_s2": {"width": self.lateral_bins.width, "count": self.lateral_bins.count},
                 "steering_rate_deg_s": {
-                    "width": round(self.steering_bins.width / DEG, 9),
+                    "width": round(self.steering_bins.width / RAD_PER_DEG, 9),
                     "count": self.steering_bins.count,
                 },
             },

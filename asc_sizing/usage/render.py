@@ -6,7 +6,8 @@ from __future__ import annotations
 import json
 import math
 
-from asc_sizing.usage.params import G0_PER, quantile_key
+from asc_sizing.constants import G0
+from asc_sizing.usage.params import quantile_key
 from asc_sizing.usage.stats import Distribution, UsageResult
 
 
@@ -89,7 +90,7 @@ def targets_yaml(r: UsageResult) -> str:
             "  jerk_relation:   # Fig. 10: fitted line at the design steering rate",
             f"    steering_rate: {t['jerk_relation']['steering_rate']}",
             f"    jerk: {t['jerk_relation']['jerk']}"
-            f"   # = {j.at_design_steering_rate / G0_PER:.4g} g0/s; 95 % CI {jl:.4g}-{jh:.4g} m/s^3",
+            f"   # = {j.at_design_steering_rate / G0:.4g} g0/s; 95 % CI {jl:.4g}-{jh:.4g} m/s^3",
         ]
     else:
         lines.append("  # jerk_relation: not derived (too few steering events in the logs)")
@@ -136,7 +137,7 @@ def to_dict(r: UsageResult) -> dict:
             "at_design_steering_rate": _num(j.at_design_steering_rate),
             "at_design_ci95": _pair(j.at_design_ci95),
             "at_design_se": _num(j.at_design_se),
-            "at_design_g0_per_s": _num(j.at_design_steering_rate / G0_PER),
+            "at_design_g0_per_s": _num(j.at_design_steering_rate / G0),
         },
         "targets": targets_data(r),
         "method": r.params.describe(),
@@ -167,7 +168,7 @@ def _overview(r: UsageResult) -> list[str]:
         f"jerk relation (Fig. 10, {j.events} steering events): jerk = {j.intercept:.3g} m/s^3 + "
         f"{j.slope:.4g} m/s^3 per deg/s x steering rate",
         f"  at the design steering rate {j.design_steering_rate:.4g} deg/s: {j.at_design_steering_rate:.4g} m/s^3 "
-        f"({j.at_design_steering_rate / G0_PER:.3g} g0/s), 95 % CI {lo:.4g}-{hi:.4g}",
+        f"({j.at_design_steering_rate / G0:.3g} g0/s), 95 % CI {lo:.4g}-{hi:.4g}",
     ]
 
 

@@ -70,13 +70,17 @@ def run_dask(
     progress: Progress | None = None,
     per_worker: int = 4,
     processes: bool = True,
+    client=None,
 ) -> list[TripSummary]:
-    """Summaries on Dask: a local cluster of ``workers`` processes, or the scheduler at ``scheduler``.
+    """Summaries on Dask: a local cluster of ``workers`` processes, the scheduler at
+    ``scheduler``, or an existing ``distributed.Client`` (left open).
 
     Trips are split into ``per_worker`` partitions per worker thread; results are collected as
     they finish."""
+    if client is not None:
+        return _map_partitions(client, sources, params, mapping, progress, per_worker)
     try:
-        from distributed import Client, LocalCluster, as_completed
+        from distributed import Client, LocalCluster
     except ImportError:
         where = "--scheduler" if scheduler else "--workers"
         raise InputError([Problem(where, None, None, "", "needs Dask: pip install 'asc-sizing[fleet]'")]) from None
@@ -96,20 +100,26 @@ def run_dask(
         )
         client = Client(cluster)
     try:
-        threads = sum(client.nthreads().values()) or 1
-        parts = partitions(list(sources), threads * per_worker)
-        futures = client.map(summarise_partition, parts, params=params, mapping=mapping, pure=False)
-        out: list[TripSummary] = []
-        for fut in as_completed(futures):
-            got = fut.result()
-            out.extend(got)
-            if progress:
-                progress(len(got))
-        return out
+        return _map_partitions(client, sources, params, mapping, progress, per_worker)
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
+
+
+def _map_partitions(client, sources, params, mapping, progress, per_worker) -> list[TripSummary]:
+    from distributed import as_completed
+
+    threads = sum(client.nthreads().values()) or 1
+    parts = partitions(list(sources), threads * per_worker)
+    futures = client.map(summarise_partition, parts, params=params, mapping=mapping, pure=False)
+    out: list[TripSummary] = []
+    for fut in as_completed(futures):
+        got = fut.result()
+        out.extend(got)
+        if progress:
+            progress(len(got))
+    return out
 
 
 def dask_available() -> bool:

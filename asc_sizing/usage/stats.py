@@ -7,8 +7,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from asc_sizing.constants import RAD_PER_DEG
 from asc_sizing.spec.loader import InputError, Problem
-from asc_sizing.usage.params import DEG, QUANTILES, UsageParams, quantile_key
+from asc_sizing.usage.params import QUANTILES, UsageParams, quantile_key
 from asc_sizing.usage.trip import Layout, TripSummary
 
 
@@ -216,7 +217,7 @@ def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: s
         L.r_hist,
         (L["r_w"], L["r_w1"], L["r_w2"]),
         params.steering_bins.width,
-        DEG,
+        RAD_PER_DEG,
         "deg/s",
         qs,
         float(M[:, L["r_max"]].max()),
@@ -230,7 +231,7 @@ def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: s
     slope, icpt, s2, cxx = line_fit(*(total[i] for i in ev))
     slope_b, icpt_b, _, _ = line_fit(*(boot[:, i] for i in ev))
     n_ev = int(total[L["ev_n"]])
-    x0 = design * DEG  # rad/s
+    x0 = design * RAD_PER_DEG  # rad/s
     at = float(icpt + slope * x0)
     at_b = icpt_b + slope_b * design_boot
     xbar = total[L["ev_x"]] / max(n_ev, 1)
@@ -239,7 +240,7 @@ def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: s
     se_at = float(np.sqrt(s2 * (1.0 / n_ev + (x0 - xbar) ** 2 / cxx))) if n_ev >= 3 and cxx > 0 else float("nan")
     events = [s.events for s in kept if s.events.size]
     pts = np.concatenate(events) if events else np.empty((0, 3))
-    pts = pts * np.array([1 / DEG, 1.0, 3.6])
+    pts = pts * np.array([1 / RAD_PER_DEG, 1.0, 3.6])
 
     def ci(a):
         a = a[np.isfinite(a)]
@@ -247,11 +248,11 @@ def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: s
 
     jerk = JerkFit(
         events=n_ev,
-        slope=float(slope) * DEG,
+        slope=float(slope) * RAD_PER_DEG,
         intercept=float(icpt),
-        slope_se=se_slope * DEG,
+        slope_se=se_slope * RAD_PER_DEG,
         intercept_se=se_icpt,
-        slope_ci95=tuple(v * DEG for v in ci(slope_b)),
+        slope_ci95=tuple(v * RAD_PER_DEG for v in ci(slope_b)),
         intercept_ci95=ci(icpt_b),
         residual_sd=float(np.sqrt(s2)) if np.isfinite(s2) else float("nan"),
         design_steering_rate=design,

@@ -20,7 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from asc_sizing.usage.params import DEG, KMH
+from asc_sizing.constants import RAD_PER_DEG
+from asc_sizing.usage.params import KMH
 
 
 @dataclass(frozen=True)
@@ -218,7 +219,7 @@ def trip_signals(plan: TripPlan, fleet: FleetPlan) -> dict[str, np.ndarray]:
     # extra steering: parking manoeuvres while the ramp is low, evasive lane-change pulses
     extra = np.zeros_like(t)
     d_extra = np.zeros_like(t)
-    park_amp, park_T = 400 * DEG, 10.0
+    park_amp, park_T = 400 * RAD_PER_DEG, 10.0
     q = (1 - R) ** 4
     dq = -4 * (1 - R) ** 3 * dR
     sp = np.sin(2 * math.pi * t / park_T)
@@ -227,7 +228,7 @@ def trip_signals(plan: TripPlan, fleet: FleetPlan) -> dict[str, np.ndarray]:
     n_lc = rng.poisson(rc.lane_changes_per_hour * T / 3600.0)
     for _ in range(n_lc):
         Tp = rng.uniform(1.0, 2.5)
-        A = rng.uniform(20, 80) * DEG * rng.choice([-1.0, 1.0])
+        A = rng.uniform(20, 80) * RAD_PER_DEG * rng.choice([-1.0, 1.0])
         t0 = rng.uniform(Tr, max(Tr, T - Tr - Tp))
         i0, i1 = np.searchsorted(t, [t0, t0 + Tp])
         tau = t[i0:i1] - t0
@@ -254,7 +255,7 @@ def logged(plan: TripPlan, fleet: FleetPlan, truth: dict[str, np.ndarray] | None
     sen = fleet.sensors
     rng = np.random.default_rng([*plan.seed, 1])
     t, n = truth["t"], truth["t"].size
-    steer = truth["delta"] / DEG + rng.normal(0, sen.steering_noise, n)
+    steer = truth["delta"] / RAD_PER_DEG + rng.normal(0, sen.steering_noise, n)
     steer = np.round(steer / sen.steering_resolution) * sen.steering_resolution
     ay = truth["ay"] + rng.normal(0, sen.lateral_noise, n)
     speed = np.maximum(truth["v"] / KMH + rng.normal(0, sen.speed_noise, n), 0.0)
