@@ -50,15 +50,16 @@ def fleet(directory: Path, samples: float) -> Path:
     return directory
 
 
-def read_only(sources) -> int:
+def read_only(sources, threads: bool = False) -> int:
+    """Read the four columns of every trip with pyarrow into numpy arrays (nothing else)."""
     import pyarrow.parquet as pq
 
     n = 0
     for s in sources:
         for f in s.files:
             pf = pq.ParquetFile(f)
-            cols = [c for c in pf.schema_arrow.names][:4]
-            for b in pf.iter_batches(batch_size=65536, columns=cols, use_threads=False):
+            cols = list(pf.schema_arrow.names)[:4]
+            for b in pf.iter_batches(batch_size=65536, columns=cols, use_threads=threads):
                 for i in range(4):
                     b.column(i).to_numpy()
                 n += b.num_rows
@@ -74,24 +75,40 @@ def timed(fn):
 def throughput(directory: Path, repeat: int) -> None:
     sources = discover([directory])
     params = UsageParams()
-    best = {"read": [1e9, 1e9], "summaries": [1e9, 1e9], "merge": [1e9, 1e9]}
+    names = ("read, 1 thread", "read, pyarrow threads", "summaries, 1 thread", "summaries, 2 threads", "merge")
+    best = {k: [1e9, 1e9] for k in names}
     n = 0
     for _ in range(repeat):
-        n, w, c = timed(lambda: read_only(sources))
-        best["read"] = [min(best["read"][0], w), min(best["read"][1], c)]
-        summ, w, c = timed(lambda: run_local(sources, params))
-        best["summaries"] = [min(best["summaries"][0], w), min(best["summaries"][1], c)]
+        for name, fn in (
+            ("read, 1 thread", lambda: read_only(sources)),
+            ("read, pyarrow threads", lambda: read_only(sources, threads=True)),
+            ("summaries, 1 thread", lambda: run_local(sources, params, threads=1)),
+            ("summaries, 2 threads", lambda: run_local(sources, params, threads=2)),
+        ):
+            out, w, c = timed(fn)
+            best[name] = [min(best[name][0], w), min(best[name][1], c)]
+            if name.startswith("read"):
+                n = out
+            else:
+                summ = out
         _, w, c = timed(lambda s=summ: merge(s, params))
         best["merge"] = [min(best["merge"][0], w), min(best["merge"][1], c)]
-    whole = [best["summaries"][i] + best["merge"][i] for i in range(2)]
     print(f"  {n:,} samples in {len(sources)} trips; best of {repeat}")
     print("  | pass | wall [s] | samples/s (wall) | CPU [s] | samples/s (CPU) |")
-    for name, (w, c) in [*best.items(), ("statistics (summaries + merge)", whole)]:
+    for name in names:
+        w, c = best[name]
         print(f"  | {name} | {w:.2f} | {n / w / 1e6:.2f} M | {c:.2f} | {n / c / 1e6:.2f} M |")
-    print(
-        f"  statistics / read throughput: {best['read'][0] / whole[0]:.2f} (wall), "
-        f"{best['read'][1] / whole[1]:.2f} (CPU); target >= 0.6"
-    )
+    m = best["merge"]
+    for label, s, r in (
+        ("1 thread vs 1-thread read", "summaries, 1 thread", "read, 1 thread"),
+        ("2 threads vs pyarrow-threaded read", "summaries, 2 threads", "read, pyarrow threads"),
+    ):
+        w = best[s][0] + m[0]
+        c = best[s][1] + m[1]
+        print(
+            f"  statistics (summaries + merge), {label}: {best[r][0] / w:.2f} of the read throughput (wall), "
+            f"{best[r][1] / c:.2f} (CPU); target >= 0.6"
+        )
 
 
 def memory(directory: Path) -> None:
@@ -121,9 +138,12 @@ def dask(directory: Path, repeat: int) -> None:
     params = UsageParams()
     best = {}
     for workers in (1, 2):
-        with LocalCluster(
-            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
-        ) as cluster, Client(cluster) as client:
+        with (
+            LocalCluster(
+                n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
+            ) as cluster,
+            Client(cluster) as client,
+        ):
             run_dask(sources[:4], params, client=client)  # warm the workers (imports)
             times = []
             for _ in range(repeat):

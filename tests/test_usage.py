@@ -246,8 +246,10 @@ def test_bad_logs(tmp_path, run_cli):
 def test_cli_json_and_targets_overlay(fleet, tmp_path, run_cli):
     out, _ = fleet
     frag = tmp_path / "targets.yaml"
-    r = run_cli(["usage", out, "-f", "json", "--bootstrap", "20", "-t", frag])
+    figs = tmp_path / "figs"
+    r = run_cli(["usage", out, "-f", "json", "--bootstrap", "20", "-t", frag, "--figures", figs])
     assert r.exit_code == 0, r.output
+    assert sorted(p.name for p in figs.iterdir()) == ["fig10.png", "fig5.png", "fig9.png"]
     d = json.loads(r.stdout)
     for k in ("trips", "samples", "distance", "duration", "lateral_acceleration", "steering_rate", "targets"):
         assert k in d

@@ -67,6 +67,9 @@ def run(
     window: float = typer.Option(0.25, "--window", help="Savitzky-Golay window of the derivatives [s]."),
     workers: int = typer.Option(None, "--workers", help="Run on a local Dask cluster of N worker processes."),
     scheduler: str = typer.Option(None, "--scheduler", help="Run on an existing Dask cluster (tcp://HOST:PORT)."),
+    threads: int = typer.Option(
+        None, "--threads", help="In-process: trips summarised at a time [default: 2 on two cores or more]."
+    ),
     fmt: UsageFormat = typer.Option(UsageFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     targets_out: Path = typer.Option(
@@ -97,6 +100,8 @@ def run(
         usage_error("give --workers or --scheduler, not both")
     if workers is not None and workers < 1:
         usage_error("--workers must be at least 1")
+    if threads is not None and threads < 1:
+        usage_error("--threads must be at least 1")
     for name, q in (("--normal-use-quantile", normal_use_quantile), ("--design-quantile", design_quantile)):
         if not 0 < q < 100:
             usage_error(f"{name} must lie between 0 and 100, got {q}")
@@ -114,7 +119,7 @@ def run(
     try:
         sources = discover(logs)
         check_source(sources[0], mapping)
-        summaries = run_summaries(sources, params, mapping, workers=workers, scheduler=scheduler)
+        summaries = run_summaries(sources, params, mapping, workers=workers, scheduler=scheduler, threads=threads)
         result = merge(
             summaries,
             params,
@@ -122,12 +127,12 @@ def run(
             tool=f"asc-sizing {__version__}",
             date=_data_date(sources),
         )
+        if figures is not None:
+            from asc_sizing.usage.figures import draw_all
+
+            draw_all(result, figures)
     except InputError as err:
         input_error(err)
-    if figures is not None:
-        from asc_sizing.usage.figures import draw_all
-
-        draw_all(result, figures)
     if targets_out is not None:
         from asc_sizing.usage.render import targets_yaml
 

@@ -7,6 +7,7 @@ nor the order in which partitions finish changes the result.
 
 from __future__ import annotations
 
+import os
 import sys
 from collections.abc import Callable
 
@@ -51,14 +52,33 @@ def partitions(sources: list[TripSource], count: int) -> list[list[TripSource]]:
 Progress = Callable[[int], None]
 
 
-def run_local(sources, params: UsageParams, mapping=None, progress: Progress | None = None) -> list[TripSummary]:
-    """Summaries in this process, one trip after the other (memory: one block per trip)."""
-    out = []
-    for s in sources:
-        out.append(summarise_trip(s, params, mapping))
-        if progress:
-            progress(1)
-    return out
+def default_threads() -> int:
+    """Threads of the in-process run: two where the machine has two cores or more."""
+    return 2 if (os.cpu_count() or 1) >= 2 else 1
+
+
+def run_local(
+    sources, params: UsageParams, mapping=None, progress: Progress | None = None, threads: int = 1
+) -> list[TripSummary]:
+    """Summaries in this process. With ``threads > 1`` that many trips are summarised at a time
+    (pyarrow's decoding and numpy's array loops release the GIL); memory: one block per trip in
+    flight. The result does not depend on ``threads`` (the merge sorts by trip)."""
+    if threads <= 1:
+        out = []
+        for s in sources:
+            out.append(summarise_trip(s, params, mapping))
+            if progress:
+                progress(1)
+        return out
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        out = []
+        for summary in pool.map(lambda s: summarise_trip(s, params, mapping), sources):
+            out.append(summary)
+            if progress:
+                progress(1)
+        return out
 
 
 def run_dask(
@@ -130,9 +150,12 @@ def dask_available() -> bool:
     return True
 
 
-def run(sources, params, mapping=None, workers=None, scheduler=None, show_progress=None) -> list[TripSummary]:
-    """In-process by default; on Dask with ``workers`` or ``scheduler``. A progress bar is drawn
-    on stderr when it is a terminal (``show_progress=None``)."""
+def run(
+    sources, params, mapping=None, workers=None, scheduler=None, show_progress=None, threads=None
+) -> list[TripSummary]:
+    """In-process by default (``threads``: trips at a time, default :func:`default_threads`); on
+    Dask with ``workers`` or ``scheduler``. A progress bar is drawn on stderr when it is a
+    terminal (``show_progress=None``)."""
     if show_progress is None:
         show_progress = sys.stderr.isatty()
     bar = None
@@ -150,7 +173,8 @@ def run(sources, params, mapping=None, workers=None, scheduler=None, show_progre
     try:
         if workers or scheduler:
             return run_dask(sources, params, mapping, workers=workers, scheduler=scheduler, progress=tick)
-        return run_local(sources, params, mapping, progress=tick)
+        n = default_threads() if threads is None else threads
+        return run_local(sources, params, mapping, progress=tick, threads=n)
     finally:
         if bar is not None:
             bar.stop()
