@@ -15,6 +15,7 @@ The machine is shared: the figures are minima over repeats, and say so.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import subprocess
@@ -33,6 +34,7 @@ from asc_sizing.usage.stats import merge  # noqa: E402
 from asc_sizing.usage.synth import Sensors, VehicleModel, plan_fleet, write_fleet  # noqa: E402
 
 RATE = 50.0
+print = functools.partial(print, flush=True)  # noqa: A001 (progress lines of a long run)
 
 
 def fleet(directory: Path, samples: float) -> Path:
@@ -137,6 +139,9 @@ def dask(directory: Path, repeat: int) -> None:
     sources = discover([directory])
     params = UsageParams()
     best = {}
+    import dask
+
+    dask.config.set({"distributed.worker.profile.enabled": False})
     for workers in (1, 2):
         with (
             LocalCluster(

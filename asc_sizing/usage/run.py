@@ -100,6 +100,7 @@ def run_dask(
     if client is not None:
         return _map_partitions(client, sources, params, mapping, progress, per_worker)
     try:
+        import dask
         from distributed import Client, LocalCluster
     except ImportError:
         where = "--scheduler" if scheduler else "--workers"
@@ -111,6 +112,8 @@ def run_dask(
         except (OSError, TimeoutError) as exc:
             raise InputError([Problem(scheduler, None, None, "", f"cannot reach the Dask scheduler: {exc}")]) from None
     else:
+        # the workers' statistical profiler samples every thread's stack; it costs CPU and the GIL
+        dask.config.set({"distributed.worker.profile.enabled": False})
         cluster = LocalCluster(
             n_workers=workers,
             threads_per_worker=1,
