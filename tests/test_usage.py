@@ -266,6 +266,11 @@ def test_cli_json_and_targets_overlay(fleet, tmp_path, run_cli):
     jerk = float(d["targets"]["targets"]["jerk_relation"]["jerk"].split()[0])
     assert f"{jerk:.5g} m/s^3" in text
     assert str(frag) in s.stdout
+    # asc diff shows how the sheet moves when the fleet's targets replace the spec's
+    g = run_cli(["diff", "configs/reference.yaml", "configs/reference.yaml", "--new-targets", frag, "-f", "json"])
+    assert g.exit_code in (0, 1), g.output
+    changed = {(c["actuator"], c["id"]) for c in json.loads(g.stdout)["requirements"] if c["changed"]}
+    assert ("rear", "torque_rate") in changed
     # a bad value in the fragment is reported at the fragment's line and column
     bad = tmp_path / "bad.yaml"
     bad.write_text("targets:\n  design_steering_rate: -3 deg/s\n")

@@ -28,6 +28,12 @@ def diff(
     strict: bool = typer.Option(
         False, "--strict", help="Warnings fail the new spec; a tightened requirement needs evidence."
     ),
+    base_targets: str = typer.Option(
+        None, "--base-targets", help="Targets fragment (file or REV:path) laid over the old spec."
+    ),
+    new_targets: str = typer.Option(
+        None, "--new-targets", help="Targets fragment (file or REV:path) laid over the new spec."
+    ),
 ) -> None:
     """List requirement changes between two specs and gate them (exit 0 pass, 1 fail, 2 bad input).
 
@@ -39,7 +45,7 @@ def diff(
 
     try:
         data = load_bench(bench) if bench else None
-        report = run_diff(base, new, data, strict=strict)
+        report = run_diff(base, new, data, strict=strict, targets=(base_targets, new_targets))
     except InputError as err:
         input_error(err)
     emit("diff", report, fmt, output)

@@ -307,18 +307,26 @@ def compare(base: Sheet, new: Sheet, measurements=None, bench_files=(), strict: 
     )
 
 
-def run_diff(base_arg: str, new_arg: str, bench=None, strict: bool = False, cwd=None) -> DiffReport:
+def run_diff(
+    base_arg: str, new_arg: str, bench=None, strict: bool = False, cwd=None, targets=(None, None)
+) -> DiffReport:
     """Load BASE and NEW (paths or ``REV:path``), build both sheets and compare them.
 
-    ``bench`` is a :class:`~asc_sizing.bench.check.BenchData` or None.
+    ``bench`` is a :class:`~asc_sizing.bench.check.BenchData` or None; ``targets`` are the
+    targets fragments (paths or ``REV:path``, or None) laid over BASE and NEW.
     """
     from asc_sizing.sheet.build import build_sheet
+    from asc_sizing.spec.overlay import overlay_targets
 
     problems = []
     loaded = []
-    for arg in (base_arg, new_arg):
+    for arg, fragment in zip((base_arg, new_arg), targets):
         try:
-            loaded.append(load_spec(arg, cwd))
+            spec = load_spec(arg, cwd)
+            if fragment:
+                raw = git_show(fragment, cwd) if is_git_spec(fragment) else None
+                spec = overlay_targets(spec, fragment, raw)
+            loaded.append(spec)
         except InputError as exc:
             problems.extend(exc.problems)
     if problems:

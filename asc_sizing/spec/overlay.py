@@ -23,10 +23,14 @@ from asc_sizing.spec.loader import (
 FRAGMENT_KEYS = ("targets", "provenance")
 
 
-def read_fragment(path: str | Path) -> tuple[dict, dict, bytes]:
-    """Parse and check the shape of a targets fragment: ``(targets, positions, raw bytes)``."""
+def read_fragment(path: str | Path, raw: bytes | None = None) -> tuple[dict, dict, bytes]:
+    """Parse and check the shape of a targets fragment (read from ``path``, or given as ``raw``
+    bytes named ``path``): ``(targets, positions, raw bytes)``."""
     file = str(path)
-    text, raw = read_text(path)
+    if raw is None:
+        text, raw = read_text(path)
+    else:
+        text = decode_utf8(raw, file)
     data, pos = parse_yaml(text, file)
     if not isinstance(data, dict):
         raise InputError([Problem(file, 1, 1, "", "expected a mapping with a 'targets' section")])
@@ -45,20 +49,20 @@ def read_fragment(path: str | Path) -> tuple[dict, dict, bytes]:
     return data["targets"], pos, raw
 
 
-def load_config_with_targets(spec: str | Path | None, fragment: str | Path):
-    """Load ``spec`` (None: the embedded reference) with the fragment's targets laid over it.
+def overlay_targets(loaded, fragment: str | Path, fragment_raw: bytes | None = None):
+    """Lay a fragment's targets over a loaded spec ``(config, display_path, raw_bytes)`` (as the
+    loader returns it) and validate again.
 
-    Returns ``(config, display_path, raw_bytes)`` like :func:`~asc_sizing.spec.loader.load_config`;
-    the display path names both files and the raw bytes hold both, so the sheet's provenance
-    changes with the fragment.
+    Returns ``(config, display_path, raw_bytes)``; the display path names both files and the raw
+    bytes hold both, so the sheet's provenance changes with the fragment.
     """
     from pydantic import ValidationError
 
     from asc_sizing.spec.models import Config
 
     frag_file = str(fragment)
-    targets, fpos, fraw = read_fragment(fragment)
-    _, spec_file, sraw = load_config(spec)  # the spec must be valid on its own
+    targets, fpos, fraw = read_fragment(fragment, fragment_raw)
+    _, spec_file, sraw = loaded
     data, pos = parse_yaml(decode_utf8(sraw, spec_file), spec_file)
     merged = dict(data.get("targets") or {})
     merged.update(targets)
@@ -79,3 +83,9 @@ def load_config_with_targets(spec: str | Path | None, fragment: str | Path):
             fixed.append(Problem(frag_file, p.line, p.column, p.field, p.message) if from_fragment else p)
         raise InputError(fixed) from None
     return cfg, display, raw
+
+
+def load_config_with_targets(spec: str | Path | None, fragment: str | Path):
+    """Load ``spec`` (None: the embedded reference; it must be valid on its own) with the
+    fragment's targets laid over it: ``(config, display_path, raw_bytes)``."""
+    return overlay_targets(load_config(spec), fragment)
