@@ -227,7 +227,13 @@ def test_bad_logs(tmp_path, run_cli):
     wrong = tmp_path / "wrong.csv"
     wrong.write_text("time [s],speed [m],steering_angle [deg],lateral_acceleration [m/s^2]\n0,1,0,0\n")
     r = run_cli(["usage", wrong])
-    assert r.exit_code == 2 and "speed [m]" in r.stderr and "expected m/s" in r.stderr
+    assert r.exit_code == 2 and f"{wrong}:1:10: speed [m]:" in r.stderr and "expected m/s" in r.stderr
+    # a channel under another name, mapped on the command line
+    renamed = tmp_path / "renamed.csv"
+    renamed.write_text(good.read_text().replace("steering_angle [deg]", "SWA"))
+    r = run_cli(["usage", renamed, "--channel", "steering_angle=SWA [deg]", "-f", "json", "--bootstrap", "20"])
+    assert r.exit_code == 0, r.output
+    assert json.loads(r.stdout)["samples_used"] == 1000
     back = t.copy()
     back[600:] -= 3.0  # time runs backwards: the trip is skipped with a note
     _csv(tmp_path / "back.csv", back, v, 10 * np.sin(t), np.sin(t))

@@ -228,7 +228,19 @@ def _csv_blocks(path: str, mapping):
 
     table = read_table(path, frozenset())
     names = [c.text for c in table.header]
-    cols = resolve_columns(names, path, mapping)
+    try:
+        cols = resolve_columns(names, path, mapping)
+    except InputError as err:  # point at the header cell where there is one
+        cells = {c.text: c for c in table.header}
+        first = table.header[0]
+        raise InputError(
+            [
+                Problem(p.file, cells[p.field].line, cells[p.field].column, p.field, p.message)
+                if p.field in cells
+                else Problem(p.file, first.line, 1, p.field, p.message)
+                for p in err.problems
+            ]
+        ) from None
     index = [names.index(c.name) for c in cols]
     block = np.empty((4, len(table.rows)))
     for r, row in enumerate(table.rows):
