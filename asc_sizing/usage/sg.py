@@ -7,6 +7,8 @@ fixed linear combination of the samples, so the whole derivative is a single cor
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 
@@ -26,6 +28,15 @@ def window_samples(window: float, dt: float) -> int:
     return 2 * h + 1
 
 
+@lru_cache(maxsize=16)
+def _coefficients(n: int, order: int) -> tuple[float, ...]:
+    h = n // 2
+    k = np.arange(-h, h + 1, dtype=float)
+    V = np.vander(k, order + 1, increasing=True)  # columns 1, k, k^2, ...
+    # least squares: p = pinv(V) @ x ; the slope at k = 0 is p[1]
+    return tuple(np.linalg.pinv(V)[1])
+
+
 def derivative_coefficients(n: int, order: int) -> np.ndarray:
     """Weights ``c`` with ``x'(t_i) * dt = sum_k c[k] * x[i - h + k]`` for a window of ``n`` samples.
 
@@ -40,11 +51,7 @@ def derivative_coefficients(n: int, order: int) -> np.ndarray:
     """
     if n % 2 != 1 or n <= order or order < 1:
         raise ValueError(f"need an odd window longer than the polynomial order, got n={n}, order={order}")
-    h = n // 2
-    k = np.arange(-h, h + 1, dtype=float)
-    V = np.vander(k, order + 1, increasing=True)  # columns 1, k, k^2, ...
-    # least squares: p = pinv(V) @ x ; the slope at k = 0 is p[1]
-    return np.linalg.pinv(V)[1]
+    return np.array(_coefficients(n, order))
 
 
 def savgol_derivative(x: np.ndarray, dt: float, coefficients: np.ndarray) -> np.ndarray:
