@@ -244,29 +244,27 @@ class TripAccumulator:
         at the event samples."""
         lo, hi = self.p.event_speed
         m = ok & (x >= self.p.event_threshold) & (v >= lo) & (v <= hi)
-        if not m.any():
+        idx = np.flatnonzero(m)
+        if idx.size == 0:
             self._close_event()
             return
-        idx = np.flatnonzero(m)
-        y = np.zeros_like(x)
-        y[idx] = np.abs(savgol_at(a, self.dt, self.coef, idx))
-        edges = np.diff(np.concatenate(([0], m.view(np.int8), [0])))
-        starts = np.flatnonzero(edges == 1)
-        ends = np.flatnonzero(edges == -1)
-        xm = np.where(m, x, 0.0)
-        px = np.maximum.reduceat(xm, starts)
-        py = np.maximum.reduceat(y, starts)
-        sv = np.add.reduceat(np.where(m, v, 0.0), starts)  # speed sums over each run
-        ns = (ends - starts).astype(float)
-        runs = np.column_stack([px, py, sv, ns])  # [peak x, peak y, speed sum, samples]
+        # runs, found on the (few) event samples only: a new run wherever the index jumps
+        first = np.concatenate(([0], np.flatnonzero(np.diff(idx) > 1) + 1))
+        lengths = np.diff(np.concatenate((first, [idx.size])))
+        px = np.maximum.reduceat(x[idx], first)
+        py = np.maximum.reduceat(np.abs(savgol_at(a, self.dt, self.coef, idx)), first)
+        sv = np.add.reduceat(v[idx], first)  # speed sums over each run
+        runs = np.column_stack([px, py, sv, lengths.astype(float)])  # [peak x, peak y, speed sum, samples]
+        starts_at_0 = idx[0] == 0
+        ends_at_end = idx[-1] == len(m) - 1
         if self.open_event is not None:
-            if starts[0] == 0:  # the open event goes on into this block
+            if starts_at_0:  # the open event goes on into this block
                 o = self.open_event
                 runs[0] = [max(o[0], runs[0, 0]), max(o[1], runs[0, 1]), o[2] + runs[0, 2], o[3] + runs[0, 3]]
             else:
                 self._close_event()
         self.open_event = None
-        if ends[-1] == len(m):  # the last run may go on into the next block
+        if ends_at_end:  # the last run may go on into the next block
             self.open_event = runs[-1].tolist()
             runs = runs[:-1]
         self._record(runs)
