@@ -34,6 +34,9 @@ def diff(
     new_targets: str = typer.Option(
         None, "--new-targets", help="Targets fragment (file or REV:path) laid over the new spec."
     ),
+    no_cache: bool = typer.Option(
+        False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
+    ),
 ) -> None:
     """List requirement changes between two specs and gate them (exit 0 pass, 1 fail, 2 bad input).
 
@@ -45,7 +48,7 @@ def diff(
 
     try:
         data = load_bench(bench) if bench else None
-        report = run_diff(base, new, data, strict=strict, targets=(base_targets, new_targets))
+        report = run_diff(base, new, data, strict=strict, use_cache=not no_cache, targets=(base_targets, new_targets))
     except InputError as err:
         input_error(err)
     emit("diff", report, fmt, output)
