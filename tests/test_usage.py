@@ -245,6 +245,7 @@ def test_bad_logs(tmp_path, run_cli):
     d = json.loads(r.stdout)
     assert d["trips"] == 2 and d["trips_skipped"] == 1
     assert any("back.csv skipped: time does not increase" in n for n in d["notes"])
+    assert "trip nan.csv: 40 samples with a missing channel left out" in d["notes"]
     assert d["samples_used"] == 2000 - 40 and d["gaps"] == 1
     assert "Traceback" not in r.output
 

@@ -135,7 +135,10 @@ class TripAccumulator:
             self._block(buf, final=True)
         self._close_event()
         ev = np.concatenate(self.events) if self.events else np.empty((0, 3))
-        return TripSummary(self.key, self.vec, ev, self.dt)
+        L = self.layout
+        missing = int(self.vec[L["samples"]] - self.vec[L["finite"]])
+        notes = (f"trip {self.key}: {missing} samples with a missing channel left out",) if missing else ()
+        return TripSummary(self.key, self.vec, ev, self.dt, notes)
 
     def _take(self) -> np.ndarray:
         buf = self.pieces[0] if len(self.pieces) == 1 else np.concatenate(self.pieces, axis=1)
