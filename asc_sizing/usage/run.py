@@ -23,8 +23,8 @@ def summarise_trip(src: TripSource, params: UsageParams, mapping: dict[str, str]
     raises :class:`InputError`."""
     acc = TripAccumulator(src.key, params)
     try:
-        for block in iter_blocks(src, mapping):
-            acc.feed(block)
+        for columns, factors in iter_blocks(src, mapping):
+            acc.feed(columns, factors)
         return acc.finish()
     except TripError as exc:
         return TripSummary(src.key, None, notes=(f"trip {src.key} skipped: {exc}",))

@@ -201,7 +201,8 @@ def check_source(src: TripSource, mapping: dict[str, str] | None = None) -> None
 
 
 def iter_blocks(src: TripSource, mapping: dict[str, str] | None = None):
-    """Yield the trip's samples as ``(4, k)`` float64 SI blocks (rows as :data:`CHANNELS`)."""
+    """Yield the trip's samples as ``(columns, factors)``: the four channels (as
+    :data:`CHANNELS`) in the file's units and the factors to SI."""
     if src.kind == "csv":
         yield from _csv_blocks(src.files[0], mapping)
         return
@@ -209,16 +210,10 @@ def iter_blocks(src: TripSource, mapping: dict[str, str] | None = None):
         pf = _parquet_file(path)
         cols = resolve_columns(pf.schema_arrow.names, path, mapping)
         names = [c.name for c in cols]
+        factors = tuple(c.factor for c in cols)
         try:
             for batch in pf.iter_batches(batch_size=BATCH_ROWS, columns=names, use_threads=False):
-                block = np.empty((4, batch.num_rows))
-                for i, c in enumerate(cols):
-                    values = batch.column(i).to_numpy(zero_copy_only=False)
-                    if c.factor == 1.0:
-                        block[i] = values
-                    else:
-                        np.multiply(values, c.factor, out=block[i])
-                yield block
+                yield [batch.column(i).to_numpy(zero_copy_only=False) for i in range(4)], factors
         except (ValueError, TypeError, OSError) as exc:
             raise InputError([Problem(path, None, None, "", f"cannot read the drive log: {exc}")]) from None
 
@@ -251,5 +246,4 @@ def _csv_blocks(path: str, mapping):
             except ValueError:
                 why = number_problem(text) or f"not a number: {text!r}"
                 raise InputError([table.problem(r, j, why)]) from None
-    block *= np.array([c.factor for c in cols])[:, None]
-    yield block
+    yield block, tuple(c.factor for c in cols)

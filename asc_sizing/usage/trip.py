@@ -89,38 +89,66 @@ class TripSummary:
 
 
 class TripAccumulator:
-    """Feed a trip's samples with :meth:`feed` (a ``(4, k)`` SI block, rows as :data:`CHANNELS`),
-    in time order; :meth:`finish` returns the :class:`TripSummary`."""
+    """Feed a trip's samples with :meth:`feed` in time order; :meth:`finish` returns the
+    :class:`TripSummary`.
+
+    The samples are copied (and scaled to SI) once, into a buffer that holds one block and its
+    context; a processed block leaves only the context behind."""
 
     def __init__(self, key: str, params: UsageParams):
         self.key = key
         self.p = params
         self.layout = Layout.of(params)
         self.vec = np.zeros(self.layout.size)
-        self.pieces: list[np.ndarray] = []
+        self.buf = np.empty((4, params.chunk + 64))
         self.n_buf = 0
         self.h: int | None = None
         self.dt: float | None = None
         self.coef: np.ndarray | None = None
         self.open_event: list[float] | None = None  # [peak x, peak y, speed sum, samples]
         self.events: list[np.ndarray] = []
-        self.t_last = -np.inf
 
     # ---------------------------------------------------------------- input
-    def feed(self, block: np.ndarray) -> None:
-        if block.shape[1] == 0:
-            return
-        self.pieces.append(block)
-        self.n_buf += block.shape[1]
-        if self.h is None and self.n_buf >= 4096:
+    def feed(self, columns, factors=None) -> None:
+        """Append samples: ``columns`` are the four channels (rows of a ``(4, k)`` array or four
+        arrays, as :data:`CHANNELS`), each multiplied by ``factors[i]`` to SI (default 1)."""
+        k = len(columns[0])
+        done = 0
+        while done < k:
+            room = self.buf.shape[1] - self.n_buf
+            if room == 0:
+                self._grow()
+                continue
+            take = min(room, k - done)
+            for i in range(4):
+                dest = self.buf[i, self.n_buf : self.n_buf + take]
+                src = columns[i][done : done + take]
+                if factors is None or factors[i] == 1.0:
+                    dest[...] = src
+                else:
+                    np.multiply(src, factors[i], out=dest)
+            self.n_buf += take
+            done += take
+            self._drain()
+
+    def _grow(self) -> None:
+        bigger = np.empty((4, 2 * self.buf.shape[1]))
+        bigger[:, : self.n_buf] = self.buf[:, : self.n_buf]
+        self.buf = bigger
+
+    def _drain(self) -> None:
+        """Process every complete block in the buffer; keep its context for the next one."""
+        if self.h is None:
+            if self.n_buf < 4096:
+                return
             self._start()
-        if self.h is not None:
-            need = self.p.chunk + 2 * self.h
-            while self.n_buf >= need:
-                buf = self._take()
-                self._block(buf[:, :need])
-                rest = buf[:, self.p.chunk :]
-                self.pieces, self.n_buf = [rest], rest.shape[1]
+        chunk = self.p.chunk
+        need = chunk + 2 * self.h
+        while self.n_buf >= need:
+            self._block(self.buf[:, :need])
+            rest = self.n_buf - chunk
+            self.buf[:, :rest] = self.buf[:, chunk : self.n_buf]
+            self.n_buf = rest
 
     def finish(self) -> TripSummary:
         if self.h is None:
@@ -128,11 +156,12 @@ class TripAccumulator:
                 raise TripError(f"only {self.n_buf} samples")
             self._start()
         h = self.h
-        buf = self._take()
-        pad = np.full((4, h), np.nan)
-        buf = np.concatenate([buf, pad], axis=1)
-        if buf.shape[1] > 2 * h:
-            self._block(buf, final=True)
+        while self.buf.shape[1] < self.n_buf + h:
+            self._grow()
+        self.buf[:, self.n_buf : self.n_buf + h] = np.nan
+        self.n_buf += h
+        if self.n_buf > 2 * h:
+            self._block(self.buf[:, : self.n_buf], final=True)
         self._close_event()
         ev = np.concatenate(self.events) if self.events else np.empty((0, 3))
         L = self.layout
@@ -140,16 +169,10 @@ class TripAccumulator:
         notes = (f"trip {self.key}: {missing} samples with a missing channel left out",) if missing else ()
         return TripSummary(self.key, self.vec, ev, self.dt, notes)
 
-    def _take(self) -> np.ndarray:
-        buf = self.pieces[0] if len(self.pieces) == 1 else np.concatenate(self.pieces, axis=1)
-        self.pieces = [buf]
-        return buf
-
     def _start(self) -> None:
-        """Nominal sample interval from the trip's first samples, then the SG window."""
-        buf = self._take()
-        t = buf[0, :4096]
-        dt = np.diff(t)
+        """Nominal sample interval from the trip's first samples, then the SG window; the
+        buffer gets ``h`` missing samples in front (no context before the trip)."""
+        dt = np.diff(self.buf[0, : min(self.n_buf, 4096)])
         dt = dt[np.isfinite(dt) & (dt > 0)]
         if dt.size == 0:
             raise TripError("no increasing time stamps at the start of the trip")
@@ -157,9 +180,11 @@ class TripAccumulator:
         n = window_samples(self.p.sg_window, self.dt)
         self.h = n // 2
         self.coef = derivative_coefficients(n, self.p.sg_order)
-        pad = np.full((4, self.h), np.nan)
-        self.pieces = [np.concatenate([pad, buf], axis=1)]
-        self.n_buf = self.pieces[0].shape[1]
+        while self.buf.shape[1] < self.n_buf + self.h:
+            self._grow()
+        self.buf[:, self.h : self.h + self.n_buf] = self.buf[:, : self.n_buf].copy()
+        self.buf[:, : self.h] = np.nan
+        self.n_buf += self.h
 
     # ---------------------------------------------------------------- one block
     def _block(self, X: np.ndarray, final: bool = False) -> None:
