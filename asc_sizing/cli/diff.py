@@ -28,6 +28,12 @@ def diff(
     strict: bool = typer.Option(
         False, "--strict", help="Warnings fail the new spec; a tightened requirement needs evidence."
     ),
+    base_targets: str = typer.Option(
+        None, "--base-targets", help="Targets fragment (file or REV:path) laid over the old spec."
+    ),
+    new_targets: str = typer.Option(
+        None, "--new-targets", help="Targets fragment (file or REV:path) laid over the new spec."
+    ),
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
     ),
@@ -42,7 +48,7 @@ def diff(
 
     try:
         data = load_bench(bench) if bench else None
-        report = run_diff(base, new, data, strict=strict, use_cache=not no_cache)
+        report = run_diff(base, new, data, strict=strict, use_cache=not no_cache, targets=(base_targets, new_targets))
     except InputError as err:
         input_error(err)
     emit("diff", report, fmt, output)

@@ -26,6 +26,9 @@ def size(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
+    targets: Path = typer.Option(
+        None, "--targets", help="Targets fragment (from `asc usage --targets-out`) laid over the spec's targets."
+    ),
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
     ),
@@ -34,7 +37,14 @@ def size(
     from asc_sizing.sheet.cache import size_sheet
 
     try:
-        sheet = size_sheet(config, strict=strict, use_cache=not no_cache)
+        if targets is not None:
+            from asc_sizing.sheet.cache import cached_build
+            from asc_sizing.spec.overlay import load_config_with_targets
+
+            cfg, path, raw = load_config_with_targets(config, targets)
+            sheet = cached_build(cfg, path, raw, strict, use_cache=not no_cache)
+        else:
+            sheet = size_sheet(config, strict=strict, use_cache=not no_cache)
     except InputError as err:
         input_error(err)
     emit("sheet", sheet, fmt, output)

@@ -12,7 +12,8 @@ Result kinds: ``"sheet"`` (:class:`~asc_sizing.sheet.types.Sheet`, ``asc size``)
 (:class:`~asc_sizing.motor.study.MotorStudy`, ``asc motor``), ``"explore"``
 (:class:`~asc_sizing.design.explore.ExploreResult`, ``asc explore``), ``"tolerance"``
 (:class:`~asc_sizing.design.tolerance.ToleranceResult`, ``asc tolerance``), ``"drive"`` (the
-summary dict of :func:`asc_sizing.drive.summary.summarize`, ``asc drive``).
+summary dict of :func:`asc_sizing.drive.summary.summarize`, ``asc drive``), ``"usage"``
+(:class:`~asc_sizing.usage.stats.UsageResult`, ``asc usage``).
 
 To add a format, add one function here, e.g.::
 
@@ -186,6 +187,8 @@ def _design(kind: str, fmt: str) -> None:
 for _kind in ("explore", "tolerance"):
     for _fmt in ("table", "json", "markdown"):
         _design(_kind, _fmt)
+
+
 # ---------------------------------------------------------------- asc drive: summary dict
 @renderer("drive", "table")
 def _drive_table(summary):
@@ -206,3 +209,23 @@ def _drive_markdown(summary):
     from asc_sizing.render import drive
 
     return drive.to_markdown(summary)
+# ---------------------------------------------------------------- asc usage: UsageResult
+@renderer("usage", "table")
+def _usage_table(result):
+    from asc_sizing.usage import render as usage_render
+
+    return usage_render.render_table(result)
+
+
+@renderer("usage", "json")
+def _usage_json(result):
+    from asc_sizing.usage import render as usage_render
+
+    return usage_render.render_json(result)
+
+
+@renderer("usage", "markdown")
+def _usage_markdown(result):
+    from asc_sizing.usage import render as usage_render
+
+    return usage_render.render_markdown(result)

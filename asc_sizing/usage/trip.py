@@ -1,0 +1,316 @@
+"""Per-trip summary of a drive log, built block by block with bounded memory.
+
+A trip's samples arrive in record batches of any size. They are cut into blocks of a fixed
+length counted from the start of the trip (:attr:`UsageParams.chunk`), each processed with the
+Savitzky-Golay half-window of context on both sides, so that a trip's summary does not depend
+on how its file was batched or split. Everything in the summary is a sum (histograms, moments,
+regression sums) or a maximum, so summaries of trips merge exactly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from asc_sizing.usage.params import UsageParams
+from asc_sizing.usage.sg import derivative_coefficients, savgol_at, savgol_derivative, window_samples
+
+CHANNELS = ("time", "speed", "steering_angle", "lateral_acceleration")
+"""Input channels, in the order of the rows of a block (SI: s, m/s, rad, m/s^2)."""
+
+# scalar slots of the summary vector after the two histograms
+SCALARS = (
+    "a_w",  # sum of weights (distance) of the lateral-acceleration samples [m]
+    "a_w1",  # sum w*|a_y|
+    "a_w2",  # sum w*a_y^2
+    "r_w",  # sum of weights of the steering-rate samples [m]
+    "r_w1",  # sum w*|omega|
+    "r_w2",  # sum w*omega^2
+    "ev_n",  # steering events
+    "ev_x",  # sum x (peak |steering rate| [rad/s])
+    "ev_y",  # sum y (peak |lateral jerk| [m/s^3])
+    "ev_xx",
+    "ev_xy",
+    "ev_yy",
+    "samples",  # samples read
+    "finite",  # samples with all four channels finite
+    "used",  # finite samples at or above the minimum speed
+    "distance",  # distance of the finite samples [m]
+    "duration",  # duration of the finite samples [s]
+    "distance_used",  # distance at or above the minimum speed [m]
+    "duration_used",  # [s]
+    "gaps",  # time gaps (and NaN runs) that break the derivative
+    "a_max",  # largest |a_y| used [m/s^2] (merged by max, not by sum)
+    "r_max",  # largest |omega| used [rad/s] (merged by max)
+)
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Where each part of a trip's summary vector lies."""
+
+    na: int
+    nr: int
+
+    @property
+    def a_hist(self) -> slice:
+        return slice(0, self.na)
+
+    @property
+    def r_hist(self) -> slice:
+        return slice(self.na, self.na + self.nr)
+
+    def __getitem__(self, name: str) -> int:
+        return self.na + self.nr + SCALARS.index(name)
+
+    @property
+    def size(self) -> int:
+        return self.na + self.nr + len(SCALARS)
+
+    @classmethod
+    def of(cls, params: UsageParams) -> Layout:
+        return cls(params.lateral_bins.count, params.steering_bins.count)
+
+
+class TripError(Exception):
+    """The trip cannot be used (the run goes on without it; the reason becomes a note)."""
+
+
+@dataclass
+class TripSummary:
+    """Summary of one trip: the merged vector, the steering events and notes."""
+
+    key: str
+    vector: np.ndarray | None  # None when the trip was skipped
+    events: np.ndarray = field(default_factory=lambda: np.empty((0, 3)))  # peak |omega|, peak |jerk|, speed
+    dt: float | None = None  # nominal sample interval [s]
+    notes: tuple[str, ...] = ()
+
+
+class TripAccumulator:
+    """Feed a trip's samples with :meth:`feed` in time order; :meth:`finish` returns the
+    :class:`TripSummary`.
+
+    The samples are copied (and scaled to SI) once, into a buffer that holds one block and its
+    context; a processed block leaves only the context behind."""
+
+    def __init__(self, key: str, params: UsageParams):
+        self.key = key
+        self.p = params
+        self.layout = Layout.of(params)
+        self.vec = np.zeros(self.layout.size)
+        self.buf = np.empty((4, params.chunk + 64))
+        self.n_buf = 0
+        self.h: int | None = None
+        self.dt: float | None = None
+        self.coef: np.ndarray | None = None
+        self.open_event: list[float] | None = None  # [peak x, peak y, speed sum, samples]
+        self.events: list[np.ndarray] = []
+
+    # ---------------------------------------------------------------- input
+    def feed(self, columns, factors=None) -> None:
+        """Append samples: ``columns`` are the four channels (rows of a ``(4, k)`` array or four
+        arrays, as :data:`CHANNELS`), each multiplied by ``factors[i]`` to SI (default 1)."""
+        k = len(columns[0])
+        done = 0
+        while done < k:
+            room = self.buf.shape[1] - self.n_buf
+            if room == 0:
+                self._grow()
+                continue
+            take = min(room, k - done)
+            for i in range(4):
+                dest = self.buf[i, self.n_buf : self.n_buf + take]
+                src = columns[i][done : done + take]
+                if factors is None or factors[i] == 1.0:
+                    dest[...] = src
+                else:
+                    np.multiply(src, factors[i], out=dest)
+            self.n_buf += take
+            done += take
+            self._drain()
+
+    def _grow(self) -> None:
+        bigger = np.empty((4, 2 * self.buf.shape[1]))
+        bigger[:, : self.n_buf] = self.buf[:, : self.n_buf]
+        self.buf = bigger
+
+    def _drain(self) -> None:
+        """Process every complete block in the buffer; keep its context for the next one."""
+        if self.h is None:
+            if self.n_buf < 4096:
+                return
+            self._start()
+        chunk = self.p.chunk
+        need = chunk + 2 * self.h
+        while self.n_buf >= need:
+            self._block(self.buf[:, :need])
+            rest = self.n_buf - chunk
+            self.buf[:, :rest] = self.buf[:, chunk : self.n_buf]
+            self.n_buf = rest
+
+    def finish(self) -> TripSummary:
+        if self.h is None:
+            if self.n_buf < 8:
+                raise TripError(f"only {self.n_buf} samples")
+            self._start()
+        h = self.h
+        while self.buf.shape[1] < self.n_buf + h:
+            self._grow()
+        self.buf[:, self.n_buf : self.n_buf + h] = np.nan
+        self.n_buf += h
+        if self.n_buf > 2 * h:
+            self._block(self.buf[:, : self.n_buf], final=True)
+        self._close_event()
+        ev = np.concatenate(self.events) if self.events else np.empty((0, 3))
+        L = self.layout
+        missing = int(self.vec[L["samples"]] - self.vec[L["finite"]])
+        notes = (f"trip {self.key}: {missing} samples with a missing channel left out",) if missing else ()
+        return TripSummary(self.key, self.vec, ev, self.dt, notes)
+
+    def _start(self) -> None:
+        """Nominal sample interval from the trip's first samples, then the SG window; the
+        buffer gets ``h`` missing samples in front (no context before the trip)."""
+        dt = np.diff(self.buf[0, : min(self.n_buf, 4096)])
+        dt = dt[np.isfinite(dt) & (dt > 0)]
+        if dt.size == 0:
+            raise TripError("no increasing time stamps at the start of the trip")
+        self.dt = float(np.median(dt))
+        n = window_samples(self.p.sg_window, self.dt)
+        self.h = n // 2
+        self.coef = derivative_coefficients(n, self.p.sg_order)
+        while self.buf.shape[1] < self.n_buf + self.h:
+            self._grow()
+        self.buf[:, self.h : self.h + self.n_buf] = self.buf[:, : self.n_buf].copy()
+        self.buf[:, : self.h] = np.nan
+        self.n_buf += self.h
+
+    # ---------------------------------------------------------------- one block
+    def _block(self, X: np.ndarray, final: bool = False) -> None:
+        """Statistics of the centre samples ``X[:, h:-h]`` (the edges are context only)."""
+        p, L, h, dt = self.p, self.layout, self.h, self.dt
+        n = X.shape[1] - 2 * h
+        t = X[0]
+        # a sample counts when all four channels are finite (a sum is finite only then)
+        fin = np.isfinite(X[0] + X[1] + X[2] + X[3])
+        clean = bool(fin.all())
+        if not clean:
+            X = np.where(fin, X, 0.0)
+        _, v, d, a = X
+        steps = np.diff(t)
+        gap = p.gap_factor * dt
+        if clean:
+            lo, hi = steps.min(), steps.max()  # two passes instead of four comparisons
+            bad_order = steps <= 0 if lo <= 0 else None
+            broken = steps > gap if hi > gap else None
+        else:
+            both = fin[:-1] & fin[1:]
+            bad_order = both & ~(steps > 0)
+            # a pair of neighbours breaks a derivative window if either is missing or a gap lies between
+            broken = (steps > gap) | ~both
+        if bad_order is not None and bad_order.any():
+            j = int(np.argmax(bad_order))
+            raise TripError(f"time does not increase at t = {t[j]:.6g} s")
+        m = n - 1 if final else n  # pairs starting in this block (not the one into the end padding)
+        if broken is not None and broken.any():
+            starts = broken[h - 1 : h - 1 + m] & fin[h - 1 : h - 1 + m]
+            self.vec[L["gaps"]] += np.count_nonzero(starts)
+            cb = np.concatenate(([0], np.cumsum(broken)))
+            deriv_ok = (cb[2 * h : 2 * h + n] - cb[:n]) == 0
+        else:
+            deriv_ok = None
+        c = slice(h, h + n)
+        vc, fc = v[c], fin[c]
+        used = vc >= p.min_speed
+        if not clean:
+            used &= fc
+        w = vc * dt  # distance each sample covers [m] (0 where a channel is missing)
+        wu = np.where(used, w, 0.0)
+        abs_a = np.abs(a[c])
+        self.vec[L.a_hist] += np.bincount(p.lateral_bins.index(abs_a), weights=wu, minlength=L.na)
+
+        omega = savgol_derivative(d, dt, self.coef)
+        abs_r = np.abs(omega)
+        if deriv_ok is None:
+            r_ok, wr = used, wu
+        else:
+            r_ok = used & deriv_ok
+            wr = np.where(r_ok, w, 0.0)
+        self.vec[L.r_hist] += np.bincount(p.steering_bins.index(abs_r), weights=wr, minlength=L.nr)
+
+        # weighted sums by einsum's own loops rather than ``@``: a BLAS dot product may wake its
+        # thread pool for every block, which costs more than the sum itself on a busy machine
+        v_ = self.vec
+        dot = np.einsum
+        n_fin = n if clean else int(np.count_nonzero(fc))
+        n_used = int(np.count_nonzero(used))
+        sum_wu = wu.sum()
+        v_[L["a_w"]] += sum_wu
+        v_[L["a_w1"]] += dot("i,i->", wu, abs_a)
+        v_[L["a_w2"]] += dot("i,i,i->", wu, abs_a, abs_a)
+        v_[L["r_w"]] += wu.sum() if wr is wu else wr.sum()
+        v_[L["r_w1"]] += dot("i,i->", wr, abs_r)
+        v_[L["r_w2"]] += dot("i,i,i->", wr, abs_r, abs_r)
+        v_[L["samples"]] += n
+        v_[L["finite"]] += n_fin
+        v_[L["used"]] += n_used
+        v_[L["distance"]] += w.sum()
+        v_[L["duration"]] += n_fin * dt
+        v_[L["distance_used"]] += sum_wu
+        v_[L["duration_used"]] += n_used * dt
+        if n_used:
+            v_[L["a_max"]] = max(v_[L["a_max"]], float((abs_a * used).max()))
+            v_[L["r_max"]] = max(v_[L["r_max"]], float((abs_r * r_ok).max()))
+        self._events(abs_r, a, vc, r_ok)
+
+    def _events(self, x: np.ndarray, a: np.ndarray, v: np.ndarray, ok: np.ndarray) -> None:
+        """Steering events: maximal runs with |omega| >= threshold, speed in the event band and a
+        valid derivative; each gives (peak |omega|, peak |jerk| over the run, mean speed).
+
+        ``a`` is the block's lateral acceleration with its context; the jerk is only computed
+        at the event samples."""
+        lo, hi = self.p.event_speed
+        m = ok & (x >= self.p.event_threshold) & (v >= lo) & (v <= hi)
+        idx = np.flatnonzero(m)
+        if idx.size == 0:
+            self._close_event()
+            return
+        # runs, found on the (few) event samples only: a new run wherever the index jumps
+        first = np.concatenate(([0], np.flatnonzero(np.diff(idx) > 1) + 1))
+        lengths = np.diff(np.concatenate((first, [idx.size])))
+        px = np.maximum.reduceat(x[idx], first)
+        py = np.maximum.reduceat(np.abs(savgol_at(a, self.dt, self.coef, idx)), first)
+        sv = np.add.reduceat(v[idx], first)  # speed sums over each run
+        runs = np.column_stack([px, py, sv, lengths.astype(float)])  # [peak x, peak y, speed sum, samples]
+        starts_at_0 = idx[0] == 0
+        ends_at_end = idx[-1] == len(m) - 1
+        if self.open_event is not None:
+            if starts_at_0:  # the open event goes on into this block
+                o = self.open_event
+                runs[0] = [max(o[0], runs[0, 0]), max(o[1], runs[0, 1]), o[2] + runs[0, 2], o[3] + runs[0, 3]]
+            else:
+                self._close_event()
+        self.open_event = None
+        if ends_at_end:  # the last run may go on into the next block
+            self.open_event = runs[-1].tolist()
+            runs = runs[:-1]
+        self._record(runs)
+
+    def _close_event(self) -> None:
+        if self.open_event is not None:
+            self._record(np.array([self.open_event]))
+            self.open_event = None
+
+    def _record(self, runs: np.ndarray) -> None:
+        if runs.shape[0] == 0:
+            return
+        x, y = runs[:, 0], runs[:, 1]
+        L, v_ = self.layout, self.vec
+        v_[L["ev_n"]] += runs.shape[0]
+        v_[L["ev_x"]] += x.sum()
+        v_[L["ev_y"]] += y.sum()
+        v_[L["ev_xx"]] += (x * x).sum()
+        v_[L["ev_xy"]] += (x * y).sum()
+        v_[L["ev_yy"]] += (y * y).sum()
+        self.events.append(np.column_stack([x, y, runs[:, 2] / runs[:, 3]]))
