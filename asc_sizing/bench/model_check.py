@@ -39,7 +39,9 @@ class Comparison:
     """A recorded figure beside the model's, run with the spec's and the identified parameters.
 
     ``rms_spec`` / ``rms_fit``: RMS torque difference over the record [N*m] (None for figures
-    without a time history).
+    without a time history). ``overlay`` (recorded steps only): the record's time [s] and
+    torque [N*m] with the model's torque at those samples, spec and identified parameters
+    (``None`` when nothing was identified), for the bench overlay figure.
     """
 
     source: str
@@ -51,6 +53,17 @@ class Comparison:
     rms_spec: float | None = None
     rms_fit: float | None = None
     detail: str = ""
+    overlay: StepOverlay | None = None
+
+
+@dataclass(frozen=True)
+class StepOverlay:
+    """A recorded step beside the model: arrays at the record's samples (time [s], torque [N*m])."""
+
+    t: np.ndarray
+    measured: np.ndarray
+    model_spec: np.ndarray
+    model_fit: np.ndarray | None
 
 
 @dataclass(frozen=True)
@@ -142,13 +155,15 @@ def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, f
             runs.append(simulate_step(q, voltage=rec.voltage, duration=duration, dt=identify.MODEL_DT))
         t0s = [rec.t_step, fit.values["t_step"][k] if fit else None]
         offs = [rec.offset, fit.values["offset"][k] if fit else None]
-        rms = []
+        rms, curves = [], []
         for run, t0, off in zip(runs, t0s, offs):
             if run is None:
                 rms.append(None)
+                curves.append(None)
                 continue
             m, _ = identify.predict_torque(run.series.t, run.series.output_torque, rec, t0, off)
             rms.append(_rms(rec.torque - m))
+            curves.append(m)
         meas = reports_by_file[rec.label].measurements[0]
         if tr.test == "voltage_step":
             fig, unit = "torque_rate", "N*m/s"
@@ -166,6 +181,7 @@ def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, f
                 model_fit=model[1],
                 rms_spec=rms[0],
                 rms_fit=rms[1],
+                overlay=StepOverlay(rec.t, rec.torque, curves[0], curves[1]),
                 detail=f"{rec.voltage:.4g} V step, current limit {rec.current_limit:.4g} A"
                 + ("" if meas.usable else f"; measured: {meas.detail}"),
             )

@@ -40,7 +40,7 @@ def _root(
 
 
 # command modules, in help order; each defines its command with ``@app.command``
-COMMAND_MODULES = ("size", "check", "diff", "motor", "simulate", "schema")
+COMMAND_MODULES = ("size", "check", "diff", "motor", "simulate", "figures", "report", "schema")
 for _name in COMMAND_MODULES:
     importlib.import_module(f"asc_sizing.cli.{_name}")
 

@@ -8,7 +8,8 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error, usage_error
+from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.spec.loader import InputError
 
 
@@ -62,11 +63,15 @@ def check(
     model: bool = typer.Option(
         True, "--model/--no-model", help="Identify tau_b, eta_p (and R, K_e) and compare the transient model."
     ),
+    plot: Path = typer.Option(
+        None, "--plot", help="Also draw each recorded trace beside the model into FILE (.png, .svg or .pdf)."
+    ),
 ) -> None:
     """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
     from asc_sizing.bench.check import load_bench, run_check
     from asc_sizing.spec.loader import load_config
 
+    check_plot_path(plot)
     defaults = trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude)
     try:
         cfg, path, raw = load_config(config)
@@ -74,5 +79,13 @@ def check(
     except InputError as err:
         input_error(err)
     report = run_check(cfg, path, raw, data, strict=strict, model=model)
+    if plot is not None:
+        from asc_sizing.figures._backend import Stamp
+        from asc_sizing.figures.collect import bench_figures
+
+        items = bench_figures(report, data, cfg, Stamp.of(path, raw, "front + rear"))
+        if not items:
+            usage_error("--plot: the bench files hold no recorded trace to draw (summaries only)")
+        save_items(items, plot)
     emit(report, fmt, output, _renderers())
     raise typer.Exit(EXIT_PASS if report.passed else EXIT_FAIL)

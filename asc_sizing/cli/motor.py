@@ -10,6 +10,7 @@ import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error, usage_error
+from asc_sizing.cli.plot import check_plot_path, plot_errors
 from asc_sizing.spec.loader import InputError
 
 
@@ -36,15 +37,14 @@ def motor(
     fmt: Format = typer.Option(Format.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
     plot: Path = typer.Option(
-        None, "--plot", help="Also draw Figs. 12 and 13 into FILE.png or FILE.svg (needs matplotlib)."
+        None, "--plot", help="Also draw Figs. 12 and 13 into FILE (.png, .svg or .pdf; needs matplotlib)."
     ),
 ) -> None:
     """Size the N_s = 1.5 P motor candidates, select the smallest core that fits, and study magnet
     arc against cogging torque (exit 0 a candidate fits, 1 none fits, 2 bad input)."""
     if poles is not None and (poles < 4 or poles % 2):
         usage_error(f"--poles must be an even number >= 4, got {poles}")
-    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
-        usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+    check_plot_path(plot)
     from asc_sizing.engine.sheet import build_sheet
     from asc_sizing.motor.study import motor_study
     from asc_sizing.spec.loader import load_config
@@ -59,11 +59,10 @@ def motor(
         cfg, axle.value, T_a, config_path=path, config_sha256=hashlib.sha256(raw).hexdigest(), study_poles=poles
     )
     if plot is not None:
-        from asc_sizing.render.motor_plot import PlotError, save_plot
+        from asc_sizing.figures._backend import Stamp
+        from asc_sizing.render.motor_plot import save_plot
 
-        try:
-            save_plot(study, plot)
-        except PlotError as exc:
-            usage_error(str(exc))
+        with plot_errors():
+            save_plot(study, plot, Stamp.of(path, raw, axle.value))
     emit(study, fmt, output, _renderers())
     raise typer.Exit(EXIT_PASS if study.passed else EXIT_FAIL)

@@ -12,6 +12,7 @@ import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_PASS, input_error, print_rich, render_rich, usage_error, write_output
+from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.spec.loader import InputError
 
 
@@ -74,6 +75,29 @@ class _Progress:
         return False
 
 
+def _figure_item(cfg, path: str, raw: bytes, axle: str, kind: str, res):
+    """The figure of a simulated scenario (Fig. 15, 16 or 21) as a figure item."""
+    from functools import partial
+
+    from asc_sizing.figures import model
+    from asc_sizing.figures._backend import Stamp
+    from asc_sizing.figures.collect import FigureItem
+
+    stamp = Stamp.of(path, raw, axle)
+    if kind == "step":
+        from asc_sizing.engine.sheet import build_sheet
+
+        req = build_sheet(cfg, path, raw).actuator(axle).requirement("torque_rate")
+        line = model.RateRequirement(req.value, cfg.actuator(axle).circuit.test_voltage)
+        return FigureItem("fig15", "Fig. 15", "", model.FIG15_SIZE, partial(model.fig15_step, res, line, stamp))
+    if kind == "sine":
+        return FigureItem("fig16", "Fig. 16", "", model.FIG16_SIZE, partial(model.fig16_response, res, (), stamp))
+    k_out = cfg.actuator(axle).stiffness.total
+    target = float(res.torque) / k_out
+    draw = partial(model.fig21_hold, res, target, cfg.simulation.hold_dead_band, stamp)
+    return FigureItem("fig21", "Fig. 21", "", model.FIG21_SIZE, draw)
+
+
 @app.command("simulate")
 def simulate(
     scenario: Scenario = typer.Argument(..., help="step: voltage step; sine: torque sine sweep; hold: hold a target."),
@@ -95,6 +119,11 @@ def simulate(
     ),
     output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE ('-': stdout)."),
     fmt: SummaryFormat = typer.Option(SummaryFormat.table, "--format", "-f", help="Summary format."),
+    plot: Path = typer.Option(
+        None,
+        "--plot",
+        help="Also draw the run (step: Fig. 15, sine: Fig. 16, hold: Fig. 21) into FILE (.png/.svg/.pdf).",
+    ),
 ) -> None:
     """Simulate a bench scenario, print a summary and optionally write the time series (CSV).
 
@@ -121,10 +150,11 @@ def simulate(
     if scenario is Scenario.step and bandwidth is not None:
         usage_error("--bandwidth applies to the sine and hold scenarios only")
 
+    check_plot_path(plot)
     from asc_sizing.spec.loader import load_config
 
     try:
-        cfg, path, _raw = load_config(config)
+        cfg, path, raw = load_config(config)
     except InputError as err:
         input_error(err)
 
@@ -154,6 +184,7 @@ def simulate(
                     progress=bar.task("voltage step", int(round(dur / step))),
                 )
             summary = report.step_summary(res, path, axle.value)
+            figure = ("step", res)
             csv = report.series_csv(res.series, "voltage", "V", V) if output is not None else None
         elif scenario is Scenario.sine:
             from asc_sizing.model.scenarios import simulate_sine, sine_sweep, sweep_grid
@@ -192,6 +223,7 @@ def simulate(
                         **opts,
                     )
             summary = report.sine_summary(sweep, cases, path, axle.value)
+            figure = ("sine", sweep)
             csv = None
             if output is not None:
                 if cases is None:
@@ -219,10 +251,13 @@ def simulate(
                     progress=bar.task("hold", int(round(total / step))),
                 )
             summary = report.hold_summary(res, path, axle.value)
+            figure = ("hold", res)
             csv = report.series_csv(res.series, "reduction", "-", [0, 1]) if output is not None else None
     except ValueError as exc:
         usage_error(str(exc))
 
+    if plot is not None:
+        save_items([_figure_item(cfg, path, raw, axle.value, *figure)], plot)
     if csv is not None:
         write_output(csv, output)
     if fmt is SummaryFormat.json:

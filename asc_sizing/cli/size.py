@@ -8,6 +8,7 @@ import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Format, emit, input_error
+from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.spec.loader import InputError
 
 
@@ -27,8 +28,12 @@ def size(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
+    plot: Path = typer.Option(
+        None, "--plot", help="Also draw Figs. 4, 7, 8 and 10 into FILE (.png, .svg or .pdf; needs matplotlib)."
+    ),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
+    check_plot_path(plot)
     from asc_sizing.engine.sheet import build_sheet
     from asc_sizing.spec.loader import load_config
 
@@ -37,5 +42,10 @@ def size(
     except InputError as err:
         input_error(err)
     sheet = build_sheet(cfg, path, raw, strict=strict)
+    if plot is not None:
+        from asc_sizing.figures._backend import Stamp
+        from asc_sizing.figures.collect import sizing_figures
+
+        save_items(sizing_figures(cfg, sheet, Stamp.of(path, raw, "front + rear")), plot)
     emit(sheet, fmt, output, _renderers())
     raise typer.Exit(EXIT_PASS if sheet.passed else EXIT_FAIL)

@@ -1,0 +1,36 @@
+"""``--plot FILE`` of the commands: the format from the extension, errors as exit code 2."""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+from pathlib import Path
+
+from asc_sizing.cli.common import usage_error
+
+PLOT_SUFFIXES = (".png", ".svg", ".pdf")
+
+
+def check_plot_path(plot: Path | None) -> None:
+    """Refuse an unknown figure format before any work is done."""
+    if plot is not None and plot.suffix.lower() not in PLOT_SUFFIXES:
+        usage_error(f"--plot takes a .png, .svg or .pdf file name, got {str(plot)!r}")
+
+
+@contextmanager
+def plot_errors():
+    """Turn a :class:`~asc_sizing.figures._backend.PlotError` (matplotlib missing, unwritable
+    file) into ``error: ...`` and exit code 2."""
+    from asc_sizing.figures._backend import PlotError
+
+    try:
+        yield
+    except PlotError as exc:
+        usage_error(str(exc))
+
+
+def save_items(items, plot: Path) -> None:
+    """Write figure items into the one file ``plot`` (PDF: a page each; PNG, SVG: stacked)."""
+    from asc_sizing.figures._backend import save_items as _save
+
+    with plot_errors():
+        _save(items, plot)

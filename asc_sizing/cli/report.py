@@ -1,0 +1,60 @@
+"""``asc report``: one self-contained HTML design report of a spec (and its bench data)."""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from pathlib import Path
+
+import typer
+
+from asc_sizing.cli.app import app
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, input_error, usage_error, write_output
+from asc_sizing.cli.plot import plot_errors
+from asc_sizing.spec.loader import InputError
+
+
+def report_date() -> str:
+    """UTC now, or ``SOURCE_DATE_EPOCH`` when set (reproducible reports)."""
+    import os
+    from datetime import datetime, timezone
+
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    when = datetime.fromtimestamp(int(epoch), timezone.utc) if epoch else datetime.now(timezone.utc)
+    return when.strftime("%Y-%m-%d %H:%M UTC")
+
+
+@app.command("report")
+def report(
+    config: Path = typer.Argument(
+        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+    ),
+    bench: list[Path] = typer.Option(None, "--bench", "-b", help="Bench files or directories (verdict, overlays)."),
+    output: Path = typer.Option(..., "-o", "--output", help="report.html (or report.pdf: the figure pages)."),
+    model: bool = typer.Option(
+        True, "--model/--no-model", help="With --bench: identify the gear and overlay the model."
+    ),
+) -> None:
+    """Write a design report: sheet, checks, bench verdict, inputs with their spec lines, every
+    figure, assumptions and the paper reproduction (exit 0 the sheet passes, 1 it fails, 2 bad input)."""
+    suffix = output.suffix.lower()
+    if suffix not in (".html", ".htm", ".pdf"):
+        usage_error(f"-o takes a .html or .pdf file name, got {str(output)!r}")
+    from asc_sizing.report.build import load_inputs
+
+    try:
+        inputs = load_inputs(config, bench, model=model)
+    except InputError as err:
+        input_error(err)
+    command = shlex.join(["asc", *sys.argv[1:]]) if Path(sys.argv[0]).name in ("asc", "__main__.py") else "asc report"
+    with plot_errors():
+        if suffix == ".pdf":
+            from asc_sizing.report.pdf import write_pdf
+
+            write_pdf(inputs, output, command, report_date())
+        else:
+            from asc_sizing.report.render import report_html
+
+            write_output(report_html(inputs, command, report_date()), output)
+    passed = inputs.sheet.passed and (inputs.check is None or inputs.check.passed)
+    raise typer.Exit(EXIT_PASS if passed else EXIT_FAIL)

@@ -1,0 +1,284 @@
+"""Every figure of a spec (and of its bench data), named by figure, with its caption: what
+``asc figures`` writes and ``asc report`` embeds. The runs behind the model figures are made
+here; the drawing lives in the figure modules."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+
+from asc_sizing.figures._backend import Stamp
+
+STEP_VOLTAGE_FRACTIONS = (0.6, 0.7, 0.8, 0.9, 1.0)  # Fig. 15 steps, as fractions of the supply voltage
+
+
+@dataclass(frozen=True)
+class FigureItem:
+    """A figure ready to draw: file stem (``fig04-target-roll``), the paper's figure, a caption,
+    its size [in] and ``draw(parent=None)``, which returns the matplotlib Figure (or draws into
+    the subfigure ``parent``)."""
+
+    name: str
+    paper: str
+    caption: str
+    size: tuple[float, float]
+    draw: Callable
+
+
+@dataclass(frozen=True)
+class ModelRuns:
+    """The model runs behind Figs. 15, 16 and 21 for one actuator."""
+
+    axle: str
+    step: object  # StepResult
+    sweep: object  # SweepResult
+    hold: object  # HoldResult
+    target_angle: float  # [rad]
+    dead_band: float  # [rad]
+
+
+def step_voltages(params) -> np.ndarray:
+    """Fig. 15's step voltages: fractions of the supply voltage and the test voltage [V]."""
+    V = [float(params.V) * f for f in STEP_VOLTAGE_FRACTIONS] + [float(params.V_test)]
+    return np.array(sorted(set(round(v, 6) for v in V)))
+
+
+def model_runs(cfg, axle: str) -> ModelRuns:
+    """Voltage steps, a sine sweep and the hold scenario of one actuator with the spec's settings."""
+    from asc_sizing.model.params import ActuatorParams
+    from asc_sizing.model.scenarios import simulate_hold, simulate_step, sine_sweep
+
+    p = ActuatorParams.from_config(cfg, axle)
+    s = cfg.simulation
+    step = simulate_step(p, step_voltages(p), settings=s)
+    sweep = sine_sweep(p, settings=s)
+    hold = simulate_hold(p, settings=s)
+    return ModelRuns(axle, step, sweep, hold, float(hold.torque) / float(p.k_out), s.hold_dead_band)
+
+
+def sizing_figures(cfg, sheet, stamp: Stamp) -> list[FigureItem]:
+    """Figs. 4, 7, 8 and 10 (both actuators where the figure is per actuator)."""
+    from asc_sizing.engine.curves import jerk_curve, roll_curves, torque_curves
+    from asc_sizing.figures import sizing
+    from asc_sizing.spec.models import AXLES
+
+    both = stamp.for_axle("front + rear")
+    axles = tuple(torque_curves(cfg, sheet, a) for a in AXLES)
+    return [
+        FigureItem(
+            "fig04-target-roll",
+            "Fig. 4",
+            "Target roll angle against lateral acceleration (Fig. 4), the passive vehicle's roll, the blend "
+            "zone and the end of the control range.",
+            sizing.FIG04_SIZE,
+            partial(sizing.fig04_target_roll, roll_curves(cfg), both),
+        ),
+        FigureItem(
+            "fig07-actuator-torques",
+            "Fig. 7",
+            "Active torque m_a (Eqs. 12-13), passive + active torque T_a (Eq. 15) and total roll moment m_φ "
+            "(Eq. 14) at the actuator for each β (Fig. 7), with the holding limit of Eq. (19).",
+            sizing.torque_size(len(axles)),
+            partial(sizing.fig07_actuator_torques, axles, both),
+        ),
+        FigureItem(
+            "fig08-active-torque",
+            "Fig. 8",
+            "Active torque for each load-transfer share β (Fig. 8) and the torque requirement point.",
+            sizing.torque_size(len(axles)),
+            partial(sizing.fig08_active_torque, axles, both),
+        ),
+        FigureItem(
+            "fig10-jerk",
+            "Fig. 10",
+            "Lateral jerk against steering rate (Fig. 10) and the design point of the torque-rate requirement.",
+            sizing.FIG10_SIZE,
+            partial(sizing.fig10_jerk, jerk_curve(cfg), both),
+        ),
+    ]
+
+
+def model_figures(cfg, sheet, runs: ModelRuns, stamp: Stamp, bench_points=()) -> list[FigureItem]:
+    """Figs. 15, 16 and 21 of one actuator."""
+    from asc_sizing.figures import model
+
+    a = runs.axle
+    st = stamp.for_axle(a)
+    req = sheet.actuator(a).requirement("torque_rate")
+    V_test = cfg.actuator(a).circuit.test_voltage
+    return [
+        FigureItem(
+            f"fig15-torque-rate-{a}",
+            "Fig. 15",
+            f"Output torque after voltage steps and the largest torque rate against voltage, {a} actuator, "
+            f"transient model (Fig. 15); requirement line at the test voltage {V_test:g} V.",
+            model.FIG15_SIZE,
+            partial(model.fig15_step, runs.step, model.RateRequirement(req.value, V_test), st),
+        ),
+        FigureItem(
+            f"fig16-frequency-response-{a}",
+            "Fig. 16",
+            f"Gain and phase lag against frequency, {a} actuator, transient model (Fig. 16); the 45° lag line "
+            "and its frequency" + (", bench points." if bench_points else "."),
+            model.FIG16_SIZE,
+            partial(model.fig16_response, runs.sweep, tuple(bench_points), st),
+        ),
+        FigureItem(
+            f"fig21-current-reduction-{a}",
+            "Fig. 21",
+            f"Motor current and output angle without and with the holding-current reduction, {a} actuator, "
+            "transient model (Fig. 21); target angle and dead band drawn, the hold window shaded.",
+            model.FIG21_SIZE,
+            partial(model.fig21_hold, runs.hold, runs.target_angle, runs.dead_band, st),
+        ),
+    ]
+
+
+def motor_figure(cfg, sheet, path: str, raw: bytes, axle: str, stamp: Stamp) -> FigureItem:
+    """Figs. 12 and 13 of one actuator's motor study."""
+    import hashlib
+
+    from asc_sizing.figures.motor import FIG12_13_SIZE, fig12_13_motor
+    from asc_sizing.motor.study import motor_study
+
+    T_a = sheet.actuator(axle).requirement("torque").value
+    study = motor_study(cfg, axle, T_a, config_path=path, config_sha256=hashlib.sha256(raw).hexdigest())
+    return FigureItem(
+        f"fig12-13-motor-{axle}",
+        "Figs. 12-13",
+        f"Stator core diameter against slot number (Fig. 12) and peak cogging torque against magnet arc "
+        f"(Fig. 13), {axle} actuator; the selected and the spec motor's slot/pole combination marked.",
+        FIG12_13_SIZE,
+        partial(fig12_13_motor, study, stamp.for_axle(axle)),
+    )
+
+
+def response_points(check_report, axle: str):
+    """Measured sine points of ``axle`` from a bench check report, for Fig. 16."""
+    from asc_sizing.figures.model import ResponsePoint
+
+    if check_report is None:
+        return ()
+    out = []
+    for rep in check_report.traces:
+        if rep.actuator != axle:
+            continue
+        for pt in rep.sine:
+            if pt.usable and pt.lag is not None:
+                gain = pt.gain if pt.input_unit == "N*m" else None
+                out.append(ResponsePoint(pt.frequency, gain, pt.lag, pt.source))
+    return tuple(out)
+
+
+def trace_overlays(check_report, bench, cfg) -> list:
+    """A :class:`~asc_sizing.figures.bench.TraceOverlay` for every recorded trace."""
+    from asc_sizing.figures.bench import TraceOverlay
+
+    comparisons = {}
+    for ident in check_report.identification or ():
+        for c in ident.comparisons:
+            if c.overlay is not None:
+                comparisons[c.source] = c
+    reports = {r.file: r for r in check_report.traces}
+    out = []
+    for tr in bench.traces:
+        rep = reports.get(tr.file)
+        meas = rep.measurements[0] if rep is not None and rep.measurements else None
+        fig = (meas.id, meas.value if meas.usable else None, _unit(meas.id)) if meas else (tr.test, None, "")
+        info = rep.figures if rep is not None else {}
+        T = np.asarray(tr.channels["torque"], dtype=float)
+        spec = fit = None
+        window = line = None
+        x = None
+        c = comparisons.get(tr.file)
+        if c is not None:
+            spec, fit = c.overlay.model_spec, c.overlay.model_fit
+        if tr.test == "voltage_step" and meas is not None and meas.usable and "t_at" in info:
+            w, tc = info["window"], info["t_at"]
+            window = (tc - w / 2, tc + w / 2)
+            Tc = float(np.interp(tc, tr.t, T))
+            line = (meas.value, tc, Tc)
+        elif tr.test == "current_limit" and "t_at" in info and "window" in info:
+            window = (info["t_at"] - info["window"] / 2, info["t_at"] + info["window"] / 2)
+        elif tr.test == "stiffness" and tr.has("angle"):
+            x = np.asarray(tr.channels["angle"], dtype=float) * 180.0 / math.pi
+            k = cfg.actuator(tr.actuator).stiffness.total  # spec [N*m/rad]
+            spec = k * (x * math.pi / 180.0)
+            if meas is not None and meas.usable:
+                fit = meas.value * (x * math.pi / 180.0)  # fitted stiffness through the origin
+                fit = fit + float(np.mean(T - fit))
+                spec = spec + float(np.mean(T - spec))
+        out.append(
+            TraceOverlay(
+                file=Path(tr.file).name,
+                test=tr.test,
+                actuator=tr.actuator,
+                t=np.asarray(tr.t, dtype=float),
+                measured=T,
+                model_spec=spec,
+                model_fit=fit,
+                figure=fig,
+                window=window,
+                line=line,
+                x=x,
+            )
+        )
+    return out
+
+
+def _unit(rid: str) -> str:
+    from asc_sizing.bench.types import MEASURED_UNITS
+
+    return MEASURED_UNITS.get(rid, "")
+
+
+def bench_figures(check_report, bench, cfg, stamp: Stamp) -> list[FigureItem]:
+    """One overlay figure per recorded trace."""
+    from asc_sizing.figures.bench import BENCH_SIZE, fig_bench_trace
+
+    items = []
+    for o in trace_overlays(check_report, bench, cfg):
+        stem = Path(o.file).stem
+        what = {
+            "voltage_step": "the transient model's step with the spec's and the identified parameters; the "
+            "maximum-rate window and its slope marked",
+            "current_limit": "the transient model's step with the spec's and the identified parameters; the "
+            "plateau window marked",
+            "stiffness": "torque against angle with the spec's and the fitted stiffness",
+            "sine": "the recorded torque (the sine fit gives the Fig. 16 points)",
+        }.get(o.test, "")
+        items.append(
+            FigureItem(
+                f"bench-{stem}",
+                "Table 4 / Fig. 15-16",
+                f"Bench record {o.file} ({o.test}, {o.actuator} actuator) against {what}.",
+                BENCH_SIZE,
+                partial(fig_bench_trace, o, stamp.for_axle(o.actuator)),
+            )
+        )
+    return items
+
+
+def all_figures(cfg, sheet, path: str, raw: bytes, check_report=None, bench=None, axles=None) -> list[FigureItem]:
+    """Every figure of the spec, in paper order; bench overlays when bench data is given."""
+    from asc_sizing.spec.models import AXLES
+
+    stamp = Stamp.of(path, raw, "front + rear")
+    axles = AXLES if axles is None else axles
+    items = sizing_figures(cfg, sheet, stamp)
+    for a in axles:
+        items.append(motor_figure(cfg, sheet, path, raw, a, stamp))
+    for a in axles:
+        items += model_figures(cfg, sheet, model_runs(cfg, a), stamp, response_points(check_report, a))
+    if check_report is not None and bench is not None:
+        items += bench_figures(check_report, bench, cfg, stamp)
+    return _paper_order(items)
+
+
+def _paper_order(items: list[FigureItem]) -> list[FigureItem]:
+    return sorted(items, key=lambda it: (it.name.startswith("bench-"), it.name))

@@ -1,0 +1,76 @@
+"""Figures of the motor study: stator core diameter against slot number (Fig. 12) and peak
+cogging torque against magnet arc (Fig. 13), with the spec's own slot/pole choice marked."""
+
+from __future__ import annotations
+
+import math
+
+from asc_sizing.figures._backend import Stamp, new_figure
+from asc_sizing.motor.study import MotorStudy
+
+DEG = 180.0 / math.pi
+FIG12_13_SIZE = (11.0, 4.4)  # [in]
+
+
+def fig12_13_motor(s: MotorStudy, stamp: Stamp, parent=None):
+    """Figs. 12 and 13 side by side for one actuator's motor study."""
+    fig, axs = new_figure(stamp, parent=parent, ncols=2, figsize=FIG12_13_SIZE)
+    ax1, ax2 = axs[0]
+    built = [c for c in s.candidates if c.feasible]
+    ax1.plot(
+        [c.slots for c in built], [c.core_outer_diameter * 1e3 for c in built], "o-", label="core OD", gid="core-od"
+    )
+    limit = (s.max_diameter - 2.0 * s.housing_wall) * 1e3
+    ax1.axhline(limit, color="tab:red", ls="--", label=f"packaging − housing = {limit:.4g} mm")
+    sel = s.selection
+    if sel is not None:
+        ax1.plot(
+            [sel.slots],
+            [sel.core_outer_diameter * 1e3],
+            "s",
+            ms=11,
+            mfc="none",
+            color="tab:green",
+            label=f"selected {sel.label}",
+        )
+    spec = s.candidate(2 * s.spec_pole_pairs)
+    if spec is not None and spec.feasible:
+        ax1.plot(
+            [spec.slots],
+            [spec.core_outer_diameter * 1e3],
+            "D",
+            ms=7,
+            mfc="none",
+            color="tab:purple",
+            label=f"spec motor {spec.label}",
+            gid="spec-choice",
+        )
+    ax1.set_xticks([c.slots for c in s.candidates])
+    ax1.set_xlabel("number of slots N_s (poles = N_s / 1.5)")
+    ax1.set_ylabel("stator core outer diameter [mm]")
+    ax1.set_title("Core diameter and number of slots (Fig. 12)")
+    ax1.legend(loc="best")
+
+    a = s.arc_study
+    if a is not None:
+        pitch = a.pole_pitch * DEG
+        ax2.plot([r * pitch for r in a.ratios], a.peak_cogging, "-", label="peak cogging torque", gid="cogging")
+        ax2.plot(
+            [a.optimum_ratio * pitch],
+            [a.optimum_cogging],
+            "v",
+            color="tab:green",
+            label=f"least: {a.optimum_ratio * pitch:.2f} deg",
+        )
+        if a.stated_ratio is not None and a.stated_cogging is not None:
+            ax2.axvline(
+                a.stated_ratio * pitch, color="tab:gray", ls=":", label=f"stated {a.stated_ratio * pitch:.2f} deg"
+            )
+        ax2.set_xlabel("magnet arc [deg]")
+        ax2.set_ylabel("peak cogging torque [N·m]")
+        ax2.set_title(f"Magnet arc and cogging torque, {a.slots}/{a.poles} (Fig. 13)")
+        ax2.legend(loc="best")
+    else:
+        ax2.text(0.5, 0.5, s.arc_study_note, ha="center", va="center", wrap=True, transform=ax2.transAxes)
+        ax2.set_axis_off()
+    return fig
