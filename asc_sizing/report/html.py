@@ -18,7 +18,8 @@ h1 { font-size: 17pt; margin: 0 0 4pt; } h2 { font-size: 13pt; border-bottom: 1p
      padding-bottom: 2pt; margin-top: 18pt; } h3 { font-size: 11pt; margin: 12pt 0 4pt; }
 table { border-collapse: collapse; width: 100%; margin: 4pt 0 8pt; font-size: 9pt; }
 th, td { border: 1px solid var(--line); padding: 2pt 4pt; vertical-align: top; text-align: left; }
-th { background: #f6f8fa; } td.wrap, td.small { overflow-wrap: anywhere; } td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+th { background: #f6f8fa; } td.wrap, td.small { overflow-wrap: anywhere; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 code, .mono { font-family: "DejaVu Sans Mono", monospace; font-size: 8.5pt; }
 .pass { color: var(--ok); font-weight: bold; } .fail { color: var(--bad); font-weight: bold; }
 .warning, .not_verified { color: var(--warn); font-weight: bold; } .info { color: var(--mute); }
@@ -28,7 +29,8 @@ dl.meta dt { font-weight: bold; } dl.meta dd { margin: 0; word-break: break-all;
 figure { margin: 10pt 0; break-inside: avoid; page-break-inside: avoid; }
 figure svg { width: 100%; height: auto; display: block; }
 figcaption { font-size: 9pt; color: var(--mute); margin-top: 2pt; }
-tr.assumed td:first-child::after { content: " ASSUMED"; color: var(--warn); font-size: 7.5pt; font-weight: bold; }
+tr.assumed td:first-child::after { content: " ASSUMED"; color: var(--warn); font-size: 7.5pt;
+                                  font-weight: bold; }
 tr.default td { color: var(--mute); }
 .small { font-size: 8.5pt; color: var(--mute); }
 @page { size: A4; margin: 12mm 10mm; }
@@ -209,7 +211,8 @@ def bench_section(r: ReportInputs) -> str:
         )
         pct = f" ({row.margin_pct:+.1f} %)" if row.margin_pct is not None else ""
         out.append(
-            f"<tr><td>{_e(row.actuator)}</td><td>{_e(q.label)}</td><td class='num'>{_n(q.value)} {_e(_unit(q.unit))}</td>"
+            f"<tr><td>{_e(row.actuator)}</td><td>{_e(q.label)}</td>"
+            f"<td class='num'>{_n(q.value)} {_e(_unit(q.unit))}</td>"
             f"<td class='num'>{_n(row.measured)}</td><td class='num'>{_n(row.margin)}{pct}</td>"
             f"<td>{_status(row.status)}</td><td class='small'>{ev}</td></tr>"
         )
@@ -242,8 +245,8 @@ def bench_section(r: ReportInputs) -> str:
 
 
 def inputs_section(r: ReportInputs) -> str:
-    from asc_sizing.spec.reference_doc import rows
     from asc_sizing.spec.models import Config
+    from asc_sizing.spec.reference_doc import rows
 
     kinds = {p: (k, d) for p, k, _, d in rows(Config)}
     n_assumed = sum(i.assumed for i in r.inputs)
@@ -295,12 +298,17 @@ def assumptions_section(r: ReportInputs) -> str:
     from asc_sizing.report.assumptions import model_assumptions, reproduction_html
 
     items = "".join(f"<li>{_e(a)}</li>" for a in model_assumptions(r.cfg))
+    other = (
+        ""
+        if r.path.endswith("reference.yaml")
+        else ("This spec is not the reference vehicle: the table documents the method, not this design.")
+    )
     return (
         f"<section id='assumptions'><h2>6. Model assumptions</h2><ul>{items}</ul></section>\n"
         f"<section id='reproduction'><h2>7. Paper reproduction</h2>"
         f"<p class='small'>The paper's quoted numbers against what the printed equations give for the paper's "
         f"reference vehicle (<code>configs/reference.yaml</code>), and why they differ where they do. "
-        f"{'This spec is not the reference vehicle: the table documents the method, not this design.' if not r.path.endswith('reference.yaml') else ''}"
+        f"{other}"
         f"</p>{reproduction_html()}</section>"
     )
 
