@@ -49,7 +49,8 @@ class AxleTorqueCurves:
     ----------
     axle : ``"front"`` or ``"rear"``
     mu : lateral acceleration [m/s^2], shape (M,)
-    beta : load-transfer shares [-], shape (B,)
+    beta : load-transfer shares [-], shape (B,): the spec's beta table and the beta of the torque
+        requirement
     m_a : active actuator torque, Eqs. (12)/(13) [N*m], shape (B, M)
     T_a : passive + active actuator torque, Eq. (15) [N*m], shape (B, M)
     m_phi : total roll moment at the actuator, Eq. (14) [N*m], shape (B, M)
@@ -108,16 +109,18 @@ def roll_curves(cfg: Config, points: int = CURVE_POINTS) -> RollCurves:
 
 
 def torque_curves(cfg: Config, sheet, axle: str, points: int = CURVE_POINTS) -> AxleTorqueCurves:
-    """Torques of one actuator for each beta of the spec's table (Figs. 7, 8), the sheet's
+    """Torques of one actuator for each beta of the spec's table and the requirement's beta (Figs. 7, 8), the sheet's
     torque requirement point and the holding-check limit of Eq. (19)."""
     t = cfg.targets
-    betas = np.asarray(tuple(t.beta_table) if t.beta_table else t.beta_range, dtype=float)
+    req = sheet.actuator(axle).requirement("torque")
+    table = tuple(t.beta_table) if t.beta_table else tuple(t.beta_range)
+    b_req = float(req.basis["beta"])
+    betas = np.asarray(sorted(set(table) | {b_req}), dtype=float)  # the requirement's beta gets its curve
     mu = np.linspace(0.0, t.limit_lateral_acceleration, points)
     tq = actuator_torques(cfg.vehicle, t, mu[None, :], betas[:, None]).axle(axle)
     shape = (betas.size, mu.size)
     T_a = np.broadcast_to(tq.T_a, shape)
     g = cfg.actuator(axle).gear
-    req = sheet.actuator(axle).requirement("torque")
     return AxleTorqueCurves(
         axle=axle,
         mu=mu,

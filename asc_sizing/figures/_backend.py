@@ -65,14 +65,32 @@ def pyplot():
     return plt
 
 
+MARGINS = (0.75, 0.22, 0.62, 0.38)  # left, right, bottom, top [in]: room for labels, title and stamp
+
+
 def new_figure(stamp: Stamp, ncols: int = 1, nrows: int = 1, figsize=(7.0, 4.2), parent=None, **kw):
-    """A constrained-layout figure (or, with ``parent``, a subfigure of it) with its axes and the
-    stamp in the lower right corner. ``figsize`` [in] applies to a new figure only."""
+    """A figure (or, with ``parent``, a subfigure of it) with its axes and the stamp in the lower
+    right corner. ``figsize`` [in] applies to a new figure only.
+
+    The margins are fixed (:data:`MARGINS`) rather than computed by a layout engine: a
+    constrained layout draws every figure twice and doubled the time of ``asc report``.
+    """
     if parent is None:
-        fig = pyplot().figure(figsize=figsize, layout="constrained")
-        fig.get_layout_engine().set(h_pad=0.12)
+        fig = pyplot().figure(figsize=figsize)
+        width, height = figsize
     else:
         fig = parent
+        bbox = parent.bbox
+        width, height = bbox.width / parent.dpi, bbox.height / parent.dpi
+    left, right, bottom, top = MARGINS
+    fig.subplots_adjust(
+        left=left / width,
+        right=1.0 - right / width,
+        bottom=bottom / height,
+        top=1.0 - top / height,
+        wspace=0.9 / (width / ncols),
+        hspace=0.9 / (height / nrows) if not kw.get("sharex") else 0.35 / (height / nrows),
+    )
     axes = fig.subplots(nrows, ncols, squeeze=False, **kw)
     fig.text(0.995, 0.005, stamp.text, ha="right", va="bottom", fontsize=6.5, color="0.35", gid="stamp")
     return fig, axes
@@ -83,7 +101,7 @@ def stacked_figure(items):
     the other, for a single ``--plot`` file of several figures."""
     width = max(it.size[0] for it in items)
     heights = [it.size[1] for it in items]
-    fig = pyplot().figure(figsize=(width, sum(heights)), layout="constrained")
+    fig = pyplot().figure(figsize=(width, sum(heights)))
     subs = fig.subfigures(len(items), 1, height_ratios=heights, squeeze=False)[:, 0]
     for it, sub in zip(items, subs):
         it.draw(sub)

@@ -87,6 +87,11 @@ def fig16_response(sweep: SweepResult, bench: tuple[ResponsePoint, ...], stamp: 
         g = [(p.frequency, p.gain) for p in pts if p.gain is not None]
         if g:
             ax1.plot(*zip(*g), "s", color="tab:orange", mfc="none", ms=8, label="bench", gid="bench-gain")
+    from matplotlib.ticker import FuncFormatter
+
+    plain = FuncFormatter(lambda v, _: f"{v:g}")
+    ax2.xaxis.set_major_formatter(plain)
+    ax2.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: f"{v:g}" if f"{v:g}"[0] in "25" else ""))
     ax1.set_ylabel("gain output/command [-]")
     ax1.set_title(f"Torque frequency response, ±{sweep.amplitude:g} {NM} command (Fig. 16)")
     ax1.legend(loc="lower left")

@@ -95,7 +95,7 @@ def fig08_active_torque(axles: tuple[AxleTorqueCurves, ...], stamp: Stamp, paren
             f"peak {m_req:.0f} {NM}\n(β = {b_req:g}, a_y = {mu_req:g} m/s²)",
             (mu_req, m_req),
             textcoords="offset points",
-            xytext=(8, 6),
+            xytext=(10, -26),
             fontsize=7,
         )
         if abs(c.effective - m_req) > 1e-9 * max(1.0, abs(m_req)):
