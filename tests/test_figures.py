@@ -10,6 +10,8 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
+from pathlib import Path  # noqa: E402
+
 from asc_sizing.engine.curves import jerk_curve, roll_curves, torque_curves  # noqa: E402
 from asc_sizing.engine.sheet import build_sheet  # noqa: E402
 from asc_sizing.figures import model as model_figs  # noqa: E402
@@ -17,7 +19,6 @@ from asc_sizing.figures import sizing  # noqa: E402
 from asc_sizing.figures._backend import Stamp, close_figure, figure_bytes  # noqa: E402
 from asc_sizing.figures.collect import model_runs  # noqa: E402
 from asc_sizing.spec.loader import load_config  # noqa: E402
-from pathlib import Path  # noqa: E402
 
 REFERENCE_YAML = Path(__file__).resolve().parents[1] / "configs" / "reference.yaml"
 
