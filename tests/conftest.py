@@ -109,3 +109,13 @@ def write_config(tmp_path, reference_text) -> Callable[..., WrittenConfig]:
         return WrittenConfig(path, body)
 
     return write
+
+
+@pytest.fixture(scope="session")
+def bench_report(tmp_path_factory) -> Path:
+    """``asc report`` of the reference spec with the shipped example traces (every figure kind),
+    made once per test session."""
+    out = tmp_path_factory.mktemp("report") / "report.html"
+    r = invoke(["report", REFERENCE_YAML, "--bench", ROOT / "configs" / "bench" / "examples", "-o", out])
+    assert r.exit_code == 0, r.output
+    return out

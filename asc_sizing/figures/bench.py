@@ -34,6 +34,7 @@ class TraceOverlay:
     window: tuple[float, float] | None
     line: tuple[float, float, float] | None
     x: np.ndarray | None = None  # angle [deg] of a stiffness trace (plotted against it)
+    command: np.ndarray | None = None  # recorded torque command [N·m] (sine tests)
 
 
 def fig_bench_trace(o: TraceOverlay, stamp: Stamp, parent=None):
@@ -42,6 +43,8 @@ def fig_bench_trace(o: TraceOverlay, stamp: Stamp, parent=None):
     ax = ax[0, 0]
     x = o.t if o.x is None else o.x
     ax.plot(x, o.measured, "-", color="0.45", lw=0.8, label="bench record", gid="measured")
+    if o.command is not None:
+        ax.plot(x, o.command, "-", color="tab:purple", lw=0.8, label="recorded command", gid="command")
     if o.model_spec is not None:
         ax.plot(x, o.model_spec, "--", color="tab:blue", label="model, spec parameters", gid="model-spec")
     if o.model_fit is not None:

@@ -226,6 +226,7 @@ def trace_overlays(check_report, bench, cfg) -> list:
                 window=window,
                 line=line,
                 x=x,
+                command=np.asarray(tr.channels["torque_ref"], dtype=float) if tr.has("torque_ref") else None,
             )
         )
     return out
@@ -250,7 +251,8 @@ def bench_figures(check_report, bench, cfg, stamp: Stamp) -> list[FigureItem]:
             "current_limit": "the transient model's step with the spec's and the identified parameters; the "
             "plateau window marked",
             "stiffness": "torque against angle with the spec's and the fitted stiffness",
-            "sine": "the recorded torque (the sine fit gives the Fig. 16 points)",
+            "sine": "its torque command (the sine fits give the bench points of Fig. 16; the model is "
+            "compared there, point by point)",
         }.get(o.test, "")
         items.append(
             FigureItem(

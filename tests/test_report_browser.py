@@ -1,0 +1,231 @@
+"""The design report in a real browser: headless Chromium (Debian's ``chromium``) driven over
+its DevTools protocol loads the page offline, and the test asserts that every figure is in the
+DOM and drawn (non-blank pixels in its box on the screenshot), that no request left the page
+and that the console stayed free of errors.
+
+Without chromium the test skips, except in CI (``CI=true``), where it fails: ``.ci/run``
+installs it.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+import itertools
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("matplotlib")
+
+ROOT = Path(__file__).resolve().parents[1]
+FLAGS = (
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+)
+TIMEOUT = 60.0  # [s] for the browser to start and load the page
+
+
+def chromium_path() -> str:
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    message = "chromium is not installed (apt-get install chromium); .ci/run installs it"
+    if os.environ.get("CI", "").lower() == "true":
+        pytest.fail(f"{message}: it must be present in CI")
+    pytest.skip(message)
+
+
+class DevTools:
+    """A minimal synchronous DevTools-protocol client on one page target."""
+
+    def __init__(self, ws_url: str):
+        import websocket  # websocket-client
+
+        self.ws = websocket.create_connection(ws_url, timeout=TIMEOUT, suppress_origin=True)
+        self.ids = itertools.count(1)
+        self.events: list[dict] = []
+
+    def call(self, method: str, **params):
+        i = next(self.ids)
+        self.ws.send(json.dumps({"id": i, "method": method, "params": params}))
+        while True:
+            msg = json.loads(self.ws.recv())
+            if msg.get("id") == i:
+                if "error" in msg:
+                    raise RuntimeError(f"{method}: {msg['error']}")
+                return msg.get("result", {})
+            self.events.append(msg)
+
+    def wait_for(self, method: str, timeout: float = TIMEOUT) -> dict:
+        for ev in self.events:
+            if ev.get("method") == method:
+                return ev
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            msg = json.loads(self.ws.recv())
+            self.events.append(msg)
+            if msg.get("method") == method:
+                return msg
+        raise TimeoutError(method)
+
+    def drain(self, seconds: float) -> None:
+        """Collect the events that arrive within ``seconds``."""
+        import websocket
+
+        self.ws.settimeout(seconds)
+        try:
+            while True:
+                self.events.append(json.loads(self.ws.recv()))
+        except websocket.WebSocketTimeoutException:
+            pass
+        finally:
+            self.ws.settimeout(TIMEOUT)
+
+    def close(self):
+        self.ws.close()
+
+
+def _start_browser(exe: str, profile: str):
+    proc = subprocess.Popen(
+        [exe, *FLAGS, f"--user-data-dir={profile}", "--remote-debugging-port=0", "about:blank"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    end = time.monotonic() + TIMEOUT
+    while time.monotonic() < end:
+        line = proc.stderr.readline()
+        m = re.search(r"DevTools listening on (ws://[^\s]+)", line)
+        if m:
+            return proc, m.group(1)
+        if not line and proc.poll() is not None:
+            break
+    proc.kill()
+    raise RuntimeError("chromium did not start its DevTools endpoint")
+
+
+def _page_ws(browser_ws: str) -> str:
+    host = re.match(r"ws://([^/]+)/", browser_ws).group(1)
+    with urllib.request.urlopen(f"http://{host}/json/list", timeout=10) as resp:  # the local browser only
+        targets = json.load(resp)
+    return next(t["webSocketDebuggerUrl"] for t in targets if t["type"] == "page")
+
+
+@pytest.fixture(scope="module")
+def rendered(bench_report):
+    """Load the page in Chromium: (DOM facts, screenshot pixels, DevTools events)."""
+    import numpy as np
+    from PIL import Image
+
+    exe = chromium_path()
+    with tempfile.TemporaryDirectory(prefix="asc-chromium-") as profile:
+        proc, browser_ws = _start_browser(exe, profile)
+        try:
+            dt = DevTools(_page_ws(browser_ws))
+            for domain in ("Page", "Network", "Runtime", "Log"):
+                dt.call(f"{domain}.enable")
+            dt.call("Emulation.setDeviceMetricsOverride", width=1000, height=1400, deviceScaleFactor=1, mobile=False)
+            dt.call("Page.navigate", url=bench_report.as_uri())
+            dt.wait_for("Page.loadEventFired")
+            dt.drain(0.5)
+            facts = dt.call(
+                "Runtime.evaluate",
+                returnByValue=True,
+                expression="""JSON.stringify({
+                  height: document.documentElement.scrollHeight,
+                  figures: [...document.querySelectorAll('figure[data-figure]')].map(f => {
+                    const s = f.querySelector('svg'); const r = s ? s.getBoundingClientRect() : null;
+                    return {name: f.dataset.figure, svg: !!s, paths: s ? s.querySelectorAll('path').length : 0,
+                            caption: (f.querySelector('figcaption') || {}).textContent || '',
+                            x: r && r.left + scrollX, y: r && r.top + scrollY, w: r && r.width, h: r && r.height};
+                  }),
+                  images: [...document.querySelectorAll('img, link, script[src], iframe')].length
+                })""",
+            )
+            facts = json.loads(facts["result"]["value"])
+            shots = {}
+            for f in facts["figures"]:  # one clipped screenshot per figure box
+                clip = {"x": f["x"], "y": f["y"], "width": f["w"], "height": f["h"], "scale": 1}
+                shot = dt.call("Page.captureScreenshot", format="png", clip=clip, captureBeyondViewport=True)
+                img = Image.open(io.BytesIO(base64.b64decode(shot["data"]))).convert("RGB")
+                shots[f["name"]] = np.asarray(img)
+            dt.drain(0.2)
+            events = list(dt.events)
+            dt.close()
+        finally:
+            proc.terminate()
+            try:
+                proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+    return facts, shots, events
+
+
+EXPECTED = {
+    "fig04-target-roll",
+    "fig07-actuator-torques",
+    "fig08-active-torque",
+    "fig10-jerk",
+    "fig12-13-motor-front",
+    "fig12-13-motor-rear",
+    "fig15-torque-rate-front",
+    "fig15-torque-rate-rear",
+    "fig16-frequency-response-front",
+    "fig16-frequency-response-rear",
+    "fig21-current-reduction-front",
+    "fig21-current-reduction-rear",
+}
+
+
+def test_every_figure_is_in_the_dom_with_a_caption(rendered):
+    facts, _, _ = rendered
+    names = {f["name"] for f in facts["figures"]}
+    assert EXPECTED <= names
+    assert any(n.startswith("bench-front-step") for n in names)  # the bench overlays
+    for f in facts["figures"]:
+        assert f["svg"] and f["paths"] > 20, f["name"]
+        assert re.search(r"Figure \d+ \((Figs?\. [\d-]+|Table 4)", f["caption"]), f
+    assert facts["images"] == 0  # inline SVG only: no <img>, <link>, <script src>, <iframe>
+
+
+def test_every_figure_is_drawn(rendered):
+    """Non-blank pixels in each figure's box: dark (ink) and coloured (curves) pixels."""
+    facts, shots, _ = rendered
+    for f in facts["figures"]:
+        box = shots[f["name"]].astype(int)
+        assert box.shape[0] > 100 and box.shape[1] > 300, (f["name"], box.shape)
+        ink = (box.sum(axis=2) < 3 * 160).mean()  # text, axes, dark lines
+        colour = (box.max(axis=2) - box.min(axis=2) > 60).mean()  # the curves' colours
+        assert ink > 0.003, (f["name"], ink)
+        assert colour > 0.002, (f["name"], colour)
+
+
+def test_no_external_request_and_no_console_error(rendered, bench_report):
+    _, _, events = rendered
+    urls = [e["params"]["request"]["url"] for e in events if e.get("method") == "Network.requestWillBeSent"]
+    assert bench_report.as_uri() in urls  # the listener saw the page itself
+    assert [u for u in urls if not u.startswith(("file:", "data:"))] == []
+    errors = [
+        e
+        for e in events
+        if e.get("method") == "Runtime.exceptionThrown"
+        or (e.get("method") == "Runtime.consoleAPICalled" and e["params"]["type"] in ("error", "assert"))
+        or (e.get("method") == "Log.entryAdded" and e["params"]["entry"]["level"] == "error")
+    ]
+    assert errors == []
