@@ -11,7 +11,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_PASS, input_error, print_rich, render_rich, usage_error, write_output
+from asc_sizing.cli.common import EXIT_PASS, Axle, input_error, print_rich, render_rich, usage_error, write_output
 from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.spec.loader import InputError
 
@@ -20,11 +20,6 @@ class Scenario(str, Enum):
     step = "step"
     sine = "sine"
     hold = "hold"
-
-
-class Axle(str, Enum):
-    front = "front"
-    rear = "rear"
 
 
 class SummaryFormat(str, Enum):
@@ -85,7 +80,7 @@ def _figure_item(cfg, path: str, raw: bytes, axle: str, kind: str, res):
 
     stamp = Stamp.of(path, raw, axle)
     if kind == "step":
-        from asc_sizing.engine.sheet import build_sheet
+        from asc_sizing.sheet.build import build_sheet
 
         req = build_sheet(cfg, path, raw).actuator(axle).requirement("torque_rate")
         line = model.RateRequirement(req.value, cfg.actuator(axle).circuit.test_voltage)
@@ -160,8 +155,8 @@ def simulate(
 
     import numpy as np
 
-    from asc_sizing.model import report
     from asc_sizing.model.params import ActuatorParams
+    from asc_sizing.render import simulate as report
 
     params = ActuatorParams.from_config(cfg, axle.value)
     s = cfg.simulation

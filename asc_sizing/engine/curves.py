@@ -11,9 +11,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.constants import DEG_PER_RAD, G0
 from asc_sizing.engine import holding, rate, roll
 from asc_sizing.engine.torques import actuator_torques, hold_acceleration, roll_curve
-from asc_sizing.spec.models import G0, Config
+from asc_sizing.spec.models import Config
 
 CURVE_POINTS = 201  # lateral-acceleration samples of the torque and roll curves
 
@@ -96,7 +97,7 @@ def roll_curves(cfg: Config, points: int = CURVE_POINTS) -> RollCurves:
     v, t = cfg.vehicle, cfg.targets
     mu = np.linspace(0.0, t.limit_lateral_acceleration, points)
     s_p = roll.passive_roll_gradient(v.sprung_mass, v.roll_arm, v.front.roll_stiffness, v.rear.roll_stiffness, G0)
-    rad = 180.0 / np.pi
+    rad = DEG_PER_RAD
     return RollCurves(
         mu=mu,
         phi_target=np.asarray(roll_curve(v, t, mu)) * rad,
@@ -141,7 +142,7 @@ def jerk_curve(cfg: Config, points: int = 31) -> JerkCurve:
     design point the torque-rate requirement uses."""
     t = cfg.targets
     rel = t.jerk_relation
-    rad = 180.0 / np.pi
+    rad = DEG_PER_RAD
     top = 1.5 * max(rel.steering_rate, t.design_steering_rate)
     w = np.linspace(0.0, top, points)
     j = rate.lateral_jerk(w, rel.steering_rate, rel.jerk)

@@ -4,7 +4,6 @@ here; the drawing lives in the figure modules."""
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
@@ -12,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from asc_sizing.constants import DEG_PER_RAD, RAD_PER_DEG
 from asc_sizing.figures._backend import Stamp
 
 STEP_VOLTAGE_FRACTIONS = (0.6, 0.7, 0.8, 0.9, 1.0)  # Fig. 15 steps, as fractions of the supply voltage
@@ -206,11 +206,11 @@ def trace_overlays(check_report, bench, cfg) -> list:
         elif tr.test == "current_limit" and "t_at" in info and "window" in info:
             window = (info["t_at"] - info["window"] / 2, info["t_at"] + info["window"] / 2)
         elif tr.test == "stiffness" and tr.has("angle"):
-            x = np.asarray(tr.channels["angle"], dtype=float) * 180.0 / math.pi
+            x = np.asarray(tr.channels["angle"], dtype=float) * DEG_PER_RAD
             k = cfg.actuator(tr.actuator).stiffness.total  # spec [N*m/rad]
-            spec = k * (x * math.pi / 180.0)
+            spec = k * (x * RAD_PER_DEG)
             if meas is not None and meas.usable:
-                fit = meas.value * (x * math.pi / 180.0)  # fitted stiffness through the origin
+                fit = meas.value * (x * RAD_PER_DEG)  # fitted stiffness through the origin
                 fit = fit + float(np.mean(T - fit))
                 spec = spec + float(np.mean(T - spec))
         out.append(

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.constants import DEG_PER_RAD
 from asc_sizing.figures._backend import Stamp, new_figure
 from asc_sizing.model.scenarios import HoldResult, StepResult, SweepResult
 
@@ -15,7 +16,6 @@ NM = "N·m"
 FIG15_SIZE = (10.0, 4.0)  # [in]
 FIG16_SIZE = (6.8, 5.6)
 FIG21_SIZE = (7.0, 5.6)
-DEG = 180.0 / math.pi
 
 
 @dataclass(frozen=True)
@@ -111,11 +111,11 @@ def fig21_hold(res: HoldResult, target_angle: float, dead_band: float, stamp: St
     ax1, ax2 = axs[:, 0]
     t = _rows(res.series.t)
     I = _rows(res.series.motor_current)
-    q = _rows(res.series.output_angle) * DEG
+    q = _rows(res.series.output_angle) * DEG_PER_RAD
     for k, (label, style) in enumerate((("without reduction", "--"), ("with reduction", "-"))):
         ax1.plot(t[k % t.shape[0]], I[k], style, label=label, gid=f"current-{k}")
         ax2.plot(t[k % t.shape[0]], q[k], style, label=label, gid=f"angle-{k}")
-    a, b = target_angle * DEG, dead_band * DEG
+    a, b = target_angle * DEG_PER_RAD, dead_band * DEG_PER_RAD
     ax2.axhline(a, color="tab:red", lw=0.8, label=f"target {a:.3g}°")
     ax2.axhspan(a - b, a + b, color="tab:red", alpha=0.15, label=f"dead band ±{b:g}°")
     t_move, t_hold = res.times[0], res.times[1]

@@ -3,12 +3,10 @@ cogging torque against magnet arc (Fig. 13), with the spec's own slot/pole choic
 
 from __future__ import annotations
 
-import math
-
+from asc_sizing.constants import DEG_PER_RAD
 from asc_sizing.figures._backend import Stamp, new_figure
 from asc_sizing.motor.study import MotorStudy
 
-DEG = 180.0 / math.pi
 FIG12_13_SIZE = (11.0, 4.4)  # [in]
 
 
@@ -53,7 +51,7 @@ def fig12_13_motor(s: MotorStudy, stamp: Stamp, parent=None):
 
     a = s.arc_study
     if a is not None:
-        pitch = a.pole_pitch * DEG
+        pitch = a.pole_pitch * DEG_PER_RAD
         ax2.plot([r * pitch for r in a.ratios], a.peak_cogging, "-", label="peak cogging torque", gid="cogging")
         ax2.plot(
             [a.optimum_ratio * pitch],

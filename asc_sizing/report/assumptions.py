@@ -5,6 +5,8 @@ from __future__ import annotations
 import re
 from html import escape
 
+from asc_sizing.constants import DEG_PER_RAD
+
 
 def model_assumptions(cfg) -> list[str]:
     """What the method and the transient model take for granted, with this spec's settings."""
@@ -17,7 +19,7 @@ def model_assumptions(cfg) -> list[str]:
     return [
         "Eqs. (1) and (4): the gravity term W_s·h_s·φ is taken with standard gravity g0 = 9.80665 m/s² "
         "(Table 1 gives W_s as a mass).",
-        f"Target roll curve (Fig. 4): straight through the origin and {t.roll_angle * 57.29577951:g}° at "
+        f"Target roll curve (Fig. 4): straight through the origin and {t.roll_angle * DEG_PER_RAD:g}° at "
         f"{t.roll_angle_at:g} m/s² up to the blend start {t.blend_start:g} m/s²; blend '{t.blend}': {blend}; "
         "beyond the control range the passive roll gradient of Eq. (1).",
         "Beyond the hold acceleration each actuator holds the redistributed active moment it had there; the "
@@ -32,8 +34,8 @@ def model_assumptions(cfg) -> list[str]:
         "speed; no output inertia, bar damping, cogging, inverter losses, PWM ripple or saturation.",
         f"Controller (assumed; the paper gives none): PID angle controller with poles at "
         f"{s.controller_bandwidth:g} Hz; the 45° frequency of Fig. 16 depends on it.",
-        f"Holding-current reduction (Fig. 21): dead band ±{s.hold_dead_band * 57.29577951:g}°, reduction rate "
-        f"{s.hold_reduction_rate:g} A/s, slip {s.hold_slip * 57.29577951:g}°, margin {s.hold_margin:g} "
+        f"Holding-current reduction (Fig. 21): dead band ±{s.hold_dead_band * DEG_PER_RAD:g}°, reduction rate "
+        f"{s.hold_reduction_rate:g} A/s, slip {s.hold_slip * DEG_PER_RAD:g}°, margin {s.hold_margin:g} "
         "(spec settings).",
         "Fixed-step integration; mode changes (breakaway, stop, current limit) resolved to one step.",
     ]

@@ -47,13 +47,14 @@ class ReportInputs:
 def load_inputs(config: Path | None, bench_paths, model: bool = True) -> ReportInputs:
     """Load the spec (and bench files), build the sheet and the bench check. Raises
     :class:`~asc_sizing.spec.loader.InputError` on bad input."""
-    from asc_sizing.engine.sheet import build_sheet
+    from asc_sizing.sheet.build import build_sheet
     from asc_sizing.spec.loader import decode_utf8, load_config
 
     cfg, path, raw = load_config(config)
     data = check = None
     if bench_paths:
-        from asc_sizing.bench.check import load_bench, run_check
+        from asc_sizing.bench.check import load_bench
+        from asc_sizing.sheet.check import run_check
 
         data = load_bench(bench_paths)
         check = run_check(cfg, path, raw, data, model=model)
@@ -65,7 +66,7 @@ def load_inputs(config: Path | None, bench_paths, model: bool = True) -> ReportI
 
 
 def _sheet_of(check, cfg, path, raw):
-    from asc_sizing.engine.sheet import build_sheet
+    from asc_sizing.sheet.build import build_sheet
 
     return getattr(check, "sheet", None) or build_sheet(cfg, path, raw)
 

@@ -127,7 +127,7 @@ def sheet_section(r: ReportInputs, lines: _Lines) -> str:
             out.append(
                 f"<tr id='req-{a.axle}-{q.id}'><td>{_e(q.label)}</td><td>{_e(q.kind)}</td>"
                 f"<td class='num'>{_n(q.computed)}</td><td class='num'>{eff}</td><td>{_e(_unit(q.unit))}</td>"
-                f"<td>{_e(q.condition)}</td><td>{_e(q.source)}<div class='small'>inputs: {ins}</div>{ov}</td></tr>"
+                f"<td>{_e(q.condition_text)}</td><td>{_e(q.source)}<div class='small'>inputs: {ins}</div>{ov}</td></tr>"
             )
         out.append("</table>")
     out.append("</section>")
@@ -146,13 +146,32 @@ def _margin(c) -> str:
     return f"{_n(m)}{pct}"
 
 
+def _terms_html(c) -> str:
+    """The structured content of a check: its relation and every term with value and unit."""
+    parts = []
+    if c.expression:
+        parts.append(f"<div><code>{_e(c.expression)}</code></div>")
+    if c.terms:
+        parts.append(
+            "<div class='small'>"
+            + "; ".join(
+                f"<code>{_e(t.sym)}</code> = {_n(t.value)}" + ("" if t.unit == "-" else f" {_e(_unit(t.unit))}")
+                for t in c.terms
+            )
+            + "</div>"
+        )
+    parts.extend(f"<div class='small'>{_e(note)}</div>" for note in c.notes)
+    return "".join(parts)
+
+
 def checks_section(r: ReportInputs) -> str:
-    from asc_sizing.report.terms import check_terms
+    from asc_sizing.sheet.registry import check_def
 
     out = ["<section id='checks'><h2>2. Checks</h2>"]
     out.append(
         "<p class='small'>Required checks decide the verdict, warnings decide it under --strict, info checks "
-        "report a figure. Margin: how far the value is on the good side of the limit.</p>"
+        "report a figure. Margin: how far the value is on the good side of the limit. Each check shows its "
+        "equation, its relation in the paper's symbols and the numbers of every term.</p>"
     )
     for a in r.sheet.actuators:
         out.append(f"<h3>{_e(a.axle.capitalize())} actuator</h3>")
@@ -161,27 +180,15 @@ def checks_section(r: ReportInputs) -> str:
             "<th>Margin</th><th>Equation, terms and numbers</th></tr>"
         )
         for c in a.checks:
-            eq, terms = check_terms(c)
-            term_html = ""
-            if terms:
-                term_html = (
-                    "<div class='small'>"
-                    + "; ".join(
-                        f"{_e(t.symbol)} = {_n(t.value)} {_e(_unit(t.unit))}"
-                        + (f" (<code>{_e(t.source)}</code>)" if t.source else "")
-                        for t in terms
-                    )
-                    + "</div>"
-                )
+            title = check_def(c.id).title
             op = {">=": "≥", "<=": "≤", "within": "within"}.get(c.op, c.op)
-            unit = _e(_unit(c.unit))
-            lim = _n(c.limit) + (f" {unit}" if c.limit is not None else "")
-            judged = f"{_n(c.value)} {unit}" + (f" {_e(op)} {lim}" if c.limit is not None else "")
+            unit = "" if c.unit == "-" else _e(_unit(c.unit))
+            judged = f"{_n(c.value)} {unit}" + (f" {_e(op)} {_n(c.limit)} {unit}" if c.limit is not None else "")
             out.append(
-                f"<tr><td><code>{_e(c.id)}</code></td>"
-                f"<td>{_status(_check_state(c, r.sheet.strict))}<div class='small'>{_e(c.level)}</div></td>"
+                f"<tr id='check-{a.axle}-{_e(c.id)}'><td>{_e(title)}<div class='small'><code>{_e(c.id)}</code>"
+                f"</div></td><td>{_status(_check_state(c, r.sheet.strict))}<div class='small'>{_e(c.level)}</div></td>"
                 f"<td class='num'>{judged}</td><td class='num'>{_margin(c)}</td>"
-                f"<td class='wrap'>{('<b>' + _e(eq) + '</b><br>') if eq else ''}{_e(c.detail)}{term_html}</td></tr>"
+                f"<td class='wrap'>{('<b>' + _e(c.eq) + '</b>') if c.eq else ''}{_terms_html(c)}</td></tr>"
             )
         out.append("</table>")
     out.append("</section>")
