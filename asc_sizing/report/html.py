@@ -18,7 +18,8 @@ h1 { font-size: 17pt; margin: 0 0 4pt; } h2 { font-size: 13pt; border-bottom: 1p
      padding-bottom: 2pt; margin-top: 18pt; } h3 { font-size: 11pt; margin: 12pt 0 4pt; }
 table { border-collapse: collapse; width: 100%; margin: 4pt 0 8pt; font-size: 9pt; }
 th, td { border: 1px solid var(--line); padding: 2pt 4pt; vertical-align: top; text-align: left; }
-th { background: #f6f8fa; } table.checks { table-layout: fixed; } table.checks td.num { white-space: normal; } td.wrap, td.small { overflow-wrap: anywhere; }
+th { background: #f6f8fa; }
+table.checks { table-layout: fixed; } table.checks td.num { white-space: normal; } td.wrap, td.small { overflow-wrap: anywhere; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 code, .mono { font-family: "DejaVu Sans Mono", monospace; font-size: 8.5pt; }
 .pass { color: var(--ok); font-weight: bold; } .fail { color: var(--bad); font-weight: bold; }
@@ -177,7 +178,8 @@ def checks_section(r: ReportInputs) -> str:
         out.append(f"<h3>{_e(a.axle.capitalize())} actuator</h3>")
         out.append(
             "<table class='checks'><colgroup><col style='width:22%'><col style='width:9%'><col style='width:17%'>"
-            "<col style='width:12%'><col style='width:40%'></colgroup><tr><th>Check</th><th>State</th><th>Value and limit</th>"
+            "<col style='width:12%'><col style='width:40%'></colgroup>"
+            "<tr><th>Check</th><th>State</th><th>Value and limit</th>"
             "<th>Margin</th><th>Equation, terms and numbers</th></tr>"
         )
         for c in a.checks:
