@@ -19,7 +19,8 @@ h1 { font-size: 17pt; margin: 0 0 4pt; } h2 { font-size: 13pt; border-bottom: 1p
 table { border-collapse: collapse; width: 100%; margin: 4pt 0 8pt; font-size: 9pt; }
 th, td { border: 1px solid var(--line); padding: 2pt 4pt; vertical-align: top; text-align: left; }
 th { background: #f6f8fa; }
-table.checks { table-layout: fixed; } table.checks td.num { white-space: normal; } td.wrap, td.small { overflow-wrap: anywhere; }
+table.checks { table-layout: fixed; } table.checks td.num { white-space: normal; }
+td.wrap, td.small { overflow-wrap: anywhere; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 code, .mono { font-family: "DejaVu Sans Mono", monospace; font-size: 8.5pt; }
 .pass { color: var(--ok); font-weight: bold; } .fail { color: var(--bad); font-weight: bold; }
