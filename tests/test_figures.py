@@ -83,12 +83,12 @@ def test_fig7_fig8_curves_are_the_sheet_numbers(ref, stamp):
     assert c.effective == 585.0
     fig7 = sizing.fig07_actuator_torques((c,), stamp)
     for k in range(c.beta.size):
-        assert np.array_equal(_line(fig7, f"m_a-{k}").get_ydata(), c.m_a[k])
-        assert np.array_equal(_line(fig7, f"T_a-{k}").get_ydata(), c.T_a[k])
-        assert np.array_equal(_line(fig7, f"m_phi-{k}").get_ydata(), c.m_phi[k])
+        assert np.array_equal(_line(fig7, f"front-m_a-{k}").get_ydata(), c.m_a[k])
+        assert np.array_equal(_line(fig7, f"front-T_a-{k}").get_ydata(), c.T_a[k])
+        assert np.array_equal(_line(fig7, f"front-m_phi-{k}").get_ydata(), c.m_phi[k])
     close_figure(fig7)
     fig8 = sizing.fig08_active_torque((c,), stamp)
-    pt = _line(fig8, "requirement")
+    pt = _line(fig8, "front-requirement")
     assert (pt.get_xdata()[0], pt.get_ydata()[0]) == (req.basis["a_y"], req.computed)
     close_figure(fig8)
 

@@ -57,9 +57,9 @@ def fig07_actuator_torques(axles: tuple[AxleTorqueCurves, ...], stamp: Stamp, pa
     fig, axs = new_figure(stamp, parent=parent, ncols=len(axles), figsize=torque_size(len(axles)))
     for ax, c in zip(axs[0], axles):
         for k, (b, col) in enumerate(zip(c.beta, _beta_colors(c.beta.size))):
-            ax.plot(c.mu, c.m_a[k], "-", color=col, label=f"m_a, β = {b:g}", gid=f"m_a-{k}")
-            ax.plot(c.mu, c.T_a[k], "--", color=col, label=f"T_a, β = {b:g}", gid=f"T_a-{k}")
-            ax.plot(c.mu, c.m_phi[k], ":", color=col, label=f"m_φ, β = {b:g}", gid=f"m_phi-{k}")
+            ax.plot(c.mu, c.m_a[k], "-", color=col, label=f"m_a, β = {b:g}", gid=f"{c.axle}-m_a-{k}")
+            ax.plot(c.mu, c.T_a[k], "--", color=col, label=f"T_a, β = {b:g}", gid=f"{c.axle}-T_a-{k}")
+            ax.plot(c.mu, c.m_phi[k], ":", color=col, label=f"m_φ, β = {b:g}", gid=f"{c.axle}-m_phi-{k}")
         # Eq. (19) at the vehicle limit, worst beta
         j = int(abs(c.mu - c.limit_acceleration).argmin())
         k = int(c.holding_limit[:, j].argmax())
@@ -88,9 +88,9 @@ def fig08_active_torque(axles: tuple[AxleTorqueCurves, ...], stamp: Stamp, paren
     fig, axs = new_figure(stamp, parent=parent, ncols=len(axles), figsize=torque_size(len(axles)))
     for ax, c in zip(axs[0], axles):
         for k, (b, col) in enumerate(zip(c.beta, _beta_colors(c.beta.size))):
-            ax.plot(c.mu, c.m_a[k], "-", color=col, label=f"β = {b:g}", gid=f"m_a-{k}")
+            ax.plot(c.mu, c.m_a[k], "-", color=col, label=f"β = {b:g}", gid=f"{c.axle}-m_a-{k}")
         b_req, mu_req, m_req = c.requirement
-        ax.plot([mu_req], [m_req], "o", color="black", ms=7, zorder=5, gid="requirement")
+        ax.plot([mu_req], [m_req], "o", color="black", ms=7, zorder=5, gid=f"{c.axle}-requirement")
         ax.annotate(
             f"peak {m_req:.0f} {NM}\n(β = {b_req:g}, a_y = {mu_req:g} m/s²)",
             (mu_req, m_req),

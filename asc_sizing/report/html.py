@@ -288,9 +288,14 @@ def inputs_section(r: ReportInputs) -> str:
     return "\n".join(out)
 
 
-def _svg_inline(data: bytes) -> str:
+def _svg_inline(data: bytes, prefix: str) -> str:
+    """A matplotlib SVG for inlining: the XML prologue dropped and every element id (and every
+    reference to one) prefixed, so that the ids of several figures on one page stay unique."""
     text = data.decode("utf-8")
-    return text[text.index("<svg") :]
+    text = text[text.index("<svg") :]
+    text = re.sub(r'\bid="([^"]+)"', lambda m: f'id="{prefix}-{m.group(1)}"', text)
+    text = re.sub(r"url\(#([^)]+)\)", lambda m: f"url(#{prefix}-{m.group(1)})", text)
+    return re.sub(r'href="#([^"]+)"', lambda m: f'href="#{prefix}-{m.group(1)}"', text)
 
 
 def figures_section(figs) -> str:
@@ -298,7 +303,7 @@ def figures_section(figs) -> str:
     out = ["<section id='figures'><h2>5. Figures</h2>"]
     for k, (item, svg) in enumerate(figs, start=1):
         out.append(
-            f"<figure id='fig-{_e(item.name)}' data-figure='{_e(item.name)}'>{_svg_inline(svg)}"
+            f"<figure id='fig-{_e(item.name)}' data-figure='{_e(item.name)}'>{_svg_inline(svg, item.name)}"
             f"<figcaption><b>Figure {k} ({_e(item.paper)}).</b> {_e(item.caption)}</figcaption></figure>"
         )
     out.append("</section>")

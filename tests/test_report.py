@@ -1,0 +1,164 @@
+"""``asc report``: the HTML page holds the sheet, every structured check with its terms, the
+inputs with their spec lines, every figure with stamp and caption, and nothing external."""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from html import escape
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("matplotlib")
+
+from conftest import REFERENCE_YAML, ROOT, line_of  # noqa: E402
+
+from asc_sizing.sheet.build import build_sheet  # noqa: E402
+from asc_sizing.spec.loader import load_config  # noqa: E402
+
+FIGURES = (
+    "fig04-target-roll",
+    "fig07-actuator-torques",
+    "fig08-active-torque",
+    "fig10-jerk",
+    "fig12-13-motor-front",
+    "fig12-13-motor-rear",
+    "fig15-torque-rate-front",
+    "fig16-frequency-response-front",
+    "fig21-current-reduction-rear",
+)
+
+
+@pytest.fixture(scope="module")
+def page(bench_report) -> str:
+    return bench_report.read_text(encoding="utf-8")
+
+
+@pytest.fixture(scope="module")
+def sheet():
+    cfg, path, raw = load_config(REFERENCE_YAML)
+    return build_sheet(cfg, path, raw)
+
+
+def _figures(page: str) -> dict[str, str]:
+    return dict(re.findall(r"<figure id='fig-[^']+' data-figure='([^']+)'>(.*?)</figure>", page, flags=re.S))
+
+
+def test_header_names_spec_hash_version_and_command(page):
+    from asc_sizing import __version__
+
+    sha = hashlib.sha256(REFERENCE_YAML.read_bytes()).hexdigest()
+    assert sha in page and f"asc-sizing {__version__}" in page
+    assert "Sheet verdict: PASS" in page and "Bench verdict" in page
+    assert re.search(r"<dt>Date</dt><dd>\d{4}-\d\d-\d\d \d\d:\d\d UTC</dd>", page)
+    assert "<dt>Command</dt><dd><code>asc report" in page
+
+
+def test_sheet_rows_with_computed_effective_and_override(page, sheet):
+    for a in sheet.actuators:
+        for q in a.requirements:
+            row = re.search(rf"<tr id='req-{a.axle}-{q.id}'>(.*?)</tr>", page, flags=re.S).group(1)
+            assert escape(q.source) in row
+            if q.override_reason:
+                assert escape(q.override_reason, quote=True) in row
+    front = re.search(r"<tr id='req-front-torque'>(.*?)</tr>", page, flags=re.S).group(1)
+    assert ">650.9<" in front and ">585<" in front  # computed and Table 2's override
+
+
+def test_every_check_shows_its_structured_terms(page, sheet):
+    for a in sheet.actuators:
+        for c in a.checks:
+            row = re.search(rf"<tr id='check-{a.axle}-{c.id}'>(.*?)</tr>", page, flags=re.S)
+            assert row, (a.axle, c.id)
+            row = row.group(1)
+            if c.eq:
+                assert escape(c.eq) in row
+            if c.expression:
+                assert escape(c.expression) in row
+            for t in c.terms:
+                assert f"<code>{escape(t.sym)}</code> = " in row, (c.id, t.sym)
+    hold = re.search(r"<tr id='check-front-holding_torque'>(.*?)</tr>", page, flags=re.S).group(1)
+    # Eq. (19) by hand: 0.73 * 0.51 * 1223 N*m = 455 N*m against the 585 N*m requirement
+    assert "585 N·m ≥ 455.2 N·m" in hold and "129.8 (+28.5 %)" in hold
+
+
+def test_inputs_with_spec_lines_assumptions_and_defaults(page, reference_text):
+    n = line_of(reference_text, "sprung_mass: 1762 kg")
+    row = re.search(r"<tr id='in-vehicle.sprung_mass' class=''>(.*?)</tr>", page, flags=re.S).group(1)
+    assert f">{n}<" in row and "1762 kg" in row and "W_s (Table 1)" in row
+    assumed = re.search(r"<tr id='in-vehicle.rear.coil_roll_rate' class='([^']*)'>", page).group(1)
+    assert assumed == "assumed"
+    rear_gear = re.search(r"<tr id='in-actuators.rear.gear.ratio' class='([^']*)'>", page).group(1)
+    assert rear_gear == "assumed"  # the section comment "ASSUMED: the paper specifies the front actuator only"
+    default = re.search(r"<tr id='in-simulation.step_duration' class='([^']*)'>(.*?)</tr>", page, flags=re.S)
+    assert default.group(1) == "default" and "not set (derived)" in default.group(2)
+    # every requirement input links to its row
+    for target in re.findall(r"<a href=\"#(in-[^\"]+)\">", page):
+        assert f"<tr id='{target}'" in page
+
+
+def test_every_figure_embedded_stamped_and_captioned(page):
+    figs = _figures(page)
+    sha8 = hashlib.sha256(REFERENCE_YAML.read_bytes()).hexdigest()[:8]
+    for name in FIGURES:
+        body = figs[name]
+        assert body.startswith("<svg") and f"sha256 {sha8}" in body, name
+        assert re.search(r"<figcaption><b>Figure \d+ \(Figs?\. [\d-]+\)\.</b>", body), name
+    bench = [n for n in figs if n.startswith("bench-")]
+    assert {"bench-front-step-17V", "bench-front-stall-40A", "bench-front-sine", "bench-front-stiffness"} <= set(bench)
+    ids = re.findall(r' id="([^"]+)"', page)
+    assert len(ids) == len(set(ids)), "element ids repeat between inline figures"
+
+
+def test_self_contained(page):
+    for pattern in (r"<link\b", r"<script\b", r"<img\b", r"<iframe\b", r"@import", r"url\(\s*['\"]?https?:"):
+        assert not re.search(pattern, page, flags=re.I), pattern
+    refs = re.findall(r"(?:href|src)=[\"']([^\"']+)", page)
+    assert all(r.startswith("#") for r in refs), [r for r in refs if not r.startswith("#")][:5]
+    assert "@page { size: A4" in page
+
+
+def test_bench_verdict_evidence_and_reproduction(page):
+    assert "front-step-17V.csv" in page and "Identified parameters, front actuator" in page
+    assert "<h2>7. Paper reproduction</h2>" in page
+    assert "m_af, β = 0.52, 5 m/s², φ = 0.01745 rad (Fig. 7 peak)" in page  # docs/paper-reproduction.md
+
+
+def test_second_spec_reads_on_its_own(run_cli, tmp_path):
+    out = tmp_path / "suv.html"
+    r = run_cli(["report", ROOT / "configs" / "suv-example.yaml", "-o", out])
+    assert r.exit_code == 1, r.output  # the example's rear torque rate falls short
+    page = out.read_text(encoding="utf-8")
+    assert "Sheet verdict: FAIL" in page and "not the reference vehicle" in page
+    row = re.search(r"<tr id='check-rear-torque_rate_model'>(.*?)</tr>", page, flags=re.S).group(1)
+    assert 'class="fail"' in row
+    assert {f"{n}" for n in FIGURES} <= set(_figures(page))
+    assert "blend (smooth)" in _figures(page)["fig04-target-roll"]
+
+
+def test_bad_input_writes_nothing(run_cli, write_config, tmp_path):
+    out = tmp_path / "r.html"
+    out.write_text("previous", encoding="utf-8")
+    cfg = write_config({"sprung_mass: 1762 kg": "sprung_mass: 1762 m"})
+    r = run_cli(["report", cfg.path, "-o", out])
+    assert r.exit_code == 2 and r.error_lines()
+    assert out.read_text(encoding="utf-8") == "previous"
+    r = run_cli(["report", "-o", tmp_path / "r.docx"])
+    assert r.exit_code == 2 and not (tmp_path / "r.docx").exists()
+
+
+def test_pdf_report_has_a_page_per_figure(run_cli, tmp_path):
+    out = tmp_path / "r.pdf"
+    r = run_cli(["report", "-o", out])
+    assert r.exit_code == 0, r.output
+    data = out.read_bytes()
+    assert data.startswith(b"%PDF")
+    assert len(re.findall(rb"/Type /Page\b", data)) == 1 + 12  # summary page + every figure
+
+
+def test_paper_reproduction_ships_with_the_package():
+    from asc_sizing.report.assumptions import reproduction_markdown
+
+    assert reproduction_markdown() == (ROOT / "docs" / "paper-reproduction.md").read_text(encoding="utf-8")
+    assert Path(ROOT / "asc_sizing" / "data" / "paper-reproduction.md").resolve().name == "paper-reproduction.md"
