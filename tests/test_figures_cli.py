@@ -1,0 +1,125 @@
+"""``--plot FILE`` on size, simulate, check and motor, and ``asc figures -o DIR``."""
+
+from __future__ import annotations
+
+import re
+import sys
+
+import pytest
+
+pytest.importorskip("matplotlib")
+
+from conftest import ROOT  # noqa: E402
+
+EXAMPLES = ROOT / "configs" / "bench" / "examples"
+
+
+def test_size_plot_svg_keeps_text_and_stamp(run_cli, tmp_path):
+    out = tmp_path / "size.svg"
+    r = run_cli(["size", "--plot", out, "-f", "json"])
+    assert r.exit_code == 0, r.output
+    svg = out.read_text(encoding="utf-8")
+    for text in ("Target roll angle (Fig. 4)", "(Fig. 7)", "(Fig. 8)", "(Fig. 10)", "reference.yaml · sha256 "):
+        assert text in svg
+    assert "front + rear · asc-sizing" in svg
+
+
+@pytest.mark.parametrize(
+    ("args", "title"),
+    [
+        (["simulate", "step", "-V", "12", "-V", "17"], "Torque rate at each voltage (Fig. 15)"),
+        (["simulate", "sine", "--frequency", "2"], "Torque frequency response"),
+        (["simulate", "hold"], "current reduction (Fig. 21)"),
+    ],
+)
+def test_simulate_plot(run_cli, tmp_path, args, title):
+    out = tmp_path / "sim.svg"
+    r = run_cli([*args, "--plot", out])
+    assert r.exit_code == 0, r.output
+    assert title in out.read_text(encoding="utf-8")
+
+
+def test_check_plot_pdf_has_a_page_per_trace(run_cli, tmp_path):
+    out = tmp_path / "bench.pdf"
+    r = run_cli(["check", EXAMPLES, "--plot", out, "-f", "json"])
+    assert r.exit_code == 0, r.output
+    data = out.read_bytes()
+    n_traces = len(list(EXAMPLES.glob("*.csv")))
+    assert data.startswith(b"%PDF") and len(re.findall(rb"/Type /Page\b", data)) == n_traces
+
+
+def test_check_plot_needs_a_trace(run_cli, tmp_path):
+    out = tmp_path / "bench.png"
+    r = run_cli(["check", ROOT / "configs" / "bench" / "reference-table4.csv", "--plot", out])
+    assert r.exit_code == 2 and "no recorded trace" in r.stderr
+    assert not out.exists()
+
+
+def test_motor_plot_png(run_cli, tmp_path):
+    out = tmp_path / "motor.png"
+    r = run_cli(["motor", "--plot", out, "-f", "json"])
+    assert r.exit_code == 0, r.output
+    assert out.read_bytes().startswith(b"\x89PNG")
+
+
+@pytest.mark.parametrize("cmd", [["size"], ["simulate", "hold"], ["check", EXAMPLES], ["motor"]])
+def test_unknown_plot_format_exits_2(run_cli, tmp_path, cmd):
+    r = run_cli([*cmd, "--plot", tmp_path / "x.jpg"])
+    assert r.exit_code == 2 and ".png, .svg or .pdf" in r.stderr
+
+
+def test_plot_without_matplotlib_is_a_clear_error(run_cli, tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    out = tmp_path / "s.svg"
+    r = run_cli(["size", "--plot", out])
+    assert r.exit_code == 2 and "matplotlib" in r.stderr and not out.exists()
+
+
+def test_figures_writes_one_file_per_figure(run_cli, tmp_path):
+    out = tmp_path / "figs"
+    r = run_cli(["figures", "-o", out, "-f", "png"])
+    assert r.exit_code == 0, r.output
+    names = sorted(p.name for p in out.iterdir())
+    assert names == sorted(
+        f"{n}.png"
+        for n in (
+            "fig04-target-roll",
+            "fig07-actuator-torques",
+            "fig08-active-torque",
+            "fig10-jerk",
+            "fig12-13-motor-front",
+            "fig12-13-motor-rear",
+            "fig15-torque-rate-front",
+            "fig15-torque-rate-rear",
+            "fig16-frequency-response-front",
+            "fig16-frequency-response-rear",
+            "fig21-current-reduction-front",
+            "fig21-current-reduction-rear",
+        )
+    )
+    assert all(p.read_bytes().startswith(b"\x89PNG") for p in out.iterdir())
+    assert sorted(r.stdout.splitlines()) == sorted(str(out / n) for n in names)
+
+
+def test_figures_into_a_file_is_a_usage_error(run_cli, tmp_path):
+    f = tmp_path / "file"
+    f.write_text("x", encoding="utf-8")
+    r = run_cli(["figures", "-o", f])
+    assert r.exit_code == 2 and f.read_text(encoding="utf-8") == "x"
+
+
+def test_size_without_plot_never_imports_matplotlib():
+    import subprocess
+
+    code = (
+        "import sys\n"
+        "from asc_sizing.cli import app\n"
+        "try:\n"
+        "    app(['size', '-f', 'json'])\n"
+        "except SystemExit as e:\n"
+        "    assert e.code == 0, e.code\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] == 'matplotlib'), file=sys.stderr)\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.strip() == "[]"
