@@ -30,7 +30,7 @@ def figures(
 ) -> None:
     """Write Figs. 4, 7, 8, 10, 12-13, 15, 16, 21 (and the bench overlays) as files named by
     figure, e.g. fig04-target-roll.svg (exit 0 written, 2 bad input)."""
-    from asc_sizing.figures._backend import close_figure, figure_bytes, write_bytes
+    from asc_sizing.figures._backend import write_bytes
     from asc_sizing.report.build import load_inputs
 
     if output.exists() and not output.is_dir():
@@ -40,11 +40,9 @@ def figures(
     except InputError as err:
         input_error(err)
     with plot_errors():
-        encoded = []
-        for item in inputs.figure_items():
-            fig = item.draw()
-            encoded.append((f"{item.name}.{fmt.value}", figure_bytes(fig, fmt.value)))
-            close_figure(fig)
+        from asc_sizing.figures.collect import encode_figures
+
+        encoded = [(f"{e.name}.{fmt.value}", e.data) for e in encode_figures(inputs.figure_groups(), fmt.value)]
         try:
             output.mkdir(parents=True, exist_ok=True)
         except OSError as exc:

@@ -266,21 +266,82 @@ def bench_figures(check_report, bench, cfg, stamp: Stamp) -> list[FigureItem]:
     return items
 
 
-def all_figures(cfg, sheet, path: str, raw: bytes, check_report=None, bench=None, axles=None) -> list[FigureItem]:
-    """Every figure of the spec, in paper order; bench overlays when bench data is given."""
+def figure_groups(cfg, sheet, path: str, raw: bytes, check_report=None, bench=None, axles=None) -> list[tuple]:
+    """The figures of a spec as independent ``(function, args)`` groups, each function returning
+    a list of :class:`FigureItem`: the sizing figures, each actuator's motor study and model runs,
+    the bench overlays. Groups share nothing, so they can be drawn in parallel."""
     from asc_sizing.spec.models import AXLES
 
     stamp = Stamp.of(path, raw, "front + rear")
     axles = AXLES if axles is None else axles
-    items = sizing_figures(cfg, sheet, stamp)
-    for a in axles:
-        items.append(motor_figure(cfg, sheet, path, raw, a, stamp))
-    for a in axles:
-        items += model_figures(cfg, sheet, model_runs(cfg, a), stamp, response_points(check_report, a))
+    groups: list[tuple] = [(sizing_figures, (cfg, sheet, stamp))]
+    groups += [(_motor_group, (cfg, sheet, path, raw, a, stamp)) for a in axles]
+    groups += [(_model_group, (cfg, sheet, a, stamp, response_points(check_report, a))) for a in axles]
     if check_report is not None and bench is not None:
-        items += bench_figures(check_report, bench, cfg, stamp)
-    return _paper_order(items)
+        groups.append((bench_figures, (check_report, bench, cfg, stamp)))
+    return groups
 
 
-def _paper_order(items: list[FigureItem]) -> list[FigureItem]:
+def _motor_group(cfg, sheet, path, raw, axle, stamp) -> list[FigureItem]:
+    return [motor_figure(cfg, sheet, path, raw, axle, stamp)]
+
+
+def _model_group(cfg, sheet, axle, stamp, points) -> list[FigureItem]:
+    return model_figures(cfg, sheet, model_runs(cfg, axle), stamp, points)
+
+
+def all_figures(cfg, sheet, path: str, raw: bytes, check_report=None, bench=None, axles=None) -> list[FigureItem]:
+    """Every figure of the spec, in paper order; bench overlays when bench data is given."""
+    items = []
+    for fn, args in figure_groups(cfg, sheet, path, raw, check_report, bench, axles):
+        items += fn(*args)
+    return paper_order(items)
+
+
+@dataclass(frozen=True)
+class EncodedFigure:
+    """A drawn figure as file bytes, with its name, paper figure and caption."""
+
+    name: str
+    paper: str
+    caption: str
+    data: bytes
+
+
+def _encode_group(fn, args, fmt: str) -> list[EncodedFigure]:
+    from asc_sizing.figures._backend import close_figure, figure_bytes
+
+    out = []
+    for item in fn(*args):
+        fig = item.draw()
+        out.append(EncodedFigure(item.name, item.paper, item.caption, figure_bytes(fig, fmt, salt=item.name)))
+        close_figure(fig)
+    return out
+
+
+def encode_figures(groups, fmt: str, jobs: int | None = None) -> list[EncodedFigure]:
+    """Compute, draw and encode every group's figures as ``fmt``, in paper order.
+
+    With ``jobs > 1`` (default: up to 2 where the platform forks) the groups run in forked worker
+    processes: the motor studies, the model runs and the drawing of independent figures
+    overlap. The output does not depend on ``jobs``.
+    """
+    import multiprocessing
+    import os
+
+    if jobs is None:
+        jobs = min(2, os.cpu_count() or 1, len(groups))
+    if jobs > 1 and "fork" in multiprocessing.get_all_start_methods():
+        from asc_sizing.figures._backend import pyplot
+
+        pyplot()  # import matplotlib once, before forking
+        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+            parts = pool.starmap(_encode_group, [(fn, args, fmt) for fn, args in groups], chunksize=1)
+    else:
+        parts = [_encode_group(fn, args, fmt) for fn, args in groups]
+    return paper_order([e for part in parts for e in part])
+
+
+def paper_order(items: list) -> list:
+    """Figures in the paper's order, the bench overlays last."""
     return sorted(items, key=lambda it: (it.name.startswith("bench-"), it.name))

@@ -43,6 +43,11 @@ class ReportInputs:
 
         return all_figures(self.cfg, self.sheet, self.path, self.raw, self.check, self.bench, axles=axles)
 
+    def figure_groups(self, axles=None):
+        from asc_sizing.figures.collect import figure_groups
+
+        return figure_groups(self.cfg, self.sheet, self.path, self.raw, self.check, self.bench, axles=axles)
+
 
 def load_inputs(config: Path | None, bench_paths, model: bool = True) -> ReportInputs:
     """Load the spec (and bench files), build the sheet and the bench check. Raises

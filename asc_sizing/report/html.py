@@ -299,9 +299,10 @@ def _svg_inline(data: bytes, prefix: str) -> str:
 
 
 def figures_section(figs) -> str:
-    """``figs``: (FigureItem, svg bytes) pairs."""
+    """``figs``: :class:`~asc_sizing.figures.collect.EncodedFigure` objects holding SVG."""
     out = ["<section id='figures'><h2>5. Figures</h2>"]
-    for k, (item, svg) in enumerate(figs, start=1):
+    for k, item in enumerate(figs, start=1):
+        svg = item.data
         out.append(
             f"<figure id='fig-{_e(item.name)}' data-figure='{_e(item.name)}'>{_svg_inline(svg, item.name)}"
             f"<figcaption><b>Figure {k} ({_e(item.paper)}).</b> {_e(item.caption)}</figcaption></figure>"

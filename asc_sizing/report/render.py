@@ -6,12 +6,7 @@ from asc_sizing.report.build import ReportInputs
 
 
 def report_html(r: ReportInputs, command: str, date: str) -> str:
-    from asc_sizing.figures._backend import close_figure, figure_bytes
+    from asc_sizing.figures.collect import encode_figures
     from asc_sizing.report.html import render_report
 
-    figs = []
-    for item in r.figure_items():
-        fig = item.draw()
-        figs.append((item, figure_bytes(fig, "svg", salt=item.name)))
-        close_figure(fig)
-    return render_report(r, figs, command, date)
+    return render_report(r, encode_figures(r.figure_groups(), "svg"), command, date)
