@@ -186,3 +186,33 @@ def test_motor_figure_marks_the_spec_choice(ref, stamp):
     od = _line(fig, "core-od")
     assert list(od.get_xdata()) == [k.slots for k in s.candidates if k.feasible]
     close_figure(fig)
+
+
+def test_bench_overlays_draw_the_record_and_the_model(ref):
+    """Each trace's overlay draws the recorded samples and the model torque the identification
+    compared them with (spec and identified parameters), and marks the extracted window."""
+    from asc_sizing.bench.check import load_bench
+    from asc_sizing.figures.bench import fig_bench_trace
+    from asc_sizing.figures.collect import trace_overlays
+    from asc_sizing.sheet.check import run_check
+
+    cfg, path, raw, _ = ref
+    data = load_bench([REFERENCE_YAML.parent / "bench" / "examples"])
+    report = run_check(cfg, path, raw, data)
+    overlays = {o.file: o for o in trace_overlays(report, data, cfg)}
+    comps = {c.source: c for i in report.identification for c in i.comparisons if c.overlay is not None}
+    step = overlays["front-step-17V.csv"]
+    c = next(v for k, v in comps.items() if k.endswith("front-step-17V.csv"))
+    assert np.array_equal(step.model_spec, c.overlay.model_spec) and np.array_equal(step.model_fit, c.overlay.model_fit)
+    assert step.figure[0] == "torque_rate" and step.line[0] == step.figure[1]
+    lo, hi = step.window
+    assert 0.0 < lo < hi < 0.3  # the steepest window sits right after the step
+    # the identified parameters explain the record better than the spec's (the example records
+    # were made with tau_b = 0.5 N*m, eta_p = 0.7; the spec says 0 and 0.73)
+    assert c.rms_fit < 0.2 * c.rms_spec
+    fig = fig_bench_trace(step, Stamp.of(path, raw, "front"))
+    assert np.array_equal(_line(fig, "measured").get_ydata(), step.measured)
+    assert np.array_equal(_line(fig, "model-fit").get_ydata(), step.model_fit)
+    close_figure(fig)
+    stiff = overlays["front-stiffness.csv"]
+    assert stiff.figure[1] == pytest.approx(49.0, rel=0.02) and stiff.figure[2] == "N·m/deg"

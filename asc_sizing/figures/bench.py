@@ -19,8 +19,9 @@ class TraceOverlay:
 
     ``t`` [s], ``measured`` torque [N·m]; ``model_spec`` / ``model_fit`` the model's torque at
     the record's samples (``None`` when there is no model run); ``figure`` what the trace gave
-    (id, value, unit); ``window`` (start, end) [s] of the extracted figure; ``line`` a
-    (slope [N·m/s], time [s], torque [N·m]) tangent of the maximum-rate window, or ``None``.
+    (id, value, unit); ``window`` (start, end) [s] of the extracted figure; ``line`` the tangent of
+    the maximum-rate window as (slope [N·m/s], centre time [s], torque there [N·m], half length
+    [s]), or ``None``.
     """
 
     file: str
@@ -32,9 +33,10 @@ class TraceOverlay:
     model_fit: np.ndarray | None
     figure: tuple[str, float | None, str]
     window: tuple[float, float] | None
-    line: tuple[float, float, float] | None
+    line: tuple[float, float, float, float] | None
     x: np.ndarray | None = None  # angle [deg] of a stiffness trace (plotted against it)
     command: np.ndarray | None = None  # recorded torque command [N·m] (sine tests)
+    labels: tuple[str, str] = ("model, spec parameters", "model, identified parameters")
 
 
 def fig_bench_trace(o: TraceOverlay, stamp: Stamp, parent=None):
@@ -42,22 +44,30 @@ def fig_bench_trace(o: TraceOverlay, stamp: Stamp, parent=None):
     fig, ax = new_figure(stamp, parent=parent, figsize=BENCH_SIZE)
     ax = ax[0, 0]
     x = o.t if o.x is None else o.x
-    ax.plot(x, o.measured, "-", color="0.45", lw=0.8, label="bench record", gid="measured")
+    ax.plot(x, o.measured, "-", color="0.2", lw=0.7, alpha=0.8, zorder=3, label="bench record", gid="measured")
     if o.command is not None:
         ax.plot(x, o.command, "-", color="tab:purple", lw=0.8, label="recorded command", gid="command")
     if o.model_spec is not None:
-        ax.plot(x, o.model_spec, "--", color="tab:blue", label="model, spec parameters", gid="model-spec")
+        ax.plot(x, o.model_spec, "--", color="tab:blue", label=o.labels[0], gid="model-spec", lw=1.6)
     if o.model_fit is not None:
-        ax.plot(x, o.model_fit, "-", color="tab:green", label="model, identified parameters", gid="model-fit")
+        ax.plot(
+            x,
+            o.model_fit,
+            "-",
+            color="tab:green",
+            label=o.labels[1],
+            gid="model-fit",
+            lw=2.2,
+            alpha=0.8,
+        )
     if o.window is not None:
         ax.axvspan(*o.window, color="tab:orange", alpha=0.25, label="extraction window")
     if o.line is not None:
-        slope, tc, Tc = o.line
-        half = 0.15 * (x[-1] - x[0])
+        slope, tc, Tc, half = o.line
         ts = np.array([tc - half, tc + half])
         ax.plot(ts, Tc + slope * (ts - tc), "-", color="tab:red", lw=1.5, label=f"max. rate {slope:.4g} {NM}/s")
     rid, value, unit = o.figure
-    val = "not usable" if value is None else f"{value:.4g} {unit}"
+    val = "not usable" if value is None else f"{value:.4g} {unit}".rstrip()
     ax.set_title(f"{o.file}: {o.test}, {o.actuator} actuator — {rid} {val}", fontsize=9)
     ax.set_xlabel("time [s]" if o.x is None else "output angle [deg]")
     ax.set_ylabel(f"output torque [{NM}]")

@@ -189,12 +189,13 @@ def trace_overlays(check_report, bench, cfg) -> list:
     for tr in bench.traces:
         rep = reports.get(tr.file)
         meas = rep.measurements[0] if rep is not None and rep.measurements else None
-        fig = (meas.id, meas.value if meas.usable else None, _unit(meas.id)) if meas else (tr.test, None, "")
+        fig = _figure_of(meas, rep)
         info = rep.figures if rep is not None else {}
         T = np.asarray(tr.channels["torque"], dtype=float)
         spec = fit = None
         window = line = None
         x = None
+        labels = ("model, spec parameters", "model, identified parameters")
         c = comparisons.get(tr.file)
         if c is not None:
             spec, fit = c.overlay.model_spec, c.overlay.model_fit
@@ -202,7 +203,7 @@ def trace_overlays(check_report, bench, cfg) -> list:
             w, tc = info["window"], info["t_at"]
             window = (tc - w / 2, tc + w / 2)
             Tc = float(np.interp(tc, tr.t, T))
-            line = (meas.value, tc, Tc)
+            line = (meas.value, tc, Tc, 1.5 * w)
         elif tr.test == "current_limit" and "t_at" in info and "window" in info:
             window = (info["t_at"] - info["window"] / 2, info["t_at"] + info["window"] / 2)
         elif tr.test == "stiffness" and tr.has("angle"):
@@ -213,6 +214,7 @@ def trace_overlays(check_report, bench, cfg) -> list:
                 fit = meas.value * (x * RAD_PER_DEG)  # fitted stiffness through the origin
                 fit = fit + float(np.mean(T - fit))
                 spec = spec + float(np.mean(T - spec))
+            labels = ("spec total stiffness", "fitted stiffness")
         out.append(
             TraceOverlay(
                 file=Path(tr.file).name,
@@ -227,15 +229,23 @@ def trace_overlays(check_report, bench, cfg) -> list:
                 line=line,
                 x=x,
                 command=np.asarray(tr.channels["torque_ref"], dtype=float) if tr.has("torque_ref") else None,
+                labels=labels,
             )
         )
     return out
 
 
-def _unit(rid: str) -> str:
+def _figure_of(meas, rep) -> tuple[str, float | None, str]:
+    """What a trace gave, for the overlay's title: (id, value, unit), stiffness in N·m/deg."""
     from asc_sizing.bench.types import MEASURED_UNITS
 
-    return MEASURED_UNITS.get(rid, "")
+    if meas is None:
+        n = sum(1 for pt in rep.sine if pt.usable) if rep is not None else 0
+        return ("usable sine segments", float(n), "")
+    value, unit = (meas.value if meas.usable else None), MEASURED_UNITS.get(meas.id, "")
+    if unit == "N*m/rad" and value is not None:
+        value, unit = value * RAD_PER_DEG, "N*m/deg"
+    return (meas.id, value, unit.replace("*", "·"))
 
 
 def bench_figures(check_report, bench, cfg, stamp: Stamp) -> list[FigureItem]:

@@ -19,7 +19,8 @@ h1 { font-size: 17pt; margin: 0 0 4pt; } h2 { font-size: 13pt; border-bottom: 1p
 table { border-collapse: collapse; width: 100%; margin: 4pt 0 8pt; font-size: 9pt; }
 th, td { border: 1px solid var(--line); padding: 2pt 4pt; vertical-align: top; text-align: left; }
 th { background: #f6f8fa; }
-table.checks { table-layout: fixed; } table.checks td.num { white-space: normal; }
+table.checks, table.inputs { table-layout: fixed; }
+table.checks td.num, table.inputs td.num { white-space: normal; } table.inputs td { overflow-wrap: anywhere; }
 td.wrap, td.small { overflow-wrap: anywhere; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 code, .mono { font-family: "DejaVu Sans Mono", monospace; font-size: 8.5pt; }
@@ -267,7 +268,9 @@ def inputs_section(r: ReportInputs) -> str:
         f"<p class='small'>Every field of the spec with its line in <code>{_e(r.path)}</code>. "
         f"{n_assumed} are marked ASSUMED in the spec's comments; {n_default} are not in the file and take "
         "their defaults (grey).</p>",
-        "<table><tr><th>Field</th><th>Line</th><th>As written</th><th>Value (SI)</th><th>Comment / meaning</th></tr>",
+        "<table class='inputs'><colgroup><col style='width:30%'><col style='width:7%'><col style='width:17%'>"
+        "<col style='width:16%'><col style='width:30%'></colgroup>"
+        "<tr><th>Field</th><th>Line</th><th>As written</th><th>Value (SI)</th><th>Comment / meaning</th></tr>",
     ]
     for i in r.inputs:
         kind, desc = kinds.get(i.field, ("", ""))
