@@ -25,24 +25,27 @@ def size(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
+    no_cache: bool = typer.Option(
+        False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
+    ),
     plot: Path = typer.Option(
         None, "--plot", help="Also draw Figs. 4, 7, 8 and 10 into FILE (.png, .svg or .pdf; needs matplotlib)."
     ),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
     check_plot_path(plot)
-    from asc_sizing.sheet.build import build_sheet
-    from asc_sizing.spec.loader import load_config
+    from asc_sizing.sheet.cache import size_sheet
 
     try:
-        cfg, path, raw = load_config(config)
+        sheet = size_sheet(config, strict=strict, use_cache=not no_cache)
     except InputError as err:
         input_error(err)
-    sheet = build_sheet(cfg, path, raw, strict=strict)
     if plot is not None:
         from asc_sizing.figures._backend import Stamp
         from asc_sizing.figures.collect import sizing_figures
+        from asc_sizing.spec.loader import load_config
 
+        cfg, path, raw = load_config(config)  # valid: the sheet was built from it
         save_items(sizing_figures(cfg, sheet, Stamp.of(path, raw, "front + rear")), plot)
     emit("sheet", sheet, fmt, output)
     raise typer.Exit(EXIT_PASS if sheet.passed else EXIT_FAIL)
