@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import shlex
-import sys
 from pathlib import Path
 
 import typer
@@ -46,7 +45,13 @@ def report(
         inputs = load_inputs(config, bench, model=model)
     except InputError as err:
         input_error(err)
-    command = shlex.join(["asc", *sys.argv[1:]]) if Path(sys.argv[0]).name in ("asc", "__main__.py") else "asc report"
+    command = shlex.join(
+        ["asc", "report"]
+        + ([str(config)] if config is not None else [])
+        + [arg for b in bench or () for arg in ("--bench", str(b))]
+        + ([] if model else ["--no-model"])
+        + ["-o", str(output)]
+    )  # the command as parsed (the same whether run as `asc`, `python -m asc_sizing` or in-process)
     with plot_errors():
         if suffix == ".pdf":
             from asc_sizing.report.pdf import write_pdf
