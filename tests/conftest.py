@@ -15,6 +15,20 @@ from asc_sizing.cli import app
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE_YAML = ROOT / "configs" / "reference.yaml"
 EMBEDDED_YAML = ROOT / "asc_sizing" / "data" / "reference.yaml"
+REPORT_FIGURES = (
+    "fig04-target-roll",
+    "fig07-actuator-torques",
+    "fig08-active-torque",
+    "fig10-jerk",
+    "fig12-13-motor-front",
+    "fig12-13-motor-rear",
+    "fig15-torque-rate-front",
+    "fig15-torque-rate-rear",
+    "fig16-frequency-response-front",
+    "fig16-frequency-response-rear",
+    "fig21-current-reduction-front",
+    "fig21-current-reduction-rear",
+)  # every figure of a spec, by file name (bench overlays aside)
 
 
 @dataclass(frozen=True)

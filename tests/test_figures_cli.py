@@ -9,7 +9,7 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from conftest import ROOT  # noqa: E402
+from conftest import REPORT_FIGURES, ROOT  # noqa: E402
 
 EXAMPLES = ROOT / "configs" / "bench" / "examples"
 
@@ -80,23 +80,7 @@ def test_figures_writes_one_file_per_figure(run_cli, tmp_path):
     r = run_cli(["figures", "-o", out, "-f", "png"])
     assert r.exit_code == 0, r.output
     names = sorted(p.name for p in out.iterdir())
-    assert names == sorted(
-        f"{n}.png"
-        for n in (
-            "fig04-target-roll",
-            "fig07-actuator-torques",
-            "fig08-active-torque",
-            "fig10-jerk",
-            "fig12-13-motor-front",
-            "fig12-13-motor-rear",
-            "fig15-torque-rate-front",
-            "fig15-torque-rate-rear",
-            "fig16-frequency-response-front",
-            "fig16-frequency-response-rear",
-            "fig21-current-reduction-front",
-            "fig21-current-reduction-rear",
-        )
-    )
+    assert names == sorted(f"{n}.png" for n in REPORT_FIGURES)
     assert all(p.read_bytes().startswith(b"\x89PNG") for p in out.iterdir())
     assert sorted(r.stdout.splitlines()) == sorted(str(out / n) for n in names)
 

@@ -12,22 +12,12 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from conftest import REFERENCE_YAML, ROOT, line_of  # noqa: E402
+from conftest import REFERENCE_YAML, REPORT_FIGURES, ROOT, line_of  # noqa: E402
 
 from asc_sizing.sheet.build import build_sheet  # noqa: E402
 from asc_sizing.spec.loader import load_config  # noqa: E402
 
-FIGURES = (
-    "fig04-target-roll",
-    "fig07-actuator-torques",
-    "fig08-active-torque",
-    "fig10-jerk",
-    "fig12-13-motor-front",
-    "fig12-13-motor-rear",
-    "fig15-torque-rate-front",
-    "fig16-frequency-response-front",
-    "fig21-current-reduction-rear",
-)
+FIGURES = REPORT_FIGURES
 
 
 @pytest.fixture(scope="module")

@@ -20,13 +20,13 @@ import subprocess
 import tempfile
 import time
 import urllib.request
-from pathlib import Path
 
 import pytest
 
 pytest.importorskip("matplotlib")
 
-ROOT = Path(__file__).resolve().parents[1]
+from conftest import REPORT_FIGURES  # noqa: E402
+
 FLAGS = (
     "--headless",
     "--no-sandbox",
@@ -177,20 +177,7 @@ def rendered(bench_report):
     return facts, shots, events
 
 
-EXPECTED = {
-    "fig04-target-roll",
-    "fig07-actuator-torques",
-    "fig08-active-torque",
-    "fig10-jerk",
-    "fig12-13-motor-front",
-    "fig12-13-motor-rear",
-    "fig15-torque-rate-front",
-    "fig15-torque-rate-rear",
-    "fig16-frequency-response-front",
-    "fig16-frequency-response-rear",
-    "fig21-current-reduction-front",
-    "fig21-current-reduction-rear",
-}
+EXPECTED = set(REPORT_FIGURES)
 
 
 def test_every_figure_is_in_the_dom_with_a_caption(rendered):

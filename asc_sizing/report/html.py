@@ -25,7 +25,7 @@ td.wrap, td.small { overflow-wrap: anywhere; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 code, .mono { font-family: "DejaVu Sans Mono", monospace; font-size: 8.5pt; }
 .pass { color: var(--ok); font-weight: bold; } .fail { color: var(--bad); font-weight: bold; }
-.warning, .not_verified { color: var(--warn); font-weight: bold; } .info { color: var(--mute); }
+.warn, .not_verified { color: var(--warn); font-weight: bold; } .info { color: var(--mute); }
 .verdict { font-size: 14pt; padding: 4pt 8pt; border: 2px solid; display: inline-block; margin: 6pt 0; }
 dl.meta { display: grid; grid-template-columns: max-content 1fr; gap: 1pt 10pt; margin: 6pt 0; }
 dl.meta dt { font-weight: bold; } dl.meta dd { margin: 0; word-break: break-all; }
@@ -54,14 +54,6 @@ def _status(word: str | None) -> str:
     if word is None:
         return '<span class="info">info</span>'
     return f'<span class="{_e(word)}">{_e(word.replace("_", " "))}</span>'
-
-
-def _check_state(c, strict: bool) -> str:
-    if c.passed is None:
-        return "info"
-    if c.passed:
-        return "pass"
-    return "fail" if c.fails(strict) else "warning"
 
 
 def _field_anchor(field: str) -> str:
@@ -168,6 +160,7 @@ def _terms_html(c) -> str:
 
 
 def checks_section(r: ReportInputs) -> str:
+    from asc_sizing.sheet.diff import _check_state
     from asc_sizing.sheet.registry import check_def
 
     out = ["<section id='checks'><h2>2. Checks</h2>"]

@@ -18,6 +18,7 @@ A4 = (8.27, 11.69)  # [in]
 def _summary_page(r: ReportInputs, command: str, date: str):
     from asc_sizing import __version__
     from asc_sizing.figures._backend import pyplot
+    from asc_sizing.sheet.diff import _check_state
 
     fig = pyplot().figure(figsize=A4)
     lines = [
@@ -43,7 +44,7 @@ def _summary_page(r: ReportInputs, command: str, date: str):
             )
         lines.append((f"{a.axle.capitalize()} actuator: checks", 10, "bold"))
         for c in a.checks:
-            state = "info" if c.passed is None else ("pass" if c.passed else ("fail" if c.fails() else "warning"))
+            state = _check_state(c, r.sheet.strict)
             text = textwrap.shorten(f"  [{state}] {c.id}: {c.detail}", 150)
             lines.append((text, 6.5, "normal"))
     y = 0.97
