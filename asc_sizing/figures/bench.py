@@ -71,5 +71,7 @@ def fig_bench_trace(o: TraceOverlay, stamp: Stamp, parent=None):
     ax.set_title(f"{o.file}: {o.test}, {o.actuator} actuator — {rid} {val}", fontsize=9)
     ax.set_xlabel("time [s]" if o.x is None else "output angle [deg]")
     ax.set_ylabel(f"output torque [{NM}]")
-    ax.legend(loc="best")
+    # a fixed corner per test ("best" searches every data point: slow on long records)
+    corner = {"stiffness": "upper left", "sine": "lower left"}.get(o.test, "lower right")
+    ax.legend(loc=corner, framealpha=0.9)
     return fig

@@ -47,7 +47,7 @@ def fig12_13_motor(s: MotorStudy, stamp: Stamp, parent=None):
     ax1.set_xlabel("number of slots N_s (poles = N_s / 1.5)")
     ax1.set_ylabel("stator core outer diameter [mm]")
     ax1.set_title("Core diameter and number of slots (Fig. 12)")
-    ax1.legend(loc="best")
+    ax1.legend(loc="upper right")
 
     a = s.arc_study
     if a is not None:
@@ -67,7 +67,7 @@ def fig12_13_motor(s: MotorStudy, stamp: Stamp, parent=None):
         ax2.set_xlabel("magnet arc [deg]")
         ax2.set_ylabel("peak cogging torque [N·m]")
         ax2.set_title(f"Magnet arc and cogging torque, {a.slots}/{a.poles} (Fig. 13)")
-        ax2.legend(loc="best")
+        ax2.legend(loc="center right")
     else:
         ax2.text(0.5, 0.5, s.arc_study_note, ha="center", va="center", wrap=True, transform=ax2.transAxes)
         ax2.set_axis_off()
