@@ -54,6 +54,7 @@ def test_sheet_rows_with_computed_effective_and_override(page, sheet):
                 assert escape(q.override_reason, quote=True) in row
     front = re.search(r"<tr id='req-front-torque'>(.*?)</tr>", page, flags=re.S).group(1)
     assert ">650.9<" in front and ">585<" in front  # computed and Table 2's override
+    assert "at: β = 0.7; a_y = 5 m/s²; roll angle φ = 1 deg" in front  # the requirement point (Fig. 8)
 
 
 def test_every_check_shows_its_structured_terms(page, sheet):

@@ -119,14 +119,36 @@ def sheet_section(r: ReportInputs, lines: _Lines) -> str:
             if q.override_reason:
                 ov = f"<div class='small'><b>Override:</b> {_e(q.override_reason)}</div>"
             ins = ", ".join(lines.link(f) for f in q.basis.get("inputs", []))
+            at = _basis_html(q.basis)
             out.append(
                 f"<tr id='req-{a.axle}-{q.id}'><td>{_e(q.label)}</td><td>{_e(q.kind)}</td>"
                 f"<td class='num'>{_n(q.computed)}</td><td class='num'>{eff}</td><td>{_e(_unit(q.unit))}</td>"
-                f"<td>{_e(q.condition_text)}</td><td>{_e(q.source)}<div class='small'>inputs: {ins}</div>{ov}</td></tr>"
+                f"<td>{_e(q.condition_text)}</td>"
+                f"<td>{_e(q.source)}{at}<div class='small'>inputs: {ins}</div>{ov}</td></tr>"
             )
         out.append("</table>")
     out.append("</section>")
     return "\n".join(out)
+
+
+BASIS_TERMS = {  # requirement basis key -> (symbol, unit)
+    "beta": ("β", "-"),
+    "a_y": ("a_y", "m/s²"),
+    "roll_angle_deg": ("roll angle φ", "deg"),
+    "jerk": ("jerk", "m/s³"),
+    "m_a_normal_use": ("m_a at normal use", "N·m"),
+}
+
+
+def _basis_html(basis: dict) -> str:
+    """The numbers a requirement row was computed at (its basis), e.g. β, a_y and the roll angle."""
+    parts = []
+    for key, value in basis.items():
+        if key == "inputs" or not isinstance(value, (int, float)):
+            continue
+        sym, unit = BASIS_TERMS.get(key, (key, "-"))
+        parts.append(f"{_e(sym)} = {_n(value)}" + ("" if unit == "-" else f" {_e(unit)}"))
+    return f"<div class='small'>at: {'; '.join(parts)}</div>" if parts else ""
 
 
 def _unit(u: str) -> str:
