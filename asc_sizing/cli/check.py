@@ -47,6 +47,9 @@ def check(
     model: bool = typer.Option(
         True, "--model/--no-model", help="Identify tau_b, eta_p (and R, K_e) and compare the transient model."
     ),
+    no_cache: bool = typer.Option(
+        False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
+    ),
     plot: Path = typer.Option(
         None, "--plot", help="Also draw each recorded trace beside the model into FILE (.png, .svg or .pdf)."
     ),
@@ -63,7 +66,7 @@ def check(
         data = load_bench(bench, defaults)
     except InputError as err:
         input_error(err)
-    report = run_check(cfg, path, raw, data, strict=strict, model=model)
+    report = run_check(cfg, path, raw, data, strict=strict, model=model, use_cache=not no_cache)
     if plot is not None:
         from asc_sizing.figures._backend import Stamp
         from asc_sizing.figures.collect import bench_figures
