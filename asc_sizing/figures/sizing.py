@@ -64,7 +64,7 @@ def fig07_actuator_torques(axles: tuple[AxleTorqueCurves, ...], stamp: Stamp, pa
         j = int(abs(c.mu - c.limit_acceleration).argmin())
         k = int(c.holding_limit[:, j].argmax())
         need = float(c.holding_limit[k, j])
-        ax.plot([c.limit_acceleration], [need], "v", color="black", ms=8, zorder=5)
+        ax.plot([c.limit_acceleration], [need], "v", color="black", ms=8, zorder=5, clip_on=False)
         ax.annotate(
             f"Eq. (19): m_a ≥ η_p·η_n·T_a = {need:.0f} {NM}\n(β = {c.beta[k]:g}, a_y = {c.limit_acceleration:g} m/s²)",
             (c.limit_acceleration, need),
