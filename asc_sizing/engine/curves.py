@@ -93,7 +93,20 @@ class JerkCurve:
 
 
 def roll_curves(cfg: Config, points: int = CURVE_POINTS) -> RollCurves:
-    """Target and passive roll curves of ``cfg`` from 0 to the vehicle limit (Fig. 4)."""
+    """Target and passive roll curves of ``cfg`` from 0 to the vehicle limit (Fig. 4).
+
+    Parameters
+    ----------
+    cfg : Config
+        Validated spec (SI).
+    points : int
+        Lateral-acceleration samples [-].
+
+    Returns
+    -------
+    RollCurves
+        Roll angles in degrees against lateral acceleration in m/s^2.
+    """
     v, t = cfg.vehicle, cfg.targets
     mu = np.linspace(0.0, t.limit_lateral_acceleration, points)
     s_p = roll.passive_roll_gradient(v.sprung_mass, v.roll_arm, v.front.roll_stiffness, v.rear.roll_stiffness, G0)
@@ -110,8 +123,25 @@ def roll_curves(cfg: Config, points: int = CURVE_POINTS) -> RollCurves:
 
 
 def torque_curves(cfg: Config, sheet, axle: str, points: int = CURVE_POINTS) -> AxleTorqueCurves:
-    """Torques of one actuator for each beta of the spec's table and the requirement's beta (Figs. 7, 8), the sheet's
-    torque requirement point and the holding-check limit of Eq. (19)."""
+    """Torques of one actuator for each beta of the spec's table and the requirement's beta
+    (Figs. 7, 8), the sheet's torque requirement point and the holding-check limit of Eq. (19).
+
+    Parameters
+    ----------
+    cfg : Config
+        Validated spec (SI).
+    sheet : Sheet
+        The spec's requirement sheet (its torque row gives the requirement point) [N*m].
+    axle : str
+        ``"front"`` or ``"rear"``.
+    points : int
+        Lateral-acceleration samples [-].
+
+    Returns
+    -------
+    AxleTorqueCurves
+        Torques in N*m against lateral acceleration in m/s^2.
+    """
     t = cfg.targets
     req = sheet.actuator(axle).requirement("torque")
     table = tuple(t.beta_table) if t.beta_table else tuple(t.beta_range)
@@ -139,7 +169,20 @@ def torque_curves(cfg: Config, sheet, axle: str, points: int = CURVE_POINTS) -> 
 
 def jerk_curve(cfg: Config, points: int = 31) -> JerkCurve:
     """The line through the origin of Fig. 10 up to 1.5x the larger steering rate, and the
-    design point the torque-rate requirement uses."""
+    design point the torque-rate requirement uses.
+
+    Parameters
+    ----------
+    cfg : Config
+        Validated spec (SI).
+    points : int
+        Steering-rate samples [-].
+
+    Returns
+    -------
+    JerkCurve
+        Jerk in g0/s against steering rate in deg/s.
+    """
     t = cfg.targets
     rel = t.jerk_relation
     rad = DEG_PER_RAD
