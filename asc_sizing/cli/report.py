@@ -34,8 +34,8 @@ def report(
         True, "--model/--no-model", help="With --bench: identify the gear and overlay the model."
     ),
 ) -> None:
-    """Write a design report: sheet, checks, bench verdict, inputs with their spec lines, every
-    figure, assumptions and the paper reproduction (exit 0 the sheet passes, 1 it fails, 2 bad input)."""
+    """Write a design report: sheet, checks, bench verdict, inputs with their spec lines, every figure,
+    assumptions and the paper reproduction (exit 0 pass, 1 the sheet or the bench fails, 2 bad input)."""
     suffix = output.suffix.lower()
     if suffix not in (".html", ".htm", ".pdf"):
         usage_error(f"-o takes a .html or .pdf file name, got {str(output)!r}")
