@@ -284,9 +284,11 @@ def figure_groups(cfg, sheet, path: str, raw: bytes, check_report=None, bench=No
 
     stamp = Stamp.of(path, raw, "front + rear")
     axles = AXLES if axles is None else axles
-    groups: list[tuple] = [(sizing_figures, (cfg, sheet, stamp))]
-    groups += [(_motor_group, (cfg, sheet, path, raw, a, stamp)) for a in axles]
+    # the longest first (the magnet-arc studies, then the model runs), so that two workers
+    # finish together; the output is sorted into paper order afterwards
+    groups: list[tuple] = [(_motor_group, (cfg, sheet, path, raw, a, stamp)) for a in axles]
     groups += [(_model_group, (cfg, sheet, a, stamp, response_points(check_report, a))) for a in axles]
+    groups.append((sizing_figures, (cfg, sheet, stamp)))
     if check_report is not None and bench is not None:
         groups.append((bench_figures, (check_report, bench, cfg, stamp)))
     return groups
