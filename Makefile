@@ -30,6 +30,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/design_bench.py
 	$(BIN)/python benchmarks/drive_bench.py
 	$(BIN)/python benchmarks/drive_study.py
+	$(BIN)/python benchmarks/report_bench.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info

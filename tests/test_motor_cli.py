@@ -77,7 +77,7 @@ def test_odd_candidate_pole_count_is_rejected(run_cli, write_config):
     assert "even number" in r.stderr
 
 
-@pytest.mark.parametrize("args", [["--poles", "7"], ["--plot", "figure.pdf"]])
+@pytest.mark.parametrize("args", [["--poles", "7"], ["--plot", "figure.jpg"]])
 def test_usage_errors_exit_2(run_cli, args):
     r = run_cli(["motor", *args])
     assert r.exit_code == 2

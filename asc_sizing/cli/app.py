@@ -41,7 +41,18 @@ def _root(
 
 # command modules, in help order; each defines its command with ``@app.command``
 COMMAND_MODULES = (
-    "size", "explore", "tolerance", "check", "diff", "motor", "simulate", "drive", "usage", "schema",
+    "size",
+    "explore",
+    "tolerance",
+    "check",
+    "diff",
+    "motor",
+    "simulate",
+    "drive",
+    "usage",
+    "figures",
+    "report",
+    "schema",
 )
 for _name in COMMAND_MODULES:
     importlib.import_module(f"asc_sizing.cli.{_name}")

@@ -7,7 +7,8 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error, usage_error
+from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
@@ -49,12 +50,16 @@ def check(
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
     ),
+    plot: Path = typer.Option(
+        None, "--plot", help="Also draw each recorded trace beside the model into FILE (.png, .svg or .pdf)."
+    ),
 ) -> None:
     """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
     from asc_sizing.bench.check import load_bench
     from asc_sizing.sheet.check import run_check
     from asc_sizing.spec.loader import load_config
 
+    check_plot_path(plot)
     defaults = trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude)
     try:
         cfg, path, raw = load_config(config)
@@ -62,5 +67,13 @@ def check(
     except InputError as err:
         input_error(err)
     report = run_check(cfg, path, raw, data, strict=strict, model=model, use_cache=not no_cache)
+    if plot is not None:
+        from asc_sizing.figures._backend import Stamp
+        from asc_sizing.figures.collect import bench_figures
+
+        items = bench_figures(report, data, cfg, Stamp.of(path, raw, "front + rear"))
+        if not items:
+            usage_error("--plot: the bench files hold no recorded trace to draw (summaries only)")
+        save_items(items, plot)
     emit("check", report, fmt, output)
     raise typer.Exit(EXIT_PASS if report.passed else EXIT_FAIL)
