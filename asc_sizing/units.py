@@ -9,6 +9,9 @@ Grammar of a unit expression: factors joined by ``*``, ``·``, ``/`` or a space,
 name with an optional SI prefix and an optional integer exponent (``^2``, ``**2``, ``²``),
 parentheses allowed: ``N*m/deg``, ``m/s^2``, ``kg*m^2``, ``V/(rad/s)``, ``g0/s``.
 
+Common spellings are read too: ``Nm`` (and ``kNm``, ``Nm/s``, ``Nm/deg``, ``Nm/rad``), ``rpm``,
+``°``, ``%``. An unknown name gets the nearest known one as a suggestion ("did you mean N*m?").
+
 Standard gravity is ``g0`` (or ``gn``). ``g`` is the gram, as in pint and every unit library.
 The test suite cross-checks every unit here against pint.
 """
@@ -74,6 +77,17 @@ _PREFIX = {
     "μ": 1e-6,
     "n": 1e-9,
 }
+# Spellings engineers write, read as the unit expression they stand for. ``Nm`` takes SI prefixes
+# (``kNm``, ``mNm``); the compounds ``Nm/s``, ``Nm/deg``, ``Nm/rad`` follow from the grammar.
+_ALIASES: dict[str, str] = {
+    "Nm": "N*m",
+    "Nmm": "N*mm",
+    "sec": "s",
+    "Ohm": "ohm",
+    "deg°": "deg",
+    "grd": "deg",
+}
+_ALIAS_PREFIXABLE = {"Nm"}
 _SUPERSCRIPT = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
 
 
@@ -103,10 +117,50 @@ def _lookup(name: str) -> Unit:
     if name in _BASE:
         f, d = _BASE[name]
         return Unit(f, d)
-    if len(name) > 1 and name[0] in _PREFIX and name[1:] in _BASE and name[1:] in _PREFIXABLE:
-        f, d = _BASE[name[1:]]
-        return Unit(_PREFIX[name[0]] * f, d)
-    raise UnitError(f"unknown unit {name!r}")
+    if name in _ALIASES:
+        return parse_unit(_ALIASES[name])
+    if len(name) > 1 and name[0] in _PREFIX:
+        rest = name[1:]
+        if rest in _BASE and rest in _PREFIXABLE:
+            f, d = _BASE[rest]
+            return Unit(_PREFIX[name[0]] * f, d)
+        if rest in _ALIAS_PREFIXABLE:
+            u = parse_unit(_ALIASES[rest])
+            return Unit(_PREFIX[name[0]] * u.factor, u.dim)
+    hint = suggest(name, known_units())
+    raise UnitError(f"unknown unit {name!r}" + (f"; did you mean {hint}?" if hint else ""))
+
+
+def known_units() -> list[str]:
+    """Every unit name the parser knows, plain and prefixed (for suggestions)."""
+    names = list(_BASE) + list(_ALIASES)
+    names += [p + u for u in (*_PREFIXABLE, *_ALIAS_PREFIXABLE) for p in _PREFIX]
+    return names
+
+
+_SPELLED = {"nm": "N*m", "nms": "N*m*s", "knm": "kN*m", "ohms": "ohm", "amp": "A", "amps": "A", "volt": "V"}
+
+
+def suggest(word: str, candidates) -> str | None:
+    """The candidate nearest to a misspelt ``word`` (a unit or a field name), or None.
+
+    Tries a case-insensitive match first, then :func:`difflib.get_close_matches`. Unit names
+    that differ only by case from another unit (``nm`` nanometre vs ``Nm`` newton metre) are
+    answered by the list of common spellings.
+    """
+    import difflib
+
+    cands = list(candidates)
+    if word.lower() in _SPELLED and _SPELLED[word.lower()] != word:
+        return _SPELLED[word.lower()]
+    by_case = [c for c in cands if c.lower() == word.lower() and c != word]
+    if by_case:
+        return by_case[0]
+    close = difflib.get_close_matches(word, cands, n=1, cutoff=0.6)
+    if not close:
+        close = difflib.get_close_matches(word.lower(), [c.lower() for c in cands], n=1, cutoff=0.6)
+        close = [next(c for c in cands if c.lower() == close[0])] if close else []
+    return _ALIASES.get(close[0], close[0]) if close else None
 
 
 _TOKEN = re.compile(r"\s*(?:(\*\*|\^)|([*·/()])|([A-Za-zΩµμ°%][A-Za-z0-9Ωµμ_]*)|(-?\d+))")
@@ -225,6 +279,8 @@ def to_si(value: object, unit: str) -> float:
         hint = ""
         if got.dim[0] == 1 and expected.dim[:2] == (0, 1) and re.search(r"(?<![A-Za-z])g(?![A-Za-z0-9])", value):
             hint = " ('g' is the gram; write standard gravity as 'g0' or 'gn')"
+        elif re.search(r"(?<![A-Za-z])nm(?![A-Za-z])", value) and expected.dim[:3] == (1, 2, -2):
+            hint = " ('nm' is the nanometre; write the newton metre as 'N*m' or 'Nm')"
         raise UnitError(
             f"{value!r} has dimension {describe(got.dim)}, expected {describe(expected.dim)} "
             f"(a quantity in {unit}){hint}"

@@ -1,11 +1,19 @@
-"""Read a bench CSV file into header, rows and ``# key: value`` metadata, keeping every cell's
-line and column so that a bad value can be named exactly.
+"""Read a bench CSV file into metadata, header and columns, keeping enough to name a bad cell by
+line and column.
 
-The format is deliberately plain: ``#`` starts a comment line, blank lines are skipped, the
-first other line is the header, every following line is one row with as many fields as the
-header. Fields are separated by ``,`` (or ``;`` or a tab, detected from the header) and may be
-double-quoted. Comment lines of the form ``# key: value`` above the header carry metadata when
-``key`` is one the reader knows; any other comment is ignored.
+What rigs export, and what this reader copes with (docs/bench-data.md):
+
+* UTF-8 text, with or without a byte-order mark; LF, CRLF or CR-only line ends;
+* a metadata block above the header, marked with ``#`` (``# key: value``) or not (``key: value``,
+  ``key;value``); the header is the first line followed by a line of numbers with as many fields;
+* fields separated by ``,``, ``;`` or a tab (detected from the header and the first data line),
+  double-quoted fields;
+* a decimal comma, detected where it is unambiguous (``;`` or tab separating the fields and no
+  decimal point in the numbers), or stated (``decimal=","``).
+
+Numbers are read in one pass by :func:`numpy.loadtxt` (C speed, no per-line Python objects).
+Only when that fails is the file re-read line by line to point at every bad cell with its line
+and column and to count the problems.
 """
 
 from __future__ import annotations
@@ -18,11 +26,23 @@ from pathlib import Path
 from asc_sizing.spec import loader
 from asc_sizing.spec.loader import InputError, Problem
 
-MAX_BYTES = 200_000_000  # a long, fast-sampled bench trace is large; refuse anything bigger
-MAX_PROBLEMS = 10  # report at most this many bad cells of one file
+MAX_BYTES = 2_000_000_000  # ten million rows of a fast-sampled trace fit well below this
+MAX_PROBLEMS = 10  # report at most this many bad cells of one file (and say how many there were)
+HEAD_LINES = 400  # the header is looked for among the first lines of the file
+ECHO_MAX = 40  # a cell's text is quoted in a message up to this many characters
 
-_META = re.compile(r"^\s*#\s*([A-Za-z][A-Za-z0-9_ ]*?)\s*:\s*(.*?)\s*$")
+_META = re.compile(r"^\s*#?\s*([A-Za-z\u00c0-\u024f][\w \-./()\[\]\u00c0-\u024f]*?)\s*[:=]\s*(.*?)\s*$")
 _DELIMITERS = (",", ";", "\t")
+_NUMBER = re.compile(r"^[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?$")
+_COMMA_NUMBER = re.compile(r"^[-+]?[0-9]+,[0-9]+(?:[eE][-+]?[0-9]+)?$")
+
+
+def short(text: str) -> str:
+    """``text`` quoted for a message, cut to :data:`ECHO_MAX` characters."""
+    s = text.strip()
+    if len(s) > ECHO_MAX:
+        return repr(s[: ECHO_MAX - 10] + "..." + s[-6:]) + f" ({len(s)} characters)"
+    return repr(s)
 
 
 @dataclass(frozen=True)
@@ -36,25 +56,170 @@ class Cell:
 
 @dataclass
 class Table:
-    """A parsed CSV file: metadata, header cells and the data rows (raw text)."""
+    """A parsed CSV file: metadata, header cells and the undecoded data section.
+
+    ``meta`` holds the known ``key: value`` lines (lower case, spaces as ``_``), ``extra`` every
+    other ``key: value`` line of the metadata block. Rows are read on demand: :meth:`numbers` for
+    numeric columns of a trace (fast), :attr:`rows` as text for a summary (small files).
+    """
 
     file: str
     delimiter: str
+    decimal: str
     meta: dict[str, Cell]
     header: list[Cell]
-    lines: list[int] = field(default_factory=list)  # line number of each row
-    texts: list[str] = field(default_factory=list)  # raw text of each row
-    rows: list[list[str]] = field(default_factory=list)  # fields of each row
+    data: str = ""  # the text below the header
+    first_line: int = 0  # line number of the first line of ``data``
+    extra: dict[str, Cell] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)
+    _rows: tuple[list[int], list[str], list[list[str]]] | None = None
+
+    # -------------------------------------------------------------- row access (slow path)
+    def _scan(self) -> tuple[list[int], list[str], list[list[str]]]:
+        """Every data row: its line number, text and fields (field-count problems raised)."""
+        if self._rows is not None:
+            return self._rows
+        lines, texts, rows = [], [], []
+        problems: list[Problem] = []
+        count = 0
+        n = len(self.header)
+        for number, line in enumerate(self.data.split("\n"), start=self.first_line):
+            line = line.rstrip("\r")
+            stripped = line.strip()
+            if not stripped or stripped.startswith("#"):
+                continue
+            fields = [t for t, _ in split_line(line, self.delimiter)] if '"' in line else line.split(self.delimiter)
+            if len(fields) != n:
+                count += 1
+                if len(problems) < MAX_PROBLEMS:
+                    problems.append(Problem(self.file, number, None, "", self._count_message(len(fields), line)))
+                continue
+            lines.append(number)
+            texts.append(line)
+            rows.append(fields)
+        if problems:
+            raise InputError(counted(problems, count))
+        if not rows:
+            h = self.header[0]
+            raise InputError([Problem(self.file, h.line, 1, "", f"no data rows below the header (line {h.line})")])
+        self._rows = (lines, texts, rows)
+        return self._rows
+
+    def _count_message(self, got: int, line: str) -> str:
+        n = len(self.header)
+        msg = f"expected {n} fields like the header (line {self.header[0].line}), got {got}"
+        if self.delimiter == "," and got > n and re.search(r"\d,\d", line):
+            msg += (
+                "; if the numbers have decimal commas, the fields need another separator (';' or a tab): "
+                "export with one, or give the channel map a 'delimiter'"
+            )
+        return msg
+
+    @property
+    def lines(self) -> list[int]:
+        return self._scan()[0]
+
+    @property
+    def texts(self) -> list[str]:
+        return self._scan()[1]
+
+    @property
+    def rows(self) -> list[list[str]]:
+        return self._scan()[2]
 
     def cell(self, row: int, col: int) -> Cell:
         """The cell at data row ``row`` and field ``col`` (0-based), with its exact column."""
-        fields = split_line(self.texts[row], self.delimiter)
-        text, column = fields[col] if col < len(fields) else ("", len(self.texts[row]) + 1)
-        return Cell(text.strip(), self.lines[row], column)
+        text = self.texts[row]
+        fields = split_line(text, self.delimiter)
+        t, column = fields[col] if col < len(fields) else ("", len(text) + 1)
+        return Cell(t.strip(), self.lines[row], column)
 
     def problem(self, row: int, col: int, message: str) -> Problem:
         c = self.cell(row, col)
         return Problem(self.file, c.line, c.column, self.header[col].text, message)
+
+    # -------------------------------------------------------------- numbers (fast path)
+    def numbers(self, cols: list[int]):
+        """The numeric columns ``cols`` (field indices) as a float array of shape (rows, len(cols)).
+
+        Read by :func:`numpy.loadtxt`; when it fails, or a value is not finite, every bad cell is
+        found by a second, line-by-line pass and raised as an :class:`InputError`.
+        """
+        import io
+
+        import numpy as np
+
+        n_fields = len(self.header)
+        data = self.data
+        if self.decimal == ",":
+            data = data.replace(",", ".")
+        try:
+            if not data.isascii():
+                raise ValueError("non-ASCII text")
+            values = np.loadtxt(
+                io.StringIO(data),
+                delimiter=self.delimiter,
+                usecols=cols,
+                comments="#",
+                quotechar='"',
+                ndmin=2,
+                dtype=float,
+            )
+            rows = values.shape[0]
+            # every row has the header's number of fields (cheap count; exact check on failure)
+            if rows == 0 or _count_fields(data, self.delimiter) != rows * (n_fields - 1):
+                raise ValueError("field count")
+        except ValueError:
+            values = None
+        if values is not None and np.isfinite(values).all():
+            return values
+        return self._numbers_slow(cols)
+
+    def _numbers_slow(self, cols: list[int]):
+        """Line-by-line reading of :meth:`numbers` that names every bad cell."""
+        import numpy as np
+
+        _, _, rows = self._scan()
+        problems: list[Problem] = []
+        count = 0
+        out = np.empty((len(rows), len(cols)))
+        for i, fields in enumerate(rows):
+            for k, j in enumerate(cols):
+                text = fields[j]
+                why = number_problem(text, self.decimal)
+                if why:
+                    count += 1
+                    if len(problems) < MAX_PROBLEMS:
+                        problems.append(self.problem(i, j, why))
+                    continue
+                out[i, k] = float(text.strip().strip('"').replace(",", ".") if self.decimal == "," else text)
+        if problems:
+            raise InputError(counted(problems, count))
+        return out
+
+
+def _count_fields(data: str, delimiter: str) -> int:
+    """Number of delimiters in the data rows (comment and blank lines excluded, quotes ignored)."""
+    if "#" in data or '"' in data or "\n\n" in data or "\n\r\n" in data:
+        n = 0
+        for line in data.split("\n"):
+            s = line.strip()
+            if s and not s.startswith("#"):
+                n += len(split_line(line, delimiter)) - 1 if '"' in line else line.count(delimiter)
+        return n
+    return data.count(delimiter)
+
+
+def counted(problems: list[Problem], count: int) -> list[Problem]:
+    """Mark the last problem shown with the real count when some were left out."""
+    if count > len(problems):
+        last = problems[-1]
+        problems = problems[:-1] + [
+            Problem(
+                last.file, last.line, last.column, last.field, f"{last.message} ({len(problems)} of {count:,} shown)"
+            )
+        ]
+    return problems
 
 
 def read_bytes(path: str | Path) -> bytes:
@@ -106,6 +271,37 @@ def split_line(text: str, delimiter: str) -> list[tuple[str, int]]:
         i += 1  # skip the delimiter
 
 
+def _fields(line: str, delimiter: str) -> list[str]:
+    return [t.strip() for t, _ in split_line(line, delimiter)]
+
+
+def _is_number(text: str, decimal: str | None) -> bool:
+    s = text.strip().strip('"')
+    if _NUMBER.match(s) or s.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+        return True
+    return decimal != "." and bool(_COMMA_NUMBER.match(s))
+
+
+def _data_like(line: str, delimiter: str, n: int, decimal: str | None) -> bool:
+    fields = _fields(line, delimiter)
+    return len(fields) == n and all(_is_number(f, decimal) for f in fields)
+
+
+def find_header(lines: list[str], decimal: str | None) -> tuple[int, str] | None:
+    """Index of the header among ``lines`` and the field delimiter: the first line of names (no
+    field a number) followed by a line of numbers with as many fields (two or more)."""
+    content = [i for i, s in enumerate(lines) if s.strip() and not s.lstrip().startswith("#")]
+    for a, b in zip(content, content[1:]):
+        head, nxt = lines[a], lines[b]
+        for d in _DELIMITERS:
+            n = len(_fields(head, d))
+            if n < 2 or d not in head:
+                continue
+            if _data_like(nxt, d, n, decimal) and not any(_is_number(f, decimal) for f in _fields(head, d)):
+                return a, d
+    return None
+
+
 def _detect_delimiter(header: str) -> str:
     unquoted = re.sub(r'"[^"]*"', "", header)
     counts = {d: unquoted.count(d) for d in _DELIMITERS}
@@ -113,73 +309,131 @@ def _detect_delimiter(header: str) -> str:
     return best if counts[best] else ","
 
 
-def read_table(path: str | Path, meta_keys: frozenset[str] | set[str], raw: bytes | None = None) -> Table:
-    """Parse a bench CSV file. ``meta_keys`` are the ``# key: value`` names to collect (lower case,
-    spaces read as ``_``). Raises :class:`InputError` on an empty file, a row with the wrong
-    number of fields or a repeated metadata key."""
+def _detect_decimal(lines: list[str], delimiter: str) -> str:
+    """``","`` where the sample rows show decimal commas and no decimal point, else ``"."``."""
+    if delimiter == ",":
+        return "."
+    comma = point = False
+    for line in lines:
+        for f in _fields(line, delimiter):
+            f = f.strip('"')
+            if _COMMA_NUMBER.match(f):
+                comma = True
+            elif "." in f and _NUMBER.match(f):
+                point = True
+    return "," if comma and not point else "."
+
+
+def _meta_line(line: str, delimiter: str | None) -> tuple[str, str, int] | None:
+    """``(key, value, value column)`` of a metadata line (``key: value``, ``key=value`` or, with
+    a delimiter, ``key;value``), or None."""
+    m = _META.match(line)
+    if m:
+        return m.group(1), m.group(2), m.start(2) + 1
+    for d in (delimiter,) if delimiter else _DELIMITERS:
+        parts = split_line(line, d)
+        if len(parts) >= 2 and parts[0][0].strip() and parts[1][0].strip():
+            key = parts[0][0].strip().lstrip("#").strip()
+            value = d.join(p for p, _ in parts[1:]).strip().strip(d).strip()
+            if key:
+                return key, value, parts[1][1]
+    return None
+
+
+def meta_key(key: str) -> str:
+    """Normalised metadata key: lower case, spaces and dashes as ``_``."""
+    return re.sub(r"[\s\-]+", "_", key.strip().lower())
+
+
+def read_table(
+    path: str | Path,
+    meta_keys: frozenset[str] | set[str],
+    raw: bytes | None = None,
+    decimal: str | None = None,
+    delimiter: str | None = None,
+) -> Table:
+    """Parse a bench CSV file (see the module docstring). ``meta_keys`` are the metadata names to
+    collect in ``Table.meta`` (normalised by :func:`meta_key`); ``decimal`` and ``delimiter``
+    override the detection. Raises :class:`InputError` on an empty file or a repeated metadata
+    key; row problems are raised when the rows are read."""
     file = str(path)
     text = decode(read_bytes(path) if raw is None else raw, file)
+    if "\r" in text:
+        text = text.replace("\r\n", "\n") if "\n" in text else text.replace("\r", "\n")
+    # the head: the first lines, where the metadata block and the header are
+    head_end = 0
+    for _ in range(HEAD_LINES):
+        k = text.find("\n", head_end)
+        if k < 0:
+            head_end = len(text)
+            break
+        head_end = k + 1
+    head = text[:head_end].split("\n")
+    if head and head[-1] == "" and head_end == len(text):
+        head.pop()
+    if not any(s.strip() and not s.lstrip().startswith("#") for s in head):
+        what = "only comment lines" if any(s.strip() for s in head) else "no text"
+        raise InputError([Problem(file, 1, 1, "", f"the file is empty ({what}); expected a header line and data rows")])
+    found = find_header(head, decimal)
+    if found is not None:
+        h, found_delim = found
+        notes = []
+    else:  # a summary file (text rows), or a trace with no numeric row: the first non-comment line
+        h = next(i for i, s in enumerate(head) if s.strip() and not s.lstrip().startswith("#"))
+        found_delim = _detect_delimiter(head[h])
+        notes = []
+    delim = delimiter or found_delim
+    sample = [s for s in head[h + 1 : h + 50] if s.strip() and not s.lstrip().startswith("#")]
+    dec = decimal or _detect_decimal(sample, delim)
+    if dec == "," and decimal is None:
+        sep = {";": "';'", "\t": "a tab"}.get(delim, repr(delim))
+        notes.append(f"decimal comma detected (fields separated by {sep}); give --decimal . to read it otherwise")
+
     meta: dict[str, Cell] = {}
-    header: list[Cell] | None = None
-    table: Table | None = None
-    problems: list[Problem] = []
-    for number, line in enumerate(text.split("\n"), start=1):
-        line = line.rstrip("\r")
-        stripped = line.strip()
-        if not stripped:
+    extra: dict[str, Cell] = {}
+    for number, line in enumerate(head[:h], start=1):
+        if not line.strip():
             continue
-        if stripped.startswith("#"):
-            m = _META.match(line) if header is None else None
-            if m:
-                key = m.group(1).strip().lower().replace(" ", "_")
-                if key in meta_keys:
-                    if key in meta:
-                        first = meta[key]
-                        raise InputError(
-                            [Problem(file, number, 1, key, f"repeated metadata key (first given on line {first.line})")]
-                        )
-                    meta[key] = Cell(m.group(2), number, m.start(2) + 1)
+        marked = line.lstrip().startswith("#")
+        got = _meta_line(line, None if marked else delim)
+        if got is None:
             continue
-        if header is None:
-            delimiter = _detect_delimiter(line)
-            header = [Cell(t.strip(), number, c) for t, c in split_line(line, delimiter)]
-            table = Table(file, delimiter, meta, header)
-            continue
-        assert table is not None
-        if '"' in line:
-            fields = [t for t, _ in split_line(line, table.delimiter)]
-        else:
-            fields = line.split(table.delimiter)
-        if len(fields) != len(header):
-            if len(problems) < MAX_PROBLEMS:
-                problems.append(
-                    Problem(file, number, None, "", f"expected {len(header)} fields like the header, got {len(fields)}")
+        key, value, col = got
+        norm = meta_key(key)
+        target = meta if norm in meta_keys else extra
+        if norm in target:
+            if target is meta:
+                first = meta[norm]
+                raise InputError(
+                    [Problem(file, number, 1, norm, f"repeated metadata key (first given on line {first.line})")]
                 )
             continue
-        table.lines.append(number)
-        table.texts.append(line)
-        table.rows.append(fields)
-    if problems:
-        raise InputError(problems)
-    if table is None:
-        raise InputError([Problem(file, 1, 1, "", "the file is empty; expected a header line and data rows")])
-    if not table.rows:
-        raise InputError([Problem(file, header[0].line, 1, "", "no data rows below the header")])
-    return table
+        target[norm] = Cell(value, number, col)
+    header = [Cell(t.strip(), h + 1, c) for t, c in split_line(head[h], delim)]
+    if found is not None and h > 0 and any(s.strip() and not s.lstrip().startswith("#") for s in head[:h]):
+        notes.append(f"header found on line {h + 1}, below a metadata block of {h} lines")
+    start = sum(len(s) + 1 for s in head[: h + 1])
+    return Table(file, delim, dec, meta, header, text[start:], h + 2, extra, notes)
 
 
-_NUMBER = re.compile(r"^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?$")
-
-
-def number_problem(text: str) -> str | None:
+def number_problem(text: str, decimal: str = ".") -> str | None:
     """Why ``text`` is not a finite number, or None when it is one."""
     s = text.strip()
+    if s.startswith('"') and s.endswith('"') and len(s) >= 2:
+        s = s[1:-1].strip()
     if not s:
         return "empty; expected a number"
+    if decimal == "," and _COMMA_NUMBER.match(s):
+        s = s.replace(",", ".")
     if not _NUMBER.match(s):
         if s.lower().lstrip("+-") in ("nan", "inf", "infinity"):
             return f"{s!r} is not a measured value; expected a finite number"
-        return f"expected a number, got {s!r}"
+        if decimal == "." and _COMMA_NUMBER.match(s):
+            return (
+                f"expected a number, got {short(s)}: a decimal comma? give --decimal , "
+                "(or 'decimal: \",\"' in the channel map)"
+            )
+        return f"expected a number, got {short(s)}"
     if not math.isfinite(float(s)):
-        return f"{s!r} overflows; expected a finite number"
+        return f"{short(s)} overflows; expected a finite number"
     return None
