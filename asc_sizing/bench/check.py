@@ -11,6 +11,7 @@ from asc_sizing.bench.types import Measurement, Trace
 from asc_sizing.bench.verdict import CheckReport, evaluate
 from asc_sizing.spec.loader import InputError, Problem
 
+BENCH_SUFFIXES = (".csv", ".tsv", ".txt", ".mf4", ".mdf", ".parquet", ".pq")
 PHASE_LAG_TARGET = 45.0  # Fig. 16: response frequency at 45 deg phase lag [deg]
 
 
@@ -35,16 +36,17 @@ class BenchData:
 
 
 def expand_paths(paths) -> list[Path]:
-    """Bench arguments as files: a directory stands for its ``*.csv`` files, a pattern with
+    """Bench arguments as files: a directory stands for its bench files (``*.csv``, ``*.tsv``,
+    ``*.txt``, ``*.mf4``, ``*.mdf``, ``*.parquet``), a pattern with
     ``*``, ``?`` or ``[`` that names no file for its matches (sorted)."""
     out: list[Path] = []
     problems = []
     for arg in paths:
         p = Path(arg)
         if p.is_dir():
-            found = sorted(p.glob("*.csv"))
+            found = sorted(f for f in p.iterdir() if f.suffix.lower() in BENCH_SUFFIXES and f.is_file())
             if not found:
-                problems.append(Problem(str(arg), None, None, "", "directory holds no *.csv bench file"))
+                problems.append(Problem(str(arg), None, None, "", "directory holds no bench file (*.csv, *.mf4, ...)"))
             out += found
         elif not p.exists() and any(c in str(arg) for c in "*?["):
             found = sorted(Path(m) for m in glob.glob(str(arg)))
@@ -58,9 +60,9 @@ def expand_paths(paths) -> list[Path]:
     return out
 
 
-def load_bench(paths, defaults: dict[str, str] | None = None) -> BenchData:
+def load_bench(paths, defaults: dict[str, str] | None = None, profile=None, decimal: str | None = None) -> BenchData:
     """Read summaries and traces (see :func:`expand_paths`); problems of all files are reported
-    together."""
+    together. ``profile`` is a channel map, ``decimal`` the decimal mark of CSV files."""
     from asc_sizing.bench.readers import read_bench
 
     paths = expand_paths(paths)
@@ -70,7 +72,7 @@ def load_bench(paths, defaults: dict[str, str] | None = None) -> BenchData:
     reports: list[TraceReport] = []
     for p in paths:
         try:
-            got = read_bench(p, defaults)
+            got = read_bench(p, defaults, profile, decimal)
         except InputError as exc:
             problems.extend(exc.problems)
             continue

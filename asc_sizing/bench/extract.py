@@ -106,6 +106,24 @@ def step_index(t, torque, voltage=None) -> int:
     return int(np.argmax(dev > thr))
 
 
+def step_level(voltage) -> float:
+    """Voltage of a step: the median of the full-voltage plateau (samples within 3 % of the 95th
+    percentile of ``|voltage|``), so that the lower drive voltage under the current limit does not
+    pull it down.
+
+    Parameters
+    ----------
+    voltage : array  recorded voltage [V]
+
+    Returns
+    -------
+    level : float  [V] (0 for a record that stays at 0 V)
+    """
+    v = np.abs(np.asarray(voltage, dtype=float))
+    top = float(np.percentile(v, 95))
+    return float(np.median(v[v >= 0.97 * top])) if top > 0 else 0.0
+
+
 def baseline(t, x, i_step: int) -> tuple[float, float, int]:
     """Sensor offset: mean of the samples recorded before the step.
 

@@ -65,8 +65,7 @@ def _step_voltage(trace, cfg_act) -> tuple[float, str]:
     if "step_voltage" in trace.conditions:
         return float(trace.conditions["step_voltage"]), ""
     if trace.has("voltage"):
-        v = np.abs(trace.channels["voltage"])
-        level = float(np.median(v[v >= 0.97 * np.percentile(v, 95)]))  # the full-voltage plateau
+        level = extract.step_level(trace.channels["voltage"])
         return level, f"step voltage {level:.4g} V read from the voltage column"
     return float(
         cfg_act.circuit.test_voltage

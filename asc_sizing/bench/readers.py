@@ -638,7 +638,9 @@ def build_trace(file, test, meta, defaults, data, h, notes, ignored=(), time_whe
     actuator = _meta_actuator(meta, defaults, file)
     if test == "voltage_step" and "step_voltage" not in conditions:
         if "voltage" in data:
-            level = float(np.median(np.abs(data["voltage"][len(t) // 2 :])))
+            from asc_sizing.bench.extract import step_level
+
+            level = step_level(data["voltage"])
             if not level > 0:
                 raise InputError(
                     [

@@ -12,6 +12,11 @@ from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
 from asc_sizing.spec.loader import InputError
 
 
+class DecimalMark(str, Enum):
+    point = "."
+    comma = ","
+
+
 class ReportFormat(str, Enum):
     table = "table"
     json = "json"
@@ -59,6 +64,10 @@ def check(
     current_limit: str = typer.Option(None, "--current-limit", help="Current limit of current_limit traces, '40 A'."),
     frequency: str = typer.Option(None, "--frequency", help="Frequency of single-frequency sine traces, '2 Hz'."),
     amplitude: str = typer.Option(None, "--amplitude", help="Commanded amplitude of sine traces, '130 N*m'."),
+    profile: Path = typer.Option(
+        None, "--profile", "-p", help="Channel map (YAML) of a rig export whose names are not the documented ones."
+    ),
+    decimal: DecimalMark = typer.Option(None, "--decimal", help="Decimal mark of CSV numbers (default: detected)."),
     model: bool = typer.Option(
         True, "--model/--no-model", help="Identify tau_b, eta_p (and R, K_e) and compare the transient model."
     ),
@@ -70,7 +79,13 @@ def check(
     defaults = trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude)
     try:
         cfg, path, raw = load_config(config)
-        data = load_bench(bench, defaults)
+        if profile is not None:
+            from asc_sizing.spec.bench_profile import load_profile
+
+            channel_map = load_profile(profile)
+        else:
+            channel_map = cfg.bench_profile
+        data = load_bench(bench, defaults, channel_map, decimal.value if decimal else None)
     except InputError as err:
         input_error(err)
     report = run_check(cfg, path, raw, data, strict=strict, model=model)

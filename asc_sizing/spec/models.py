@@ -12,6 +12,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 from asc_sizing.model.spec import SimulationSpec
 from asc_sizing.motor.spec import MotorDesignSpec
+from asc_sizing.spec.bench_profile import BenchProfileSpec
 from asc_sizing.spec.quantity import Q
 
 G0 = 9.80665  # standard gravity [m/s^2]
@@ -256,6 +257,9 @@ class Config(_Model):
     targets: TargetSpec
     actuators: ActuatorsSpec
     simulation: SimulationSpec = SimulationSpec()
+    bench_profile: BenchProfileSpec | None = Field(
+        None, description="channel map of the rig's bench exports (docs/bench-data.md); --profile overrides it"
+    )
 
     def actuator(self, axle: str) -> ActuatorSpec:
         return self.actuators.front if axle == "front" else self.actuators.rear
