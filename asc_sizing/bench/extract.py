@@ -247,6 +247,8 @@ def torque_rate_max(t, torque, voltage=None) -> Extracted:
     sign = 1.0 if ys[ext] >= 0 else -1.0
     y, ys = sign * y, sign * ys
     amp = float(ys[ext])
+    if not amp > 0:
+        return _fail("the torque does not change: no step in the record", noise=sigma)
     if amp < MIN_SIGNAL_TO_NOISE * sigma:
         return _fail(
             f"too noisy: the torque changes by {amp:.3g} N*m, only {amp / sigma:.1f} times its noise ({sigma:.3g} N*m)",
@@ -336,6 +338,8 @@ def torque_at_current_limit(t, torque, current=None, current_limit=None, voltage
     value = float(mean[k])
     se = math.hypot(sigma / math.sqrt(count[k]), off_se)
     info = {"t_at": float(t[k]), "offset": off, "noise": sigma, "window": w}
+    if not value > 0:
+        return _fail("the torque does not rise: no stall torque in the record", **info)
     if value < MIN_SIGNAL_TO_NOISE * sigma:
         return _fail(f"too noisy: peak torque {value:.3g} N*m is only {value / sigma:.1f} times the noise", **info)
     tail = t >= t[-1] - w

@@ -31,6 +31,8 @@ class Fit:
     rms_unit: str
     points: int
     method: str
+    ok: bool = True
+    reason: str = ""  # why the values are not identified, when ``ok`` is False
 
 
 def _ols(X, y):
@@ -155,6 +157,14 @@ class StepRecord:
 
 
 MODEL_DT = 5e-4  # integration step of the identification runs [s]; halving it moves tau_b by 0.3 %
+MAX_CONDITION = 1e10  # a column-scaled Jacobian beyond this condition number leaves the values undetermined
+MAX_MODEL_STEPS = 40_000  # a model run over a record longer than this many steps (20 s) is refused
+MODEL_SPAN = MAX_MODEL_STEPS * MODEL_DT  # [s]
+RESIDUAL_MAX = 2.0  # a fit whose RMS residual exceeds twice the record's noise does not explain the record
+
+
+def _not_identified(reason: str, points: int, method: str) -> Fit:
+    return Fit({}, {}, (), float("nan"), "N*m", points, method, ok=False, reason=reason)
 
 
 def _model_torques(params, tau_b, eta_p, records, duration, dt):
@@ -194,6 +204,12 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     other parameters are those of ``params``. The uncertainty is the least-squares one from
     the residual scatter; model error that repeats from sample to sample makes it optimistic.
 
+    The values are refused (``ok`` False with the ``reason``) when the iterations fail
+    numerically or do not converge, when the Jacobian is ill-conditioned (column-scaled condition
+    number above :data:`MAX_CONDITION`), or when the RMS residual exceeds :data:`RESIDUAL_MAX`
+    times the noise of the records (:func:`~asc_sizing.bench.extract.noise_sigma`): then the model
+    does not describe the record and its best fit is not a measurement.
+
     Parameters
     ----------
     params : ActuatorParams  the actuator (single set); its ``tau_b`` and ``eta_p`` start the fit
@@ -212,8 +228,18 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     ----------
     Paper, Sec. 3.3 (Eqs. 28-31, Table 5) and Sec. 2.2.4 (Table 4, Fig. 15).
     """
+    from asc_sizing.bench.extract import noise_sigma
+
     K = len(records)
     duration = max(float(r.t[-1] - r.t_step) for r in records) + 5 * dt
+    noise = max(noise_sigma(r.t, r.torque) for r in records)
+    if duration / dt > MAX_MODEL_STEPS:
+        return _not_identified(
+            f"the records last {duration:.4g} s, more than the {MAX_MODEL_STEPS * dt:.4g} s the model is run over; "
+            "a voltage step settles within seconds: check the unit of the time column (s or ms)",
+            sum(int(r.t.size) for r in records),
+            "transient model, least squares",
+        )
     y = np.concatenate([r.torque for r in records])
     tb, ep = float(params.tau_b), float(params.eta_p)
     t0 = np.array([r.t_step for r in records], dtype=float)
@@ -243,9 +269,22 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
         r = y - np.concatenate(preds)
         return r, (np.vstack(cols) if jacobian else None)
 
+    method = "transient model, least squares"
+    try:
+        with np.errstate(all="ignore"):
+            return _gauss_newton(evaluate, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method)
+    except (np.linalg.LinAlgError, FloatingPointError, ValueError, OverflowError, ZeroDivisionError) as exc:
+        return _not_identified(f"the least-squares fit failed ({type(exc).__name__}: {exc})", int(y.size), method)
+
+
+def _gauss_newton(evaluate, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method) -> Fit:
+    """The iterations of :func:`fit_gear_loss_model`, with the checks that make a result trustworthy."""
     r, Jm = evaluate(tb, ep, t0, off, True)
     ssr = float(r @ r)
+    converged = False
     for _ in range(max_iter):
+        if not (np.isfinite(r).all() and np.isfinite(Jm).all()):
+            return _not_identified("the model gives non-finite torques for these parameters", int(y.size), method)
         delta, *_ = np.linalg.lstsq(Jm, r, rcond=None)
         lam = 1.0
         improved = False
@@ -261,19 +300,41 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
                 break
             lam *= 0.5
         if not improved:
+            converged = True  # no step lowers the residual: at a minimum
             break
         change = abs(ntb - tb) + (abs(nep - ep) if fit_eta_p else 0.0)
         tb, ep, t0, off = ntb, nep, nt0, noff
         r, Jm = evaluate(tb, ep, t0, off, True)
         ssr = float(r @ r)
         if change < 1e-5:
+            converged = True
             break
-    dof = max(1, y.size - Jm.shape[1])
+    n = int(y.size)
+    if not (np.isfinite(r).all() and np.isfinite(Jm).all()):
+        return _not_identified("the model gives non-finite torques for these parameters", n, method)
+    if not converged:
+        return _not_identified(f"no convergence in {max_iter} Gauss-Newton iterations", n, method)
+    scale = np.linalg.norm(Jm, axis=0)
+    if not (scale > 0).all():
+        return _not_identified("the record does not depend on every parameter (a column of zeros)", n, method)
+    cond = float(np.linalg.cond(Jm / scale))
+    if not cond < MAX_CONDITION:
+        why = f"ill-conditioned: the parameters cannot be told apart (condition number {cond:.2g})"
+        return _not_identified(why, n, method)
+    rms = math.sqrt(ssr / n)
+    if noise > 0 and rms > RESIDUAL_MAX * noise:
+        return _not_identified(
+            f"the model does not explain the record: RMS residual {rms:.3g} N*m is {rms / noise:.1f} times the "
+            f"record's noise ({noise:.3g} N*m)",
+            n,
+            method,
+        )
+    dof = max(1, n - Jm.shape[1])
     cov = ssr / dof * np.linalg.pinv(Jm.T @ Jm)
     values = {"tau_b": tb, "eta_p": ep, "t_step": t0.tolist(), "offset": off.tolist()}
     se = {"tau_b": math.sqrt(cov[0, 0]), "eta_p": math.sqrt(cov[1, 1]) if fit_eta_p else None}
     fixed = () if fit_eta_p else ("eta_p",)
-    return Fit(values, se, fixed, math.sqrt(ssr / y.size), "N*m", int(y.size), "transient model, least squares")
+    return Fit(values, se, fixed, rms, "N*m", n, method)
 
 
 def _rest_torque(params, tau_b, voltage, duration):

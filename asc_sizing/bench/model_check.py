@@ -72,6 +72,41 @@ def _step_voltage(trace, cfg_act) -> tuple[float, str]:
     ), f"step voltage not stated: the spec's test voltage {cfg_act.circuit.test_voltage:g} V"
 
 
+NO_LIMIT = 1e6  # current limit of a model run whose record shows no active limit [A]
+
+
+def record_current_limit(trace, spec_limit: float) -> tuple[float, str]:
+    """The drive's current limit as the record shows it.
+
+    With a current channel, its peak (a moving mean over 1 % of the record, at least 5 samples,
+    so that noise does not raise it) is compared with the stated limit (or the spec's): within
+    :data:`~asc_sizing.bench.extract.CURRENT_RTOL` the limit was active and the recorded level is
+    used; above it the limit was not active and the model runs without one; below it the limit
+    was not reached and the stated one is kept. Without a current channel the stated limit is used.
+
+    Returns
+    -------
+    (I_max [A], note)
+    """
+    stated = float(trace.conditions.get("current_limit", spec_limit))
+    if not trace.has("current"):
+        return stated, ""
+    i = np.abs(np.asarray(trace.channels["current"], dtype=float))
+    k = max(5, i.size // 100)
+    if i.size < 2 * k:
+        return stated, ""
+    c = np.concatenate([[0.0], np.cumsum(i)])
+    peak = float(np.max((c[k:] - c[:-k]) / k))
+    if peak > (1.0 + extract.CURRENT_RTOL) * stated:
+        return NO_LIMIT, (
+            f"the recorded current reaches {peak:.4g} A, above the limit {stated:.4g} A: the model runs without "
+            "a current limit, as recorded"
+        )
+    if peak >= (1.0 - extract.CURRENT_RTOL) * stated:
+        return peak, ""
+    return stated, ""
+
+
 def step_records(traces, cfg, actuator: str):
     """Voltage-step and current-limit traces of one actuator as :class:`StepRecord` (with the
     notes of any assumption made)."""
@@ -86,7 +121,9 @@ def step_records(traces, cfg, actuator: str):
         V, note = _step_voltage(tr, act)
         if note:
             notes.append(f"{tr.file}: {note}")
-        I_max = float(tr.conditions.get("current_limit", act.circuit.current_limit))
+        I_max, note = record_current_limit(tr, float(act.circuit.current_limit))
+        if note:
+            notes.append(f"{tr.file}: {note}")
         sign = 1.0 if np.median(T[len(T) // 2 :] - off) >= 0 else -1.0
         out.append(StepRecord(t, sign * T, V, I_max, float(t[i0]), sign * off, tr.file))
     return out, notes
@@ -165,7 +202,8 @@ def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, f
                 model_fit=model[1],
                 rms_spec=rms[0],
                 rms_fit=rms[1],
-                detail=f"{rec.voltage:.4g} V step, current limit {rec.current_limit:.4g} A"
+                detail=f"{rec.voltage:.4g} V step, "
+                + ("no current limit" if rec.current_limit >= NO_LIMIT else f"current limit {rec.current_limit:.4g} A")
                 + ("" if meas.usable else f"; measured: {meas.detail}"),
             )
         )
@@ -258,11 +296,17 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
     p_fit = None
     if records:
         fit = identify.fit_gear_loss_model(p_spec, records)
-        p_fit = p_spec.replace(tau_b=fit.values["tau_b"], eta_p=fit.values["eta_p"])
         src = ", ".join(r.label for r in records)
-        method = f"transient model fitted to {len(records)} recorded step(s), RMS {fit.rms:.3g} N*m"
-        values.append(Identified("tau_b", fit.values["tau_b"], fit.se["tau_b"], "N*m", g.loss_constant, method, src))
-        values.append(Identified("eta_p", fit.values["eta_p"], fit.se["eta_p"], "-", g.eta_p, method, src))
+        if fit.ok:
+            p_fit = p_spec.replace(tau_b=fit.values["tau_b"], eta_p=fit.values["eta_p"])
+            method = f"transient model fitted to {len(records)} recorded step(s), RMS {fit.rms:.3g} N*m"
+            values.append(
+                Identified("tau_b", fit.values["tau_b"], fit.se["tau_b"], "N*m", g.loss_constant, method, src)
+            )
+            values.append(Identified("eta_p", fit.values["eta_p"], fit.se["eta_p"], "-", g.eta_p, method, src))
+        else:
+            notes.append(f"tau_b and eta_p not identified from {src}: {fit.reason}")
+            fit = None
 
     # motor constants where a step records voltage, current and angle
     for tr in bench.traces:
@@ -292,6 +336,8 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
         )
 
     comparisons: list[Comparison] = []
+    if records and fit is None and max(float(r.t[-1] - r.t_step) for r in records) > identify.MODEL_SPAN:
+        records = []  # too long to run the model through: no comparison either
     if records:
         traces_by_file = {t.file: t for t in bench.traces}
         reports_by_file = {r.file: r for r in bench.reports}
@@ -321,7 +367,13 @@ def identify_all(cfg, bench) -> tuple[IdentificationReport, ...]:
     """:func:`identify_actuator` for every actuator that has bench data."""
     out = []
     for actuator in sorted({m.actuator for m in bench.measurements} | {t.actuator for t in bench.traces}):
-        rep = identify_actuator(cfg, actuator, bench)
+        try:
+            with np.errstate(all="ignore"):
+                rep = identify_actuator(cfg, actuator, bench)
+        except (np.linalg.LinAlgError, FloatingPointError, OverflowError, ZeroDivisionError, ValueError) as exc:
+            # information only: a numerical failure is reported, it never replaces the verdict
+            why = f"identification failed ({type(exc).__name__}: {exc})"[:300]
+            rep = IdentificationReport(actuator, (), (), (why,))
         if rep is not None:
             out.append(rep)
     return tuple(out)
