@@ -51,7 +51,9 @@ def test_torque_rate_max_recovers_the_true_rate(sigma, fs, uniform):
     assert res.ok, res.reason
     # stated accuracy: 4 % at up to 3 N*m noise (window bias and the max of noisy slopes)
     assert res.value == pytest.approx(true_max_rate(), rel=0.04)
-    assert res.se <= 0.03 * res.value
+    # the uncertainty holds the slope's standard error and the window-bias estimate
+    assert res.se <= 0.05 * res.value
+    assert abs(res.value - true_max_rate()) <= 2 * res.se
     assert res.info["t_at"] == pytest.approx(T0, abs=0.1)
 
 
@@ -59,7 +61,9 @@ def test_torque_rate_either_direction_and_with_voltage():
     t = np.linspace(0.0, 1.5, 1500)
     v = np.where(t >= T0, -17.0, 0.0)
     res = extract.torque_rate_max(t, -step_torque(t), voltage=v)
-    assert res.ok and res.value == pytest.approx(true_max_rate(), rel=0.01)
+    # noise-free: only the window bias (-1.5 % on this curve), which the uncertainty covers
+    assert res.ok and res.value == pytest.approx(true_max_rate(), rel=0.02)
+    assert abs(res.value - true_max_rate()) <= res.se
 
 
 def test_torque_rate_too_noisy():
@@ -70,9 +74,12 @@ def test_torque_rate_too_noisy():
 
 
 def test_torque_rate_too_short_and_too_coarse():
-    t = np.linspace(0.0, 0.15, 300)  # ends 50 ms into the rise
+    t = np.linspace(0.0, 0.115, 300)  # ends 15 ms after the step, before the peak of the rate
     res = extract.torque_rate_max(t, step_torque(t))
     assert not res.ok and res.reason.startswith("too short")
+    t = np.linspace(0.0, 0.3, 600)  # holds the peak of the rate but not the plateau: judged on the rate
+    res = extract.torque_rate_max(t, step_torque(t))
+    assert res.ok and abs(res.value - true_max_rate()) <= 2 * res.se
     t = np.linspace(0.0, 1.5, 12)
     res = extract.torque_rate_max(t, step_torque(t))
     assert not res.ok and res.reason.startswith("too coarse")

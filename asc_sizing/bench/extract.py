@@ -15,13 +15,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-REL_SE_TARGET = 0.015  # torque-rate window: aim at 1.5 % standard error of the slope
+RATE_WINDOW = 0.05  # torque-rate window: a twentieth of the 10-90 % rise time of the step
 REL_SE_MAX = 0.05  # a figure whose standard error exceeds 5 % of it is "too noisy to judge"
 MIN_RISE_SAMPLES = 10  # samples needed between 10 % and 90 % of a step response
 MIN_SIGNAL_TO_NOISE = 20.0  # the step must move the torque by 20 noise standard deviations
 MIN_FIT_R2 = 0.9  # least-squares fits below this coefficient of determination are not judged
 MIN_PERIODS = 2.0  # a sine segment must hold two periods
-END_RATE_MAX = 0.5  # a step record must end after the torque rate has fallen below half its maximum
 CURRENT_RTOL = 0.03  # measured plateau current within 3 % of the stated current limit
 
 
@@ -212,13 +211,31 @@ def local_slope(t, x, w: float):
     return np.where(m >= 3, slope, np.nan)
 
 
+def _steepest(t, y, w, i0, fs):
+    """Largest windowed slope over windows of width ``w`` starting no earlier than a window
+    before the step: (index, slope, centre, S_tt, slope array, centre array) or None."""
+    i, _, slope, centre, sxx = _window_sums(t, y, w)
+    keep = np.isfinite(slope) & (i >= i0 - int(w * fs))
+    if not keep.any():
+        return None
+    k = int(np.flatnonzero(keep)[np.argmax(slope[keep])])
+    return k, float(slope[k]), float(centre[k]), float(sxx[k]), slope[keep], centre[keep]
+
+
 def torque_rate_max(t, torque, voltage=None) -> Extracted:
     """Maximum torque rate of a voltage-step test (Table 4, Fig. 15).
 
     The slope of a least-squares line is computed over every time window of width ``w`` and the
-    largest is taken. ``w`` is chosen from the noise so that the slope's standard error is about
-    :data:`REL_SE_TARGET` of the mean 10-90 % rise rate, at least six samples and at most a
-    quarter of the 10-90 % rise time. Works with any sample spacing; an offset does not matter.
+    largest is taken. The width is a fixed share of the step's own time scale,
+    :data:`RATE_WINDOW` times the 10-90 % rise time (at least six samples), so that the reading
+    of one step does not move with the sample rate: the averaging bias of a window is a property
+    of the curve and ``w``, the same at 1 kHz and at 100 kHz, while more samples only shrink the
+    noise. The uncertainty combines the slope's standard error with an estimate of that bias,
+    the difference between the readings over ``w`` and ``2*w`` (the steep front of a step makes
+    the bias of a box average grow about in proportion to ``w``; the estimate is on the safe
+    side). Works with any sample spacing; an offset
+    does not matter. A record that holds the peak of the rate but not the plateau is judged on
+    the rate.
 
     Parameters
     ----------
@@ -228,9 +245,10 @@ def torque_rate_max(t, torque, voltage=None) -> Extracted:
 
     Returns
     -------
-    Extracted  ``value`` maximum torque rate [N*m/s] (magnitude, either direction), ``se``
-    [N*m/s]; ``info``: ``window`` [s], ``t_at`` centre of the steepest window [s],
-    ``noise`` [N*m], ``rise_time`` 10-90 % [s], ``mean_rate`` 10-90 % [N*m/s].
+    Extracted  ``value`` maximum torque rate [N*m/s] (magnitude, either direction), ``se`` one
+    standard uncertainty [N*m/s]; ``info``: ``window`` [s], ``t_at`` centre of the steepest
+    window [s], ``noise`` [N*m], ``rise_time`` 10-90 % [s], ``mean_rate`` 10-90 % [N*m/s],
+    ``slope_se`` [N*m/s], ``bias`` estimated window bias [N*m/s].
     """
     t = np.asarray(t, dtype=float)
     y = np.asarray(torque, dtype=float)
@@ -241,8 +259,7 @@ def torque_rate_max(t, torque, voltage=None) -> Extracted:
     off, _, _ = baseline(t, y, i0)
     y = y - off
     k_smooth = max(5, y.size // 200)
-    ys = np.convolve(y, np.ones(k_smooth) / k_smooth, mode="same")
-    ys[: k_smooth // 2] = y[: k_smooth // 2]
+    ys = _moving_mean(y, k_smooth)
     ext = int(np.argmax(np.abs(ys[i0:]))) + i0
     sign = 1.0 if ys[ext] >= 0 else -1.0
     y, ys = sign * y, sign * ys
@@ -263,29 +280,43 @@ def torque_rate_max(t, torque, voltage=None) -> Extracted:
         return _fail(f"too coarse: only {n_rise} samples between 10 % and 90 % of the step", noise=sigma)
     mean_rate = 0.8 * amp / rise
     fs = n_rise / rise
-    w_noise = (sigma * math.sqrt(12.0) / (REL_SE_TARGET * mean_rate * math.sqrt(fs))) ** (2.0 / 3.0)
-    w = min(max(w_noise, 6.0 / fs), 0.15 * rise)
-    i, _, slope, centre, sxx = _window_sums(t, y, w)
-    keep = np.isfinite(slope) & (i >= i0 - int(w * fs))
-    if not keep.any():
+    w = max(RATE_WINDOW * rise, 6.0 / fs)
+    top = _steepest(t, y, w, i0, fs)
+    if top is None:
         return _fail("too short: no full window after the step", noise=sigma)
-    k = int(np.flatnonzero(keep)[np.argmax(slope[keep])])
-    rate = float(slope[k])
-    se = float(sigma / math.sqrt(sxx[k])) if sigma > 0 else 0.0
-    info = {"window": w, "t_at": float(centre[k]), "noise": sigma, "rise_time": rise, "mean_rate": mean_rate}
-    if centre[k] > t[-1] - 0.25 * (t[-1] - t[i0]):
-        return _fail("too short: the steepest part lies in the last quarter of the record", **info)
-    tail = t >= t[-1] - max(w, 0.05 * (t[-1] - t[i0]))
-    end_rate = float(np.polyfit(t[tail] - t[-1], y[tail], 1)[0])
-    if end_rate > END_RATE_MAX * rate:
-        return _fail(
-            f"too short: the torque still rises at {end_rate / rate:.0%} of the maximum rate when the record ends",
-            **info,
-        )
-    if rate <= 0 or se > REL_SE_MAX * rate:
-        return _fail(f"too noisy: torque rate {rate:.4g} +/- {se:.2g} N*m/s (more than {REL_SE_MAX:.0%})", **info)
+    k, rate, t_at, sxx, slopes, centres = top
+    slope_se = float(sigma / math.sqrt(sxx)) if sigma > 0 else 0.0
+    wide = _steepest(t, y, 2.0 * w, i0, fs)
+    bias = abs(rate - wide[1]) if wide is not None else 0.0
+    se = math.hypot(slope_se, bias)
+    info = {
+        "window": w,
+        "t_at": t_at,
+        "noise": sigma,
+        "rise_time": rise,
+        "mean_rate": mean_rate,
+        "slope_se": slope_se,
+        "bias": bias,
+    }
+    # the peak must lie inside the record: after it the slope falls clearly below the maximum
+    later = slopes[centres > t_at + w]
+    if later.size == 0 or float(later.min()) > rate - 2.0 * max(slope_se, 1e-12 * rate) - 0.02 * rate:
+        return _fail("too short: the record ends before the torque rate has passed its maximum", **info)
+    if rate <= 0 or slope_se > REL_SE_MAX * rate:
+        return _fail(f"too noisy: torque rate {rate:.4g} +/- {slope_se:.2g} N*m/s (more than {REL_SE_MAX:.0%})", **info)
     notes = () if i0 >= 5 else ("no samples before the step",)
     return Extracted(rate, se, info=info, notes=notes)
+
+
+def _moving_mean(y, k: int):
+    """Centred moving mean over ``k`` samples (cumulative sums: cost linear in the length); the
+    first and last ``k//2`` samples are kept as they are."""
+    c = np.concatenate([[0.0], np.cumsum(y)])
+    out = y.copy()
+    h = k // 2
+    m = (c[k:] - c[:-k]) / k
+    out[h : h + m.size] = m
+    return out
 
 
 def _centred_means(t, x, w):
