@@ -23,6 +23,8 @@ FIGURE_UNITS = {
     "noise": "N*m",
     "rise_time": "s",
     "mean_rate": "N*m/s",
+    "slope_se": "N*m/s",
+    "bias": "N*m/s",
     "offset": "N*m",
     "current": "A",
     "intercept": "N*m",
