@@ -160,6 +160,7 @@ MODEL_DT = 5e-4  # integration step of the identification runs [s]; halving it m
 MAX_CONDITION = 1e10  # a column-scaled Jacobian beyond this condition number leaves the values undetermined
 MAX_MODEL_STEPS = 40_000  # a model run over a record longer than this many steps (20 s) is refused
 MODEL_SPAN = MAX_MODEL_STEPS * MODEL_DT  # [s]
+MODEL_ERROR = 1e-3  # RMS discretisation error of the identification runs, share of the torque range
 RESIDUAL_MAX = 2.0  # a fit whose RMS residual exceeds twice the record's noise does not explain the record
 
 
@@ -207,7 +208,8 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     The values are refused (``ok`` False with the ``reason``) when the iterations fail
     numerically or do not converge, when the Jacobian is ill-conditioned (column-scaled condition
     number above :data:`MAX_CONDITION`), or when the RMS residual exceeds :data:`RESIDUAL_MAX`
-    times the noise of the records (:func:`~asc_sizing.bench.extract.noise_sigma`): then the model
+    times the noise of the records (:func:`~asc_sizing.bench.extract.noise_sigma`, at least
+    :data:`MODEL_ERROR` of the torque range for noise-free records): then the model
     does not describe the record and its best fit is not a measurement.
 
     Parameters
@@ -232,7 +234,10 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
 
     K = len(records)
     duration = max(float(r.t[-1] - r.t_step) for r in records) + 5 * dt
-    noise = max(noise_sigma(r.t, r.torque) for r in records)
+    # the residual a good fit leaves: the records' noise, at least the model's own discretisation
+    # error (about 0.1 % of the torque range at MODEL_DT)
+    span = max(float(np.ptp(r.torque)) for r in records)
+    noise = max(max(noise_sigma(r.t, r.torque) for r in records), MODEL_ERROR * span)
     if duration / dt > MAX_MODEL_STEPS:
         return _not_identified(
             f"the records last {duration:.4g} s, more than the {MAX_MODEL_STEPS * dt:.4g} s the model is run over; "

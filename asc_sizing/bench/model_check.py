@@ -358,7 +358,7 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
                         detail="model: the spec's total stiffness",
                     )
                 )
-    if not values and not comparisons:
+    if not values and not comparisons and not notes:
         return None
     return IdentificationReport(actuator, tuple(values), tuple(comparisons), tuple(notes))
 

@@ -521,8 +521,9 @@ def _trace(table: Table, defaults: dict[str, str], profile=None) -> Trace:
     file = table.file
     columns, ignored = map_columns(file, table.header, profile)
     h = table.header[0]
-    names = [_norm(c.text.split("[")[0]) for c in table.header]
-    inferred = "voltage_step" if tuple(names[: len(_SIMULATE_STEP)]) == _SIMULATE_STEP else None
+    names = [c.text.split("[")[0].strip().lower() for c in table.header]
+    simulated = names[:1] == ["voltage"] and set(_SIMULATE_STEP) <= set(names)
+    inferred = "voltage_step" if simulated else None
     if not columns:
         hint = _unmapped_hint(table.header, profile)
         raise InputError([Problem(file, h.line, None, "", f"no known channel; {hint}")])
