@@ -68,11 +68,21 @@ class Table:
     decimal: str
     meta: dict[str, Cell]
     header: list[Cell]
-    data: str = ""  # the text below the header
-    first_line: int = 0  # line number of the first line of ``data``
+    raw: bytes = b""  # the file's bytes, line ends as LF, no BOM
+    offset: int = 0  # where the rows below the header start in ``raw``
+    first_line: int = 0  # line number of the first line below the header
     extra: dict[str, Cell] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     _rows: tuple[list[int], list[str], list[list[str]]] | None = None
+    _data: str | None = None
+
+    @property
+    def data(self) -> str:
+        """The text below the header (decoded on first use: only summaries and the second pass
+        need it)."""
+        if self._data is None:
+            self._data = decode(memoryview(self.raw)[self.offset :].tobytes(), self.file, self.first_line)
+        return self._data
 
     # -------------------------------------------------------------- row access (slow path)
     def _scan(self) -> tuple[list[int], list[str], list[list[str]]]:
@@ -150,24 +160,27 @@ class Table:
         import numpy as np
 
         n_fields = len(self.header)
-        data = self.data
+        raw, offset = self.raw, self.offset
         if self.decimal == ",":
-            data = data.replace(",", ".")
+            raw, offset = raw[offset:].replace(b",", b"."), 0
         try:
-            if not data.isascii():
+            if not raw.isascii():
                 raise ValueError("non-ASCII text")
+            fh = io.BytesIO(raw)  # shares the bytes, no copy
+            fh.seek(offset)
             values = np.loadtxt(
-                io.StringIO(data),
+                fh,
                 delimiter=self.delimiter,
                 usecols=cols,
                 comments="#",
                 quotechar='"',
                 ndmin=2,
                 dtype=float,
+                encoding="latin-1",
             )
             rows = values.shape[0]
             # every row has the header's number of fields (cheap count; exact check on failure)
-            if rows == 0 or _count_fields(data, self.delimiter) != rows * (n_fields - 1):
+            if rows == 0 or _count_fields(raw, offset, self.delimiter) != rows * (n_fields - 1):
                 raise ValueError("field count")
         except ValueError:
             values = None
@@ -198,16 +211,17 @@ class Table:
         return out
 
 
-def _count_fields(data: str, delimiter: str) -> int:
+def _count_fields(raw: bytes, offset: int, delimiter: str) -> int:
     """Number of delimiters in the data rows (comment and blank lines excluded, quotes ignored)."""
-    if "#" in data or '"' in data or "\n\n" in data or "\n\r\n" in data:
+    d = delimiter.encode()
+    if raw.find(b"#", offset) >= 0 or raw.find(b'"', offset) >= 0 or raw.find(b"\n\n", offset) >= 0:
         n = 0
-        for line in data.split("\n"):
+        for line in raw[offset:].decode("latin-1").split("\n"):
             s = line.strip()
             if s and not s.startswith("#"):
                 n += len(split_line(line, delimiter)) - 1 if '"' in line else line.count(delimiter)
         return n
-    return data.count(delimiter)
+    return raw.count(d, offset)
 
 
 def counted(problems: list[Problem], count: int) -> list[Problem]:
@@ -227,9 +241,20 @@ def read_bytes(path: str | Path) -> bytes:
     return loader.read_bytes(path, "CSV file", MAX_BYTES)
 
 
-def decode(raw: bytes, file: str) -> str:
-    """UTF-8 text of a CSV file (BOM dropped); bad bytes are reported with line and column."""
-    return loader.decode_utf8(raw, file)
+def decode(raw: bytes, file: str, first_line: int = 1) -> str:
+    """UTF-8 text of a CSV file (BOM dropped); bad bytes are reported with line and column
+    (``first_line``: the line number of the first byte of ``raw``)."""
+    try:
+        return raw.decode("utf-8-sig" if first_line == 1 else "utf-8")
+    except UnicodeDecodeError:
+        pass
+    try:
+        return loader.decode_utf8(raw, file)
+    except InputError as exc:
+        if first_line == 1:
+            raise
+        p = exc.problems[0]
+        raise InputError([Problem(p.file, (p.line or 1) + first_line - 1, p.column, p.field, p.message)]) from None
 
 
 def split_line(text: str, delimiter: str) -> list[tuple[str, int]]:
@@ -357,19 +382,21 @@ def read_table(
     override the detection. Raises :class:`InputError` on an empty file or a repeated metadata
     key; row problems are raised when the rows are read."""
     file = str(path)
-    text = decode(read_bytes(path) if raw is None else raw, file)
-    if "\r" in text:
-        text = text.replace("\r\n", "\n") if "\n" in text else text.replace("\r", "\n")
+    raw = read_bytes(path) if raw is None else raw
+    if raw.startswith(b"\xef\xbb\xbf"):
+        raw = raw[3:]
+    if b"\r" in raw:
+        raw = raw.replace(b"\r\n", b"\n") if b"\n" in raw else raw.replace(b"\r", b"\n")
     # the head: the first lines, where the metadata block and the header are
     head_end = 0
     for _ in range(HEAD_LINES):
-        k = text.find("\n", head_end)
+        k = raw.find(b"\n", head_end)
         if k < 0:
-            head_end = len(text)
+            head_end = len(raw)
             break
         head_end = k + 1
-    head = text[:head_end].split("\n")
-    if head and head[-1] == "" and head_end == len(text):
+    head = _decode_head(raw[:head_end], file).split("\n")
+    if head and head[-1] == "" and head_end == len(raw):
         head.pop()
     if not any(s.strip() and not s.lstrip().startswith("#") for s in head):
         what = "only comment lines" if any(s.strip() for s in head) else "no text"
@@ -412,8 +439,18 @@ def read_table(
     header = [Cell(t.strip(), h + 1, c) for t, c in split_line(head[h], delim)]
     if found is not None and h > 0 and any(s.strip() and not s.lstrip().startswith("#") for s in head[:h]):
         notes.append(f"header found on line {h + 1}, below a metadata block of {h} lines")
-    start = sum(len(s) + 1 for s in head[: h + 1])
-    return Table(file, delim, dec, meta, header, text[start:], h + 2, extra, notes)
+    start = sum(len(s.encode("utf-8")) + 1 for s in head[: h + 1])
+    return Table(file, delim, dec, meta, header, raw, min(start, len(raw)), h + 2, extra, notes)
+
+
+def _decode_head(head: bytes, file: str) -> str:
+    """The first lines as text; a multi-byte character cut at the end of the head is dropped."""
+    try:
+        return head.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        if exc.start >= len(head) - 3 and exc.reason == "unexpected end of data":
+            return head[: exc.start].decode("utf-8")
+        return loader.decode_utf8(head, file)
 
 
 def number_problem(text: str, decimal: str = ".") -> str | None:

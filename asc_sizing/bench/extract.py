@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+NOISE_SAMPLES = 100_000  # noise_sigma takes the median of at most about this many residuals
+WINDOW_STARTS = 64  # torque-rate windows start this many times per window width
 RATE_WINDOW = 0.05  # torque-rate window: a twentieth of the 10-90 % rise time of the step
 REL_SE_MAX = 0.05  # a figure whose standard error exceeds 5 % of it is "too noisy to judge"
 MIN_RISE_SAMPLES = 10  # samples needed between 10 % and 90 % of a step response
@@ -64,12 +66,16 @@ def noise_sigma(t, x) -> float:
     x = np.asarray(x, dtype=float)
     if x.size < 5:
         return 0.0
-    h1 = t[1:-1] - t[:-2]
-    h2 = t[2:] - t[1:-1]
+    # inner samples, every k-th of a long record: the median of an even subsample is the same
+    # estimate at a cost that does not grow past NOISE_SAMPLES
+    k = max(1, (x.size - 2) // NOISE_SAMPLES)
+    m = np.arange(1, x.size - 1, k)
+    h1 = t[m] - t[m - 1]
+    h2 = t[m + 1] - t[m]
     a = h2 / (h1 + h2)  # weight of the left neighbour
     b = 1.0 - a
-    r = x[1:-1] - (a * x[:-2] + b * x[2:])
-    return float(1.4826 * np.median(np.abs(r) / np.sqrt(1.0 + a * a + b * b)))
+    r = np.abs(x[m] - (a * x[m - 1] + b * x[m + 1])) / np.sqrt(1.0 + a * a + b * b)
+    return float(1.4826 * np.median(r))
 
 
 def step_index(t, torque, voltage=None) -> int:
@@ -166,16 +172,17 @@ def _prefix_sums(t, x):
     return tuple(np.concatenate([z, np.cumsum(v)]) for v in (tc, tc * tc, xc, tc * xc))
 
 
-def _window_sums(t, x, w):
-    """Least-squares line over every window [t_i, t_i + w] that lies inside the record.
+def _window_sums(t, x, w, stride: int = 1):
+    """Least-squares line over the windows [t_i, t_i + w] that lie inside the record, for every
+    ``stride``-th start sample.
 
     Returns (start index, end index (exclusive), slope, centre time, S_tt about the window mean).
     """
     n = t.size
     St, Stt, Sx, Stx = _prefix_sums(t, x)
-    i = np.arange(n)
-    j = np.searchsorted(t, t + w, side="right")
-    inside = (t + w <= t[-1]) & (j - i >= 3)
+    i = np.arange(0, n, stride)
+    j = np.searchsorted(t, t[i] + w, side="right")
+    inside = (t[i] + w <= t[-1]) & (j - i >= 3)
     i, j = i[inside], j[inside]
     m = (j - i).astype(float)
     st, stt = St[j] - St[i], Stt[j] - Stt[i]
@@ -214,7 +221,9 @@ def local_slope(t, x, w: float):
 def _steepest(t, y, w, i0, fs):
     """Largest windowed slope over windows of width ``w`` starting no earlier than a window
     before the step: (index, slope, centre, S_tt, slope array, centre array) or None."""
-    i, _, slope, centre, sxx = _window_sums(t, y, w)
+    # windows start every 1/WINDOW_STARTS of a window: the slope curve is smooth on that scale
+    stride = max(1, int(w * fs / WINDOW_STARTS))
+    i, _, slope, centre, sxx = _window_sums(t, y, w, stride)
     keep = np.isfinite(slope) & (i >= i0 - int(w * fs))
     if not keep.any():
         return None
