@@ -1,20 +1,9 @@
-"""Holding torque from the gear's reverse efficiency: Eqs. (16)-(19), Sec. 2.1.3-2.1.4."""
+"""Holding torque from the gear's reverse efficiency: Eqs. (17)-(19), Sec. 2.1.3-2.1.4.
+
+Eq. (16), the forward drive, is :func:`asc_sizing.gear.active_torque_from_motor`.
+"""
 
 from __future__ import annotations
-
-
-def active_torque_from_motor(eta_p, n, tau_m):
-    """Actuator torque the motor drives forward: Eq. (16), ``m_af1 = eta_p*n*tau_m``.
-
-    Parameters
-    ----------
-    eta_p : forward gear efficiency [-];  n : reduction ratio [-];  tau_m : motor torque [N*m]
-
-    Returns
-    -------
-    m_af1 : actuator torque [N*m]
-    """
-    return eta_p * n * tau_m
 
 
 def holding_torque_magnification(eta_p, eta_n):
@@ -22,11 +11,15 @@ def holding_torque_magnification(eta_p, eta_n):
 
     Parameters
     ----------
-    eta_p, eta_n : forward and reverse gear efficiency [-]
+    eta_p : float or ndarray
+        Forward gear efficiency [-]
+    eta_n : float or ndarray
+        Reverse gear efficiency [-]
 
     Returns
     -------
-    magnification [-] (2.69 for eta_p = 0.73, eta_n = 0.51)
+    float or ndarray
+        Magnification [-] (2.69 for eta_p = 0.73, eta_n = 0.51)
     """
     return 1.0 / (eta_p * eta_n)
 
@@ -38,11 +31,17 @@ def reduced_holding_motor_torque(eta_p, eta_n, tau_m1):
 
     Parameters
     ----------
-    eta_p, eta_n : [-];  tau_m1 : motor torque while driving [N*m]
+    eta_p : float or ndarray
+        Forward gear efficiency [-]
+    eta_n : float or ndarray
+        Reverse gear efficiency [-]
+    tau_m1 : float or ndarray
+        Motor torque while driving [N*m]
 
     Returns
     -------
-    tau_m2 : reduced holding motor torque [N*m]; ``tau_m2/tau_m1`` is the current ratio
+    tau_m2 : float or ndarray
+        Reduced holding motor torque [N*m]; ``tau_m2/tau_m1`` is the current ratio
     """
     return eta_p * eta_n * tau_m1
 
@@ -52,10 +51,16 @@ def min_active_torque_for_holding(eta_p, eta_n, T_af):
 
     Parameters
     ----------
-    eta_p, eta_n : [-];  T_af : actuator torque to hold (passive + active, Eq. 15) [N*m]
+    eta_p : float or ndarray
+        Forward gear efficiency [-]
+    eta_n : float or ndarray
+        Reverse gear efficiency [-]
+    T_af : float or ndarray
+        Actuator torque to hold (passive + active, Eq. 15) [N*m]
 
     Returns
     -------
-    the right-hand side ``eta_p*eta_n*T_af`` [N*m]
+    float or ndarray
+        The right-hand side ``eta_p*eta_n*T_af`` [N*m]
     """
     return eta_p * eta_n * T_af

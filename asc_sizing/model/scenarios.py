@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.gear import backdrive_threshold, push_threshold
 from asc_sizing.model._bench import (
     _flat_batch,
     _hold_batch,
@@ -37,7 +38,6 @@ from asc_sizing.model._bench import (
     sweep_grid,
 )
 from asc_sizing.model._control import BenchController, VoltageStep
-from asc_sizing.model._gear import backdrive_threshold, push_threshold
 from asc_sizing.model._integrator import Energy, Run, discretize, energy, integrate, step_energies
 from asc_sizing.model._motor import commutated_currents
 from asc_sizing.model.params import ActuatorParams
@@ -181,6 +181,59 @@ def default_step_duration(params: ActuatorParams, voltage=None) -> float:
     batch (the time constant of the torque-speed line, see :func:`_stall_time`), at least 0.1 s."""
     _, pf, (V,) = _flat_batch(params, params.V_test if voltage is None else voltage)
     return float(max(0.1, 1.3 * float(np.max(_stall_time(pf, V)))))
+
+
+def step_run_length(params: ActuatorParams, voltage, duration=None, dt=None, settings: SimulationSpec | None = None):
+    """Duration and step of a voltage-step run as ``asc simulate step`` chooses them.
+
+    Parameters
+    ----------
+    params : ActuatorParams
+        The actuator (single set or batch).
+    voltage : array_like
+        Step voltage(s) [V].
+    duration : float, optional
+        Simulated time [s]; default ``settings.step_duration`` or :func:`default_step_duration`.
+    dt : float, optional
+        Integration step [s]; default ``settings.step_dt``.
+    settings : SimulationSpec, optional
+
+    Returns
+    -------
+    duration : float
+        [s]
+    dt : float
+        [s]
+    """
+    s = settings or SimulationSpec()
+    dur = duration if duration is not None else (s.step_duration or default_step_duration(params, voltage))
+    return dur, (dt if dt is not None else s.step_dt)
+
+
+def sine_cycles_for_duration(duration: float | None, sweep_frequencies, frequencies=()) -> int | None:
+    """Periods of a sine run that lasts about ``duration`` [s] at the lowest frequency [Hz] of the
+    sweep and of ``frequencies``, at least 2; None (the settings' ``sine_cycles``) without a duration."""
+    if duration is None:
+        return None
+    lowest = min(float(np.min(sweep_frequencies)), min(frequencies) if len(frequencies) else math.inf)
+    return max(2, int(round(duration * lowest)))
+
+
+def recorded_frequencies(frequencies, sweep: SweepResult) -> list[float]:
+    """Frequencies [Hz] whose time series ``asc simulate sine`` records: the ones asked for, else
+    the sweep's 45-degree frequency when the lag crosses 45 degrees (else none)."""
+    if frequencies:
+        return [float(f) for f in frequencies]
+    f45 = float(np.ravel(sweep.phase_45deg_frequency)[0])
+    return [f45] if math.isfinite(f45) else []
+
+
+def hold_run_length(settings: SimulationSpec, duration: float | None = None) -> float:
+    """Simulated time of a hold run [s]: ``duration``, else move + hold + return + rest of ``settings``."""
+    s = settings
+    return (
+        duration if duration is not None else (s.hold_move_time + s.hold_time + s.hold_return_time + s.hold_rest_time)
+    )
 
 
 def simulate_step(
@@ -352,7 +405,10 @@ def simulate_sine(
         Command frequency [Hz]; broadcasts against ``params``.
     amplitude : float, optional
         Command amplitude [N*m]. Default ``settings.sine_amplitude``.
-    cycles, steps_per_period : int, optional
+    cycles : int, optional
+        Periods simulated (default ``settings.sine_cycles``).
+    steps_per_period : int, optional
+        Integration steps per period (default ``settings.sine_steps_per_period``).
     dt : float, optional
         Largest integration step [s].
     bandwidth : float, optional

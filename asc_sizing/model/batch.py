@@ -1,0 +1,158 @@
+"""The transient model's figures for the requirement sheet, from one batch run of both axles.
+
+Torque rate, torque at the current limit, 45-degree response frequency and holding-current
+ratio: voltage steps, a sine sweep and the hold scenario share one run (:func:`model_results`),
+so the default ``asc size`` stays fast. The sheet layer judges them; this module knows
+nothing of the sheet.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from asc_sizing.gear import output_torque_from_motor
+from asc_sizing.model._bench import (
+    _hold_batch,
+    _hold_currents,
+    _hold_rows,
+    _hold_timeline,
+    _phase_lag,
+    _run_rows,
+    _sine_fourier,
+    _sine_rows,
+    _stall_time,
+    _step_rows,
+    crossing_frequency,
+    sweep_grid,
+)
+from asc_sizing.model.params import ActuatorParams
+from asc_sizing.model.spec import SimulationSpec
+
+
+@dataclass(frozen=True)
+class ModelResults:
+    """Figures of the sheet's model checks for one or more actuators (arrays over ``axles``).
+
+    Attributes
+    ----------
+    axles : float
+        The actuators, in order
+    test_voltage : float
+        [V]
+    supply_voltage : float
+        [V]
+    torque_rate : float
+        Largest torque rate of a step at the test voltage [N*m/s]
+    torque : float
+        Torque at the end of a step at the supply voltage [N*m]
+    at_current_limit : float
+        That step ended stalled at the current limit
+    torque_static : ``n*(eta_p*K_t*I_max - tau_b)`` [N*m]
+    phase_45deg_frequency : float
+        [Hz] (NaN: no crossing in the swept range)
+    holding_current : float
+        Without / with reduction [A], shape (axles, 2)
+    holding_current_ratio : float
+        [-]
+    slip_current_ratio : float
+        [-]
+    eq18_ratio : float
+        [-]
+    hold_torque : float
+        [N*m]
+    n_steps : float
+        Steps of the shared run
+    """
+
+    axles: tuple[str, ...]
+    test_voltage: np.ndarray
+    supply_voltage: np.ndarray
+    torque_rate: np.ndarray
+    torque: np.ndarray
+    at_current_limit: np.ndarray
+    torque_static: np.ndarray
+    phase_45deg_frequency: np.ndarray
+    holding_current: np.ndarray
+    holding_current_ratio: np.ndarray
+    slip_current_ratio: np.ndarray
+    eq18_ratio: np.ndarray
+    hold_torque: float
+    sine_amplitude: float
+    bandwidth: float
+    n_steps: int
+    step_dt: np.ndarray
+    hold_dt: float
+
+
+def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: SimulationSpec) -> ModelResults:
+    """Run the sheet's scenarios for a flat batch ``params`` (one entry per axle) in one batch.
+
+    The run has ``sine_cycles * sine_steps_per_period`` steps. Each voltage-step row takes
+    1.3 times its estimated stall time over them (``settings.step_duration`` when set), each hold
+    row its move and hold time (no return), each sine row ``sine_cycles`` periods.
+    """
+    s = settings
+    pf = params.flat()
+    na = pf.K_t.shape[0]
+    M, cycles = s.sine_steps_per_period, s.sine_cycles
+    n_steps = M * cycles
+    # voltage steps: test voltage (torque rate), supply voltage (torque at the current limit)
+    p_step = ActuatorParams.stack([pf, pf])
+    V = np.concatenate([pf.V_test, pf.V])
+    duration = 1.3 * _stall_time(p_step, V) if s.step_duration is None else np.full(V.shape, s.step_duration)
+    step = _step_rows(p_step, V, np.maximum(duration, 0.1) / n_steps)
+    # sine sweep
+    grid = np.asarray(sweep_grid(pf, s))  # (na, F)
+    p_sine = pf.reshape((na, 1)).broadcast(grid.shape).reshape(grid.size)
+    sine = _sine_rows(p_sine, grid.ravel(), s.sine_amplitude, M, cycles, s.controller_bandwidth)
+    # hold without and with reduction, up to the end of the hold
+    times = _hold_timeline(s, include_return=False, duration=None)
+    shape_h, p_hold, (T_target, red) = _hold_batch(pf, s.hold_torque)
+    hold = _hold_rows(p_hold, T_target, red > 0.5, s, float(times[:2].sum() / n_steps), times, s.controller_bandwidth)
+    run, ctrl, sl = _run_rows([step, sine, hold], n_steps, record=False)
+
+    kn = p_step.k_out / p_step.n
+    fin = run.final
+    st = sl["step"]
+    rate = (kn * ctrl.omega_max[st])[:na]
+    torque = (p_step.n * fin.q[st])[na:]
+    settled = fin.omega[st][na:] == 0.0
+    at_limit = settled & (np.abs(fin.i[st][na:]) >= pf.I_max * (1.0 - 1e-9))
+    lag = _phase_lag(*_sine_fourier(ctrl, sl["sine"], M)).reshape(grid.shape)
+    f45 = crossing_frequency(grid, lag)
+    i_hold, slip = _hold_currents(ctrl, sl["hold"], shape_h)
+    p_eq18 = p_hold.take(np.arange(0, hold.size, 2))
+    return ModelResults(
+        axles=tuple(axles),
+        test_voltage=np.asarray(pf.V_test),
+        supply_voltage=np.asarray(pf.V),
+        torque_rate=rate,
+        torque=torque,
+        at_current_limit=at_limit,
+        torque_static=output_torque_from_motor(pf.K_t * pf.I_max, pf.n, pf.eta_p, pf.tau_b),
+        phase_45deg_frequency=np.atleast_1d(f45),
+        holding_current=np.atleast_2d(i_hold),
+        holding_current_ratio=np.atleast_1d((i_hold[..., 1] / i_hold[..., 0]).ravel()),
+        slip_current_ratio=np.atleast_1d(slip.ravel()),
+        eq18_ratio=np.atleast_1d(p_eq18.eta_p * p_eq18.eta_n),
+        hold_torque=float(s.hold_torque),
+        sine_amplitude=float(s.sine_amplitude),
+        bandwidth=float(s.controller_bandwidth),
+        n_steps=n_steps,
+        step_dt=np.asarray(step.dt),
+        hold_dt=float(hold.meta["dt"]),
+    )
+
+
+def config_model_results(cfg) -> ModelResults:
+    """Model results of both axles of ``cfg`` in one batch (what the sheet's model checks judge).
+
+    The sheet builder calls this once per config and hands the result to each axle's checks.
+    """
+    from asc_sizing.spec.models import AXLES
+
+    settings = getattr(cfg, "simulation", None) or SimulationSpec()
+    params = ActuatorParams.stack([ActuatorParams.from_config(cfg, a) for a in AXLES])
+    return model_results(params, AXLES, settings)
