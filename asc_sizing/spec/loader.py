@@ -193,13 +193,40 @@ def read_text(path: str | Path) -> tuple[str, bytes]:
     return decode_utf8(raw, str(path)), raw
 
 
+def _field_suggestion(loc: tuple) -> str | None:
+    """The spec field nearest to the unknown last key of ``loc`` (``sprung_mas`` -> ``sprung_mass``)."""
+    import typing
+
+    from pydantic import BaseModel
+
+    from asc_sizing.spec.models import Config
+    from asc_sizing.units import suggest
+
+    model = Config
+    for key in loc[:-1]:
+        field = model.model_fields.get(key) if isinstance(key, str) else None
+        if field is None:
+            return None
+        nxt = None
+        for arg in (field.annotation, *typing.get_args(field.annotation)):
+            if isinstance(arg, type) and issubclass(arg, BaseModel):
+                nxt = arg
+        if nxt is None:
+            return None
+        model = nxt
+    return suggest(str(loc[-1]), list(model.model_fields)) if isinstance(loc[-1], str) else None
+
+
 def _describe_error(err: dict) -> str:
     kind = err["type"]
     msg = err["msg"]
     if kind == "missing":
         return "required field is missing"
     if kind == "extra_forbidden":
-        return "unknown field (check the spelling; `asc schema` lists the fields)"
+        hint = _field_suggestion(tuple(err["loc"]))
+        return "unknown field" + (
+            f"; did you mean {hint}?" if hint else " (check the spelling; `asc schema` lists the fields)"
+        )
     if kind in ("model_type", "dict_type", "model_attributes_type"):
         got = err.get("input")
         return f"expected a mapping of fields, got {type(got).__name__} {got!r}"[:200]
