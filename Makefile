@@ -27,6 +27,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/model_bench.py
 	$(BIN)/python benchmarks/bench_identification.py
 	$(BIN)/python benchmarks/motor_study.py
+	$(BIN)/python benchmarks/bench_data.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info

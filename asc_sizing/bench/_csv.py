@@ -81,8 +81,16 @@ class Table:
         """The text below the header (decoded on first use: only summaries and the second pass
         need it)."""
         if self._data is None:
+            if not self.raw:  # released after a successful read: read the file again to point at a cell
+                self.raw = _normalised(read_bytes(self.file))
             self._data = decode(memoryview(self.raw)[self.offset :].tobytes(), self.file, self.first_line)
         return self._data
+
+    def release(self) -> None:
+        """Drop the file's bytes once the numbers are read (a later :attr:`data` reads the file
+        again); a long record then does not hold its text beside its arrays."""
+        if self._data is None and self._rows is None:
+            self.raw = b""
 
     # -------------------------------------------------------------- row access (slow path)
     def _scan(self) -> tuple[list[int], list[str], list[list[str]]]:
@@ -382,11 +390,7 @@ def read_table(
     override the detection. Raises :class:`InputError` on an empty file or a repeated metadata
     key; row problems are raised when the rows are read."""
     file = str(path)
-    raw = read_bytes(path) if raw is None else raw
-    if raw.startswith(b"\xef\xbb\xbf"):
-        raw = raw[3:]
-    if b"\r" in raw:
-        raw = raw.replace(b"\r\n", b"\n") if b"\n" in raw else raw.replace(b"\r", b"\n")
+    raw = _normalised(read_bytes(path) if raw is None else raw)
     # the head: the first lines, where the metadata block and the header are
     head_end = 0
     for _ in range(HEAD_LINES):
@@ -441,6 +445,15 @@ def read_table(
         notes.append(f"header found on line {h + 1}, below a metadata block of {h} lines")
     start = sum(len(s.encode("utf-8")) + 1 for s in head[: h + 1])
     return Table(file, delim, dec, meta, header, raw, min(start, len(raw)), h + 2, extra, notes)
+
+
+def _normalised(raw: bytes) -> bytes:
+    """The bytes without a UTF-8 byte-order mark and with LF line ends (CRLF and CR-only read)."""
+    if raw.startswith(b"\xef\xbb\xbf"):
+        raw = raw[3:]
+    if b"\r" in raw:
+        raw = raw.replace(b"\r\n", b"\n") if b"\n" in raw else raw.replace(b"\r", b"\n")
+    return raw
 
 
 def _decode_head(head: bytes, file: str) -> str:

@@ -538,6 +538,7 @@ def _trace(table: Table, defaults: dict[str, str], profile=None) -> Trace:
 
     order = sorted(columns, key=lambda k: columns[k].index)
     values = table.numbers([columns[k].index for k in order])
+    table.release()
     data = {k: _to_si(values[:, n], columns[k]) for n, k in enumerate(order)}
     del values
     notes = list(table.notes)
@@ -622,7 +623,13 @@ def build_trace(file, test, meta, defaults, data, h, notes, ignored=(), time_whe
             i = int(bad[0]) + 1
             if time_where is not None:
                 p = time_where(i)
-                p = Problem(p.file, p.line, p.column, p.field, p.message + f" ({bad.size:,} such rows)")
+                p = Problem(
+                    p.file,
+                    p.line,
+                    p.column,
+                    p.field,
+                    p.message + (f" ({bad.size:,} such rows)" if bad.size > 1 else ""),
+                )
             else:
                 p = Problem(file, None, None, "time", f"time must increase: sample {i} does not ({bad.size:,} such)")
             raise InputError([p])
