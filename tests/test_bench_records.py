@@ -97,10 +97,9 @@ def test_step_without_limit_identifies_tau_b_and_eta_p(tmp_path, no_limit_pair, 
     ("label", "truth", "extra"),
     [
         # Coulomb friction of the motor bearings, cogging ripple, PWM ripple on the current
-        # sensor and a 1 kHz anti-alias lag of the torque sensor, all at once
-        ("features", Truth(R=0.299, tau_c=0.3, cogging=0.05), {"aa": True, "pwm": 1.5}),
-        # a torque offset that drifts by 4 N*m over the record
-        ("drift", Truth(R=0.299), {"drift": 2.0}),
+        # sensor, a 1 kHz anti-alias lag of the torque sensor and a torque offset that drifts by
+        # 3-4 N*m over the record, all at once (one fit keeps the suite fast)
+        ("features", Truth(R=0.299, tau_c=0.3, cogging=0.05), {"aa": True, "pwm": 1.5, "drift": 2.0}),
     ],
 )
 def test_identification_on_records_with_features_the_model_lacks(tmp_path, label, truth, extra):
@@ -108,12 +107,12 @@ def test_identification_on_records_with_features_the_model_lacks(tmp_path, label
     a = _write(tmp_path, "a.csv", _record(truth, 2.0, seed=3, **extra), "voltage_step")
     b = _write(tmp_path, "b.csv", _record(stall, 1.5, seed=4, **extra), "current_limit", current_limit="40 A")
     vals, notes = _identified(tmp_path, [a, b])
-    if "tau_b" in vals:
-        # Eq. (28) sees the bearings' Coulomb friction as part of the loss constant
-        assert vals["tau_b"].value == pytest.approx(truth.tau_b_effective, rel=0.05), label
-        assert vals["eta_p"].value == pytest.approx(truth.eta_p, rel=0.03), label
-    else:  # declined: then with the reason
-        assert any("not identified" in n for n in notes), notes
+    # identified (declining with a reason would also be honest; these records are within reach).
+    # Eq. (28) sees the bearings' Coulomb friction as part of the loss constant: truth
+    # 1.269 N*m; measured 1.241 N*m (-2.2 %) and eta_p 0.725 (-0.7 %)
+    assert "tau_b" in vals, notes
+    assert vals["tau_b"].value == pytest.approx(truth.tau_b_effective, rel=0.05), label
+    assert vals["eta_p"].value == pytest.approx(truth.eta_p, rel=0.03), label
 
 
 # ---------------------------------------------------------------- torque rate vs sample rate

@@ -7,10 +7,14 @@ Public API
 ----------
 Reading
 
-* ``read_bench(path, defaults=None)`` -> ``list[Measurement]`` (a Table 4 style summary) or
-  ``Trace`` (a recorded test); ``read_summary``, ``read_trace`` for one kind;
-  ``load_bench(paths, defaults=None)`` -> ``BenchData`` (files, directories, patterns; every
-  trace analysed). Bad input raises :class:`asc_sizing.spec.loader.InputError`.
+* ``read_bench(path, defaults=None, profile=None, decimal=None)`` -> ``list[Measurement]`` (a
+  Table 4 style summary) or ``Trace`` (a recorded test: CSV/TSV as rigs export it, MDF4 through
+  :mod:`asc_sizing.bench.mdf`, Parquet through :mod:`asc_sizing.bench.parquet`);
+  ``read_summary``, ``read_trace`` for one kind; ``load_bench(paths, defaults=None,
+  profile=None, decimal=None)`` -> ``BenchData`` (files, directories, patterns; every trace
+  analysed). ``profile`` is a channel map
+  (:class:`asc_sizing.spec.bench_profile.BenchProfileSpec`). Bad input raises
+  :class:`asc_sizing.spec.loader.InputError`.
 
 Extraction (numpy arrays, any sample spacing), each returning ``Extracted(value, se, ok, reason,
 info)``
@@ -25,7 +29,8 @@ Identification
 * ``fit_gear_loss(current, torque, n, K_t, eta_p=None)`` (Eq. 28, quasi-static),
   ``fit_gear_loss_model(params, records)`` (transient model), ``gear_loss_for_torque(params,
   torque, current, voltage)``, ``fit_motor_electrical(voltage, current, omega, di_dt, L)``; each
-  ``fit_*`` returns ``Fit(values, se, fixed, rms, ...)``.
+  ``fit_*`` returns ``Fit(values, se, fixed, rms, ..., ok, reason)``; a model fit that fails,
+  is ill-conditioned or does not explain the record has ``ok`` False and the ``reason``.
 
 The package reads and extracts; judging the data against the requirement sheet (``asc check``)
 and the spec-change gate (``asc diff``) belong to the sheet layer.
