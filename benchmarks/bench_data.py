@@ -2,7 +2,8 @@
 
 Prints, in one run:
 
-1. wall time and peak memory (max RSS of the child process) of ``asc check TRACE --no-model`` on
+1. wall time and peak memory (max RSS of the child process) of ``asc check`` on a three-row
+   summary (the command's fixed cost: imports, spec, sheet) and of ``asc check TRACE --no-model`` on
    a voltage-step trace of 10^6 and 10^7 rows (5 channels, written once to a temporary
    directory), and of ``asc check configs/bench/examples`` with the model, each beside the bare
    ``python -c "import numpy, pydantic, typer, rich, yaml"`` measured in the same run; min of
@@ -83,6 +84,12 @@ def bench_io(runs: int) -> None:
             print(f"wrote {rows:,} rows ({p.stat().st_size / 1e6:.0f} MB) in {time.perf_counter() - t:.1f} s")
         cases = {
             "bare import": BARE,
+            "check Table 4 summary --no-model": [
+                ASC,
+                "check",
+                str(ROOT / "configs/bench/reference-table4.csv"),
+                "--no-model",
+            ],
             "check 1e6 rows --no-model": [ASC, "check", str(files[10**6]), "--no-model"],
             "check configs/bench/examples (model)": [ASC, "check", str(ROOT / "configs/bench/examples")],
         }
