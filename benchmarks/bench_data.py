@@ -36,8 +36,8 @@ ASC = str(Path(PY).with_name("asc"))
 BARE = [PY, "-c", "import numpy, pydantic, typer, rich, yaml"]
 
 
-def run(cmd) -> tuple[float, float]:
-    """Wall time [s] and peak RSS [MiB] of one child process."""
+def run(cmd) -> tuple[float, float, float]:
+    """Wall time [s], CPU time (user + system) [s] and peak RSS [MiB] of one child process."""
     t = time.perf_counter()
     pid = os.fork()
     if pid == 0:
@@ -50,7 +50,7 @@ def run(cmd) -> tuple[float, float]:
     code = os.waitstatus_to_exitcode(status)
     if code not in (0, 1):
         raise SystemExit(f"{cmd} exited {code}")
-    return wall, usage.ru_maxrss / 1024.0
+    return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0
 
 
 def write_trace(path: Path, rows: int, seed: int = 0) -> None:
@@ -93,22 +93,22 @@ def bench_io(runs: int) -> None:
             "check 1e6 rows --no-model": [ASC, "check", str(files[10**6]), "--no-model"],
             "check configs/bench/examples (model)": [ASC, "check", str(ROOT / "configs/bench/examples")],
         }
-        best = {k: (math.inf, math.inf) for k in cases}
+        best = {k: (math.inf, math.inf, math.inf) for k in cases}
         for _ in range(runs):  # interleaved, so that a burst of load hits every case alike
             for name, cmd in cases.items():
-                w, m = run(cmd)
-                best[name] = (min(best[name][0], w), min(best[name][1], m))
-        big = (math.inf, math.inf)
+                got = run(cmd)
+                best[name] = tuple(min(a, b) for a, b in zip(best[name], got))
+        big = (math.inf, math.inf, math.inf)
         for _ in range(max(1, runs // 2)):
-            w, m = run([ASC, "check", str(files[10**7]), "--no-model"])
-            big = (min(big[0], w), min(big[1], m))
-    bare = best["bare import"][0]
-    print(f"\nmin of {runs} runs (10^7: min of {max(1, runs // 2)})")
-    print(f"{'case':40s} {'wall [s]':>9s} {'x bare':>7s} {'peak [MiB]':>11s}")
-    for name, (w, m) in {**best, "check 1e7 rows --no-model": big}.items():
-        print(f"{name:40s} {w:9.3f} {w / bare:7.2f} {m:11.0f}")
-    t6 = best["check 1e6 rows --no-model"][0]
-    print(f"10^7 / 10^6 rows: {big[0] / t6:.1f} x the time")
+            got = run([ASC, "check", str(files[10**7]), "--no-model"])
+            big = tuple(min(a, b) for a, b in zip(big, got))
+    bare_w, bare_c = best["bare import"][:2]
+    print(f"\nmin of {runs} runs (10^7: min of {max(1, runs // 2)}); load average {os.getloadavg()[0]:.1f}")
+    print(f"{'case':40s} {'wall [s]':>9s} {'x bare':>7s} {'CPU [s]':>8s} {'x bare':>7s} {'peak [MiB]':>11s}")
+    for name, (w, c, m) in {**best, "check 1e7 rows --no-model": big}.items():
+        print(f"{name:40s} {w:9.3f} {w / bare_w:7.2f} {c:8.3f} {c / bare_c:7.2f} {m:11.0f}")
+    w6, c6 = best["check 1e6 rows --no-model"][:2]
+    print(f"10^7 / 10^6 rows: {big[0] / w6:.1f} x the wall time, {big[1] / c6:.1f} x the CPU time")
 
 
 def bench_rate() -> None:
