@@ -115,6 +115,17 @@ def test_identification_on_records_with_features_the_model_lacks(tmp_path, label
     assert vals["eta_p"].value == pytest.approx(truth.eta_p, rel=0.03), label
 
 
+def test_identification_declines_when_the_recorded_current_disagrees(tmp_path):
+    """A step whose winding resistance differs from the spec's (R = 0.36 ohm, not 0.299 ohm):
+    its torque alone is fitted within the noise by another eta_p, but the model's current then
+    misses the recorded one (measured: 7.3 A RMS against a limit of 2.7 A), so the gear
+    constants are not reported."""
+    a = _write(tmp_path, "a.csv", _record(Truth(R=0.36), 2.0, seed=5), "voltage_step")
+    vals, notes = _identified(tmp_path, [a])
+    assert "tau_b" not in vals
+    assert any("not identified" in n and "differs from the recorded current" in n for n in notes), notes
+
+
 # ---------------------------------------------------------------- torque rate vs sample rate
 @pytest.fixture(scope="module")
 def fine_step():

@@ -156,6 +156,7 @@ class StepRecord:
     t_step: float
     offset: float = 0.0
     label: str = ""
+    current: np.ndarray | None = None  # recorded motor current [A], same sign as the torque
 
 
 MODEL_DT = 5e-4  # integration step of the identification runs [s]; halving it moves tau_b by 0.3 %
@@ -163,6 +164,7 @@ MAX_CONDITION = 1e10  # a column-scaled Jacobian beyond this condition number le
 MAX_MODEL_STEPS = 40_000  # a model run over a record longer than this many steps (20 s) is refused
 MODEL_SPAN = MAX_MODEL_STEPS * MODEL_DT  # [s]
 MODEL_ERROR = 1e-3  # RMS discretisation error of the identification runs, share of the torque range
+CURRENT_RTOL_FIT = 0.05  # model current within 5 % of the recorded peak current (RMS over the record)
 RESIDUAL_MAX = 2.0  # a fit whose RMS residual exceeds twice the record's noise does not explain the record
 
 
@@ -279,9 +281,47 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     method = "transient model, least squares"
     try:
         with np.errstate(all="ignore"):
-            return _gauss_newton(evaluate, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method)
+            fit = _gauss_newton(evaluate, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method)
+            return _current_check(fit, params, records, duration, dt) if fit.ok else fit
     except (np.linalg.LinAlgError, FloatingPointError, ValueError, OverflowError, ZeroDivisionError) as exc:
         return _not_identified(f"the least-squares fit failed ({type(exc).__name__}: {exc})", int(y.size), method)
+
+
+def _current_check(fit: Fit, params, records, duration, dt) -> Fit:
+    """Refuse a fit whose model current does not follow the recorded current.
+
+    The torque alone cannot tell a loss constant from a winding resistance that differs from the
+    spec's: another ``eta_p`` can absorb it. Where the records hold the motor current, the fitted
+    model's current must match it within the current's noise plus :data:`CURRENT_RTOL_FIT` of
+    its peak (RMS over the record)."""
+    from asc_sizing.bench.extract import noise_sigma
+    from asc_sizing.model import simulate_step
+
+    with_current = [r for r in records if r.current is not None]
+    if not with_current:
+        return fit
+    tb, ep = fit.values["tau_b"], fit.values["eta_p"]
+    V = np.array([r.voltage for r in with_current])
+    I_max = np.array([r.current_limit for r in with_current])
+    p = params.replace(tau_b=tb, eta_p=ep, I_max=I_max)
+    res = simulate_step(p, voltage=V, duration=duration, dt=dt, record=True)
+    t_sim = np.asarray(res.series.t).reshape(-1, np.shape(res.series.t)[-1])[0]
+    i_sim = np.asarray(res.series.motor_current).reshape(len(with_current), -1)
+    labels = [r.label for r in records]
+    for k, rec in enumerate(with_current):
+        t0 = fit.values["t_step"][labels.index(rec.label)]
+        model = np.interp(rec.t - t0, t_sim, i_sim[k], left=0.0, right=i_sim[k, -1])
+        rms = float(np.sqrt(np.mean((rec.current - model) ** 2)))
+        limit = 2.0 * noise_sigma(rec.t, rec.current) + CURRENT_RTOL_FIT * float(np.max(np.abs(rec.current)))
+        if not rms <= limit:
+            return _not_identified(
+                f"the model's current differs from the recorded current of {rec.label or 'a record'} by "
+                f"{rms:.3g} A RMS (more than {limit:.3g} A): the spec's electrical constants (R, K_e) do not "
+                "describe this record, and the gear constants fitted to its torque would be wrong",
+                fit.points,
+                fit.method,
+            )
+    return fit
 
 
 def _gauss_newton(evaluate, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method) -> Fit:

@@ -125,7 +125,8 @@ def step_records(traces, cfg, actuator: str):
         if note:
             notes.append(f"{tr.file}: {note}")
         sign = 1.0 if np.median(T[len(T) // 2 :] - off) >= 0 else -1.0
-        out.append(StepRecord(t, sign * T, V, I_max, float(t[i0]), sign * off, tr.file))
+        i_rec = sign * np.asarray(tr.channels["current"], dtype=float) if tr.has("current") else None
+        out.append(StepRecord(t, sign * T, V, I_max, float(t[i0]), sign * off, tr.file, i_rec))
     return out, notes
 
 
