@@ -164,35 +164,38 @@ def _rms(a) -> float:
 
 
 def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, fit):
+    """Every record run through the model with the spec's and the identified gear constants, in
+    one batch (parameter set x record)."""
     from asc_sizing.model import simulate_step
 
     out = []
     duration = max(float(r.t[-1] - r.t_step) for r in records) + 0.01
+    sets = [p_spec] + ([p_fit] if p_fit is not None else [])
+    tb = np.array([[float(p.tau_b)] for p in sets])
+    ep = np.array([[float(p.eta_p)] for p in sets])
+    I_max = np.array([[r.current_limit for r in records]])
+    V = np.array([[r.voltage for r in records]])
+    batch = simulate_step(
+        p_spec.replace(tau_b=tb, eta_p=ep, I_max=I_max), voltage=V, duration=duration, dt=identify.MODEL_DT
+    )
+    t_sim = np.asarray(batch.series.t).reshape(-1, np.shape(batch.series.t)[-1])[0]
+    T_sim = np.asarray(batch.series.output_torque).reshape(len(sets), len(records), -1)
+    rate = np.asarray(batch.torque_rate_max).reshape(len(sets), len(records))
+    final = np.asarray(batch.torque_final).reshape(len(sets), len(records))
     for k, rec in enumerate(records):
         tr = traces_by_file[rec.label]
-        runs = []
-        for p in (p_spec, p_fit):
-            if p is None:
-                runs.append(None)
-                continue
-            q = p.replace(I_max=rec.current_limit)
-            runs.append(simulate_step(q, voltage=rec.voltage, duration=duration, dt=identify.MODEL_DT))
         t0s = [rec.t_step, fit.values["t_step"][k] if fit else None]
         offs = [rec.offset, fit.values["offset"][k] if fit else None]
-        rms = []
-        for run, t0, off in zip(runs, t0s, offs):
-            if run is None:
-                rms.append(None)
-                continue
-            m, _ = identify.predict_torque(run.series.t, run.series.output_torque, rec, t0, off)
-            rms.append(_rms(rec.torque - m))
+        rms = [None, None]
+        for j in range(len(sets)):
+            m, _ = identify.predict_torque(t_sim, T_sim[j, k], rec, t0s[j], offs[j])
+            rms[j] = _rms(rec.torque - m)
         meas = reports_by_file[rec.label].measurements[0]
         if tr.test == "voltage_step":
-            fig, unit = "torque_rate", "N*m/s"
-            model = [float(r.torque_rate_max) if r is not None else None for r in runs]
+            fig, unit, figure = "torque_rate", "N*m/s", rate
         else:
-            fig, unit = "torque", "N*m"
-            model = [float(r.torque_final) if r is not None else None for r in runs]
+            fig, unit, figure = "torque", "N*m", final
+        model = [float(figure[j, k]) for j in range(len(sets))] + [None] * (2 - len(sets))
         out.append(
             Comparison(
                 source=rec.label,
@@ -221,10 +224,13 @@ def _sine_comparisons(reports, p_spec, p_fit):
             continue
         f = np.array([pt.frequency for pt in pts])
         amp = float(np.median([pt.input_amplitude for pt in pts]))
-        lags = []
-        for p in (p_spec, p_fit):
-            run = simulate_sine(p, f, amplitude=amp, dt=SINE_DT, record=False) if p else None
-            lags.append(np.atleast_1d(run.phase_lag) if run else None)
+        # the spec's and the identified gear in one batch (parameter set x frequency)
+        sets = [p_spec] + ([p_fit] if p_fit is not None else [])
+        tb = np.array([[float(p.tau_b)] for p in sets])
+        ep = np.array([[float(p.eta_p)] for p in sets])
+        run = simulate_sine(p_spec.replace(tau_b=tb, eta_p=ep), f[None, :], amplitude=amp, dt=SINE_DT, record=False)
+        lag = np.asarray(run.phase_lag).reshape(len(sets), f.size)
+        lags = [lag[0], lag[1] if p_fit is not None else None]
         for j, pt in enumerate(pts):
             out.append(
                 Comparison(
