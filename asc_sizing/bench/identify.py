@@ -256,32 +256,40 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     d_tb, d_ep = 0.01, 0.002
     n_g = 2 if fit_eta_p else 1
 
-    def evaluate(tb_, ep_, t0_, off_, jacobian: bool):
-        cand_tb = [tb_, tb_ + d_tb] + ([tb_] if fit_eta_p else [])
-        cand_ep = [ep_, ep_] + ([min(ep_ + d_ep, 1.0)] if fit_eta_p else [])
-        if not jacobian:
-            cand_tb, cand_ep = cand_tb[:1], cand_ep[:1]
+    def evaluate_many(points, jacobian: bool):
+        """Residuals (and Jacobians) at several parameter points from one model batch."""
+        cand_tb, cand_ep, rows = [], [], []
+        for tb_, ep_, _, _ in points:
+            ctb = [tb_, tb_ + d_tb] + ([tb_] if fit_eta_p else [])
+            cep = [ep_, ep_] + ([min(ep_ + d_ep, 1.0)] if fit_eta_p else [])
+            if not jacobian:
+                ctb, cep = ctb[:1], cep[:1]
+            rows.append(len(cand_tb))
+            cand_tb += ctb
+            cand_ep += cep
         t_sim, T = _model_torques(params, cand_tb, cand_ep, records, duration, dt)
-        preds, cols = [], []
-        for k, rec in enumerate(records):
-            m, dm_dt0 = predict_torque(t_sim, T[0, k], rec, t0_[k], off_[k])
-            preds.append(m)
-            if jacobian:
-                c = np.zeros((rec.t.size, n_g + 2 * K))
-                c[:, 0] = (predict_torque(t_sim, T[1, k], rec, t0_[k], off_[k])[0] - m) / d_tb
-                if fit_eta_p:
-                    step = cand_ep[2] - ep_
-                    c[:, 1] = (predict_torque(t_sim, T[2, k], rec, t0_[k], off_[k])[0] - m) / step
-                c[:, n_g + k] = dm_dt0
-                c[:, n_g + K + k] = 1.0
-                cols.append(c)
-        r = y - np.concatenate(preds)
-        return r, (np.vstack(cols) if jacobian else None)
+        out = []
+        for (_, ep_, t0_, off_), a in zip(points, rows):
+            preds, cols = [], []
+            for k, rec in enumerate(records):
+                m, dm_dt0 = predict_torque(t_sim, T[a, k], rec, t0_[k], off_[k])
+                preds.append(m)
+                if jacobian:
+                    c = np.zeros((rec.t.size, n_g + 2 * K))
+                    c[:, 0] = (predict_torque(t_sim, T[a + 1, k], rec, t0_[k], off_[k])[0] - m) / d_tb
+                    if fit_eta_p:
+                        step = cand_ep[a + 2] - ep_
+                        c[:, 1] = (predict_torque(t_sim, T[a + 2, k], rec, t0_[k], off_[k])[0] - m) / step
+                    c[:, n_g + k] = dm_dt0
+                    c[:, n_g + K + k] = 1.0
+                    cols.append(c)
+            out.append((y - np.concatenate(preds), np.vstack(cols) if jacobian else None))
+        return out
 
     method = "transient model, least squares"
     try:
         with np.errstate(all="ignore"):
-            fit = _gauss_newton(evaluate, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method)
+            fit = _gauss_newton(evaluate_many, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method)
             return _current_check(fit, params, records, duration, dt) if fit.ok else fit
     except (np.linalg.LinAlgError, FloatingPointError, ValueError, OverflowError, ZeroDivisionError) as exc:
         return _not_identified(f"the least-squares fit failed ({type(exc).__name__}: {exc})", int(y.size), method)
@@ -324,34 +332,52 @@ def _current_check(fit: Fit, params, records, duration, dt) -> Fit:
     return fit
 
 
-def _gauss_newton(evaluate, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method) -> Fit:
-    """The iterations of :func:`fit_gear_loss_model`, with the checks that make a result trustworthy."""
-    r, Jm = evaluate(tb, ep, t0, off, True)
+LINE_SEARCH_BATCH = 3  # step fractions 1, 1/2, 1/4 run in one batch with their Jacobians
+
+
+def _gauss_newton(evaluate_many, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method) -> Fit:
+    """The iterations of :func:`fit_gear_loss_model`, with the checks that make a result trustworthy.
+
+    Gauss-Newton with step halving: the first step fraction (1, 1/2, 1/4, ...) that lowers the
+    residual is taken. The first :data:`LINE_SEARCH_BATCH` fractions and the Jacobians at them
+    come from one model batch, so an iteration costs one run of the model in the usual case."""
+
+    def point(delta, lam):
+        return (
+            max(tb + lam * delta[0], 0.0),
+            min(max(ep + lam * delta[1], 0.05), 1.0) if fit_eta_p else ep,
+            t0 + lam * delta[n_g : n_g + K],
+            off + lam * delta[n_g + K :],
+        )
+
+    ((r, Jm),) = evaluate_many([(tb, ep, t0, off)], True)
     ssr = float(r @ r)
     converged = False
     for _ in range(max_iter):
         if not (np.isfinite(r).all() and np.isfinite(Jm).all()):
             return _not_identified("the model gives non-finite torques for these parameters", int(y.size), method)
         delta, *_ = np.linalg.lstsq(Jm, r, rcond=None)
-        lam = 1.0
-        improved = False
-        for _half in range(8):
-            ntb = max(tb + lam * delta[0], 0.0)
-            nep = min(max(ep + lam * delta[1], 0.05), 1.0) if fit_eta_p else ep
-            nt0 = t0 + lam * delta[n_g : n_g + K]
-            noff = off + lam * delta[n_g + K :]
-            r_new, _ = evaluate(ntb, nep, nt0, noff, False)
-            s_new = float(r_new @ r_new)
-            if s_new < ssr:
-                improved = True
+        lams = [0.5**k for k in range(8)]
+        first = [point(delta, lam) for lam in lams[:LINE_SEARCH_BATCH]]
+        found = None
+        for cand, (r_new, J_new) in zip(first, evaluate_many(first, True)):
+            if float(r_new @ r_new) < ssr:
+                found = (cand, r_new, J_new)
                 break
-            lam *= 0.5
-        if not improved:
+        if found is None:
+            for lam in lams[LINE_SEARCH_BATCH:]:
+                cand = point(delta, lam)
+                ((r_new, _),) = evaluate_many([cand], False)
+                if float(r_new @ r_new) < ssr:
+                    ((r_new, J_new),) = evaluate_many([cand], True)
+                    found = (cand, r_new, J_new)
+                    break
+        if found is None:
             converged = True  # no step lowers the residual: at a minimum
             break
+        (ntb, nep, nt0, noff), r, Jm = found
         change = abs(ntb - tb) + (abs(nep - ep) if fit_eta_p else 0.0)
         tb, ep, t0, off = ntb, nep, nt0, noff
-        r, Jm = evaluate(tb, ep, t0, off, True)
         ssr = float(r @ r)
         if change < 1e-5:
             converged = True
