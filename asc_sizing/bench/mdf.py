@@ -24,10 +24,20 @@ from asc_sizing.spec.loader import InputError, Problem
 _MASTER_NAMES = {"time", "t", "timestamps", "zeit"}
 
 
-def _need_extra(file: str, what: str, extra: str) -> InputError:
-    return InputError(
-        [Problem(file, None, None, "", f"reading {what} needs the optional extra: pip install 'asc-sizing[{extra}]'")]
-    )
+def binary_record(path, what: str, extra: str, module: str):
+    """A binary record's path checked (a regular file) and the optional reader ``module`` imported;
+    either failing is an :class:`InputError` that names the fix."""
+    import importlib
+
+    file = str(path)
+    p = Path(path)
+    if not p.is_file():
+        raise InputError([Problem(file, None, None, "", "no such file" if not p.exists() else "not a regular file")])
+    try:
+        return file, importlib.import_module(module)
+    except ImportError:
+        msg = f"reading {what} needs the optional extra: pip install 'asc-sizing[{extra}]'"
+        raise InputError([Problem(file, None, None, "", msg)]) from None
 
 
 def comment_meta(comment: str) -> dict[str, Cell]:
@@ -45,14 +55,8 @@ def read_mdf(path: str | Path, defaults: dict[str, str], profile=None) -> Trace:
     """Read an MDF4 record into a :class:`~asc_sizing.bench.types.Trace` (SI, torque time base)."""
     import numpy as np
 
-    file = str(path)
-    p = Path(path)
-    if not p.is_file():
-        raise InputError([Problem(file, None, None, "", "no such file" if not p.exists() else "not a regular file")])
-    try:
-        from asammdf import MDF
-    except ImportError:
-        raise _need_extra(file, "MDF4 files", "mdf") from None
+    file, asammdf = binary_record(path, "MDF4 files", "mdf", "asammdf")
+    MDF = asammdf.MDF
     log = logging.getLogger("asammdf")
     level = log.level
     log.setLevel(logging.CRITICAL)  # asammdf logs what it then raises; the message below says it

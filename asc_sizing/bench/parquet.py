@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from asc_sizing.bench._csv import Cell, meta_key
-from asc_sizing.bench.mdf import _need_extra
+from asc_sizing.bench.mdf import binary_record
 from asc_sizing.bench.readers import TRACE_META, build_trace, map_columns, test_kind
 from asc_sizing.bench.types import Trace
 from asc_sizing.spec.loader import InputError, Problem
@@ -21,14 +21,7 @@ def read_parquet(path: str | Path, defaults: dict[str, str], profile=None) -> Tr
     """Read a Parquet record into a :class:`~asc_sizing.bench.types.Trace` (SI channels)."""
     import numpy as np
 
-    file = str(path)
-    p = Path(path)
-    if not p.is_file():
-        raise InputError([Problem(file, None, None, "", "no such file" if not p.exists() else "not a regular file")])
-    try:
-        import pyarrow.parquet as pq
-    except ImportError:
-        raise _need_extra(file, "Parquet files", "parquet") from None
+    file, pq = binary_record(path, "Parquet files", "parquet", "pyarrow.parquet")
     try:
         pf = pq.ParquetFile(file)
         schema = pf.schema_arrow

@@ -373,15 +373,8 @@ def map_columns(file: str, header: list[Cell], profile, known_names=None):
             scale, offset = spec.scale, spec.offset
             unit_text = spec.unit if spec.unit is not None else unit_in_header
             if spec.unit is not None and unit_in_header and _factor(unit_in_header) != _factor(spec.unit):
-                problems.append(
-                    Problem(
-                        file,
-                        c.line,
-                        c.column,
-                        c.text,
-                        f"the header says [{unit_in_header}] but the channel map gives unit {spec.unit!r}; drop one",
-                    )
-                )
+                msg = f"the header says [{unit_in_header}] but the channel map gives unit {spec.unit!r}; drop one"
+                problems.append(Problem(file, c.line, c.column, c.text, msg))
                 continue
         else:
             name = _norm(m.group(1) if m else c.text)
@@ -390,16 +383,9 @@ def map_columns(file: str, header: list[Cell], profile, known_names=None):
                 ignored.append(c.text)
                 continue
         if unit_text is None:
-            problems.append(
-                Problem(
-                    file,
-                    c.line,
-                    c.column,
-                    c.text,
-                    f"column {name!r} needs its unit, e.g. '{c.text.strip()} [{CHANNELS[name]}]' "
-                    "(or 'unit:' in the channel map)",
-                )
-            )
+            example = f"{c.text.strip()} [{CHANNELS[name]}]"
+            msg = f"column {name!r} needs its unit, e.g. '{example}' (or 'unit:' in the channel map)"
+            problems.append(Problem(file, c.line, c.column, c.text, msg))
             continue
         why = _unit_problem(unit_text, CHANNELS[name]) if unit_text else f"empty unit, expected e.g. {CHANNELS[name]}"
         if why:
@@ -411,7 +397,7 @@ def map_columns(file: str, header: list[Cell], profile, known_names=None):
         columns[name] = ColumnMap(j, parse_unit(unit_text).factor, scale, offset, c.text)
     if profile is not None:
         for channel, spec in profile.channels.items():
-            if channel not in columns and not any(_profile_channel(c.text, profile) for c in header if False):
+            if channel not in columns:
                 if not any(_profile_channel(c.text, profile) == (channel, spec) for c in header):
                     h = header[0] if header else Cell("", 1, 1)
                     names = ", ".join(repr(c.text) for c in header[:8])
@@ -645,36 +631,18 @@ def build_trace(file, test, meta, defaults, data, h, notes, ignored=(), time_whe
         raise InputError([Problem(file, h.line, None, "", f"only {t.size} sample; a trace needs many")])
     actuator = _meta_actuator(meta, defaults, file)
     if test == "voltage_step" and "step_voltage" not in conditions:
-        if "voltage" in data:
-            from asc_sizing.bench.extract import step_level
+        from asc_sizing.bench.extract import step_level
 
-            level = step_level(data["voltage"])
-            if not level > 0:
-                raise InputError(
-                    [
-                        Problem(
-                            file,
-                            h.line,
-                            None,
-                            "step_voltage",
-                            "the voltage column stays at 0 V: state '# step_voltage: 17 V' or pass --step-voltage",
-                        )
-                    ]
-                )
-            conditions["step_voltage"] = level
-            notes.append(f"step voltage {level:.4g} V read from the voltage column")
-        else:
-            raise InputError(
-                [
-                    Problem(
-                        file,
-                        h.line,
-                        None,
-                        "step_voltage",
-                        "a voltage_step test without a voltage column needs '# step_voltage: 17 V' or --step-voltage",
-                    )
-                ]
+        level = step_level(data["voltage"]) if "voltage" in data else 0.0
+        if not level > 0:
+            why = (
+                "the voltage column stays at 0 V: state '# step_voltage: 17 V' or pass --step-voltage"
+                if "voltage" in data
+                else "a voltage_step test without a voltage column needs '# step_voltage: 17 V' or --step-voltage"
             )
+            raise InputError([Problem(file, h.line, None, "step_voltage", why)])
+        conditions["step_voltage"] = level
+        notes.append(f"step voltage {level:.4g} V read from the voltage column")
     if test == "current_limit" and "current_limit" not in conditions and "current" not in data:
         raise InputError(
             [
