@@ -172,14 +172,14 @@ def _prefix_sums(t, x):
     return tuple(np.concatenate([z, np.cumsum(v)]) for v in (tc, tc * tc, xc, tc * xc))
 
 
-def _window_sums(t, x, w, stride: int = 1):
+def _window_sums(t, x, w, stride: int = 1, sums=None):
     """Least-squares line over the windows [t_i, t_i + w] that lie inside the record, for every
     ``stride``-th start sample.
 
     Returns (start index, end index (exclusive), slope, centre time, S_tt about the window mean).
     """
     n = t.size
-    St, Stt, Sx, Stx = _prefix_sums(t, x)
+    St, Stt, Sx, Stx = _prefix_sums(t, x) if sums is None else sums
     i = np.arange(0, n, stride)
     j = np.searchsorted(t, t[i] + w, side="right")
     inside = (t[i] + w <= t[-1]) & (j - i >= 3)
@@ -218,12 +218,12 @@ def local_slope(t, x, w: float):
     return np.where(m >= 3, slope, np.nan)
 
 
-def _steepest(t, y, w, i0, fs):
+def _steepest(t, y, w, i0, fs, sums=None):
     """Largest windowed slope over windows of width ``w`` starting no earlier than a window
     before the step: (index, slope, centre, S_tt, slope array, centre array) or None."""
     # windows start every 1/WINDOW_STARTS of a window: the slope curve is smooth on that scale
     stride = max(1, int(w * fs / WINDOW_STARTS))
-    i, _, slope, centre, sxx = _window_sums(t, y, w, stride)
+    i, _, slope, centre, sxx = _window_sums(t, y, w, stride, sums)
     keep = np.isfinite(slope) & (i >= i0 - int(w * fs))
     if not keep.any():
         return None
@@ -290,12 +290,13 @@ def torque_rate_max(t, torque, voltage=None) -> Extracted:
     mean_rate = 0.8 * amp / rise
     fs = n_rise / rise
     w = max(RATE_WINDOW * rise, 6.0 / fs)
-    top = _steepest(t, y, w, i0, fs)
+    sums = _prefix_sums(t, y)  # shared by the windows of width w and 2w
+    top = _steepest(t, y, w, i0, fs, sums)
     if top is None:
         return _fail("too short: no full window after the step", noise=sigma)
     k, rate, t_at, sxx, slopes, centres = top
     slope_se = float(sigma / math.sqrt(sxx)) if sigma > 0 else 0.0
-    wide = _steepest(t, y, 2.0 * w, i0, fs)
+    wide = _steepest(t, y, 2.0 * w, i0, fs, sums)
     bias = abs(rate - wide[1]) if wide is not None else 0.0
     se = math.hypot(slope_se, bias)
     info = {
