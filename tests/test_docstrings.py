@@ -16,6 +16,9 @@ MODULES = [
     "asc_sizing.engine.stiffness",
     "asc_sizing.gear",
     "asc_sizing.model._motor",
+    "asc_sizing.model.scenarios",
+    "asc_sizing.model.batch",
+    "asc_sizing.sheet.build",
     "asc_sizing.motor.sizing",
     "asc_sizing.motor.field",
     "asc_sizing.motor.cogging",
@@ -43,7 +46,8 @@ def _functions():
     for name in MODULES:
         module = importlib.import_module(name)
         for fname, fn in vars(module).items():
-            if inspect.isfunction(fn) and fn.__module__ == name and not fname.startswith("_") and fn.__doc__:
+            public = inspect.isfunction(fn) and fn.__module__ == name and not fname.startswith("_")
+            if public and fn.__doc__ and _section(fn.__doc__, "Parameters"):
                 yield pytest.param(fn, id=f"{name}.{fname}")
 
 
@@ -51,11 +55,9 @@ def _functions():
 def test_one_numpydoc_entry_per_parameter(fn):
     params = [p for p in inspect.signature(fn).parameters if p not in ("self", "out")]
     entries = [line for line in _section(fn.__doc__, "Parameters") if line and not line.startswith(" ")]
-    if not entries:
-        pytest.skip("no Parameters section")
     for line in entries:
         assert ENTRY.match(line) and ";  " not in line, f"not a numpydoc entry: {line!r}"
     named = [ENTRY.match(line).group(1) for line in entries]
-    named = [n for n in named if n != "out"]
+    named = [n.lstrip("*") for n in named if n != "out"]
     assert named == [p for p in params if p in named], f"entries {named} out of order for {params}"
     assert set(params) <= set(named), f"undocumented parameters: {sorted(set(params) - set(named))}"
