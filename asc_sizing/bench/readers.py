@@ -437,9 +437,7 @@ def test_kind(meta: dict[str, Cell], defaults: dict[str, str], file: str, h: Cel
                 ]
             )
     elif "test" in defaults:
-        test, where = defaults["test"].strip().lower(), (None, None)
-        if where == (None, None):
-            file = "command line"
+        test, where, file = defaults["test"].strip().lower(), (None, None), "command line"
     elif inferred is not None:
         test, where = inferred, (h.line, None)
     else:
