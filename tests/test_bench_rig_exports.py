@@ -274,3 +274,23 @@ def test_not_an_mdf_file_is_bad_input(tmp_path, run_cli):
     p = _write(tmp_path, b"\x00\x01garbage" * 10, "x.mf4")
     res = run_cli(["check", p, "--no-model"])
     assert res.exit_code == 2 and "not a readable MDF file" in res.stderr
+
+
+def test_second_pass_reads_blocks_and_counts_across_them(tmp_path, monkeypatch):
+    """A file that fails the one-pass read is read again in blocks; only failing blocks are read
+    line by line, and the problems of all blocks are counted with their true lines."""
+    from asc_sizing.bench import _csv
+
+    monkeypatch.setattr(_csv, "CHUNK_BYTES", 64)
+    rows = [f"{k * 0.001:.3f},{k}" for k in range(400)]
+    for k in (17, 250, 251, 399):
+        rows[k] = rows[k].split(",")[0] + ",bad"
+    p = _write(tmp_path, STEP + "time [s],torque [N*m]\n" + "\n".join(rows) + "\n")
+    problems = _problems(p)
+    assert [(q.line, q.column) for q in problems] == [(k + 4, 7) for k in (17, 250, 251, 399)]
+
+
+def test_time_error_is_located_without_a_full_scan(tmp_path):
+    rows = "".join(f"{k * 0.001:.3f},{k}\n" for k in range(1000)).replace("0.700,700", "0.100,700")
+    (p,) = _problems(_write(tmp_path, STEP + "time [s],torque [N*m]\n" + rows))
+    assert (p.line, p.column) == (704, 1) and "does not come after 0.699 (line 703)" in p.message

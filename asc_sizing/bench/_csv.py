@@ -28,6 +28,7 @@ from asc_sizing.spec.loader import InputError, Problem
 
 MAX_BYTES = 2_000_000_000  # ten million rows of a fast-sampled trace fit well below this
 MAX_PROBLEMS = 10  # report at most this many bad cells of one file (and say how many there were)
+CHUNK_BYTES = 1 << 20  # a file that fails the one-pass read is read again in blocks of this size
 HEAD_LINES = 400  # the header is looked for among the first lines of the file
 ECHO_MAX = 40  # a cell's text is quoted in a message up to this many characters
 
@@ -147,10 +148,27 @@ class Table:
 
     def cell(self, row: int, col: int) -> Cell:
         """The cell at data row ``row`` and field ``col`` (0-based), with its exact column."""
-        text = self.texts[row]
+        text, line = self._row(row)
         fields = split_line(text, self.delimiter)
         t, column = fields[col] if col < len(fields) else ("", len(text) + 1)
-        return Cell(t.strip(), self.lines[row], column)
+        return Cell(t.strip(), line, column)
+
+    def _row(self, row: int) -> tuple[str, int]:
+        """Text and line number of data row ``row``: found from the line ends where every line
+        below the header is a row (no comment or blank line), else from the full scan."""
+        import numpy as np
+
+        if self._rows is None:
+            if not self.raw:
+                self.raw = _normalised(read_bytes(self.file))
+            raw, off = self.raw, self.offset
+            if raw.find(b"#", off) < 0 and not re.compile(rb"\n[ \t]*\n").search(raw, max(0, off - 1)):
+                ends = np.flatnonzero(np.frombuffer(raw, dtype=np.uint8, offset=off) == 10)
+                if row < ends.size or (row == ends.size and not raw.endswith(b"\n")):
+                    a = off if row == 0 else off + int(ends[row - 1]) + 1
+                    b = off + int(ends[row]) if row < ends.size else len(raw)
+                    return decode(raw[a:b], self.file, self.first_line + row), self.first_line + row
+        return self.texts[row], self.lines[row]
 
     def problem(self, row: int, col: int, message: str) -> Problem:
         c = self.cell(row, col)
@@ -197,26 +215,96 @@ class Table:
         return self._numbers_slow(cols)
 
     def _numbers_slow(self, cols: list[int]):
-        """Line-by-line reading of :meth:`numbers` that names every bad cell."""
+        """:meth:`numbers` in blocks of about :data:`CHUNK_BYTES`: each block is read by
+        :func:`numpy.loadtxt` again, and only a block that fails is read line by line to name
+        its bad cells. All problems are counted; the first :data:`MAX_PROBLEMS` are raised."""
         import numpy as np
 
-        _, _, rows = self._scan()
+        raw, pos = self.raw, self.offset
         problems: list[Problem] = []
         count = 0
-        out = np.empty((len(rows), len(cols)))
-        for i, fields in enumerate(rows):
-            for k, j in enumerate(cols):
-                text = fields[j]
-                why = number_problem(text, self.decimal)
+        blocks = []
+        line = self.first_line
+        while pos < len(raw):
+            end = raw.find(b"\n", min(pos + CHUNK_BYTES, len(raw) - 1))
+            end = len(raw) if end < 0 else end + 1
+            chunk = raw[pos:end]
+            values = self._chunk_numbers(chunk, cols)
+            if values is None:
+                c, found, values = self._scan_chunk(chunk, line, cols)
+                count += c
+                problems += found[: MAX_PROBLEMS - len(problems)]
+            if values is not None and values.size:
+                blocks.append(values)
+            line += chunk.count(b"\n")
+            pos = end
+        if count:
+            raise InputError(counted(problems, count))
+        if not blocks:
+            h = self.header[0]
+            raise InputError([Problem(self.file, h.line, 1, "", f"no data rows below the header (line {h.line})")])
+        return np.concatenate(blocks)
+
+    def _chunk_numbers(self, chunk: bytes, cols: list[int]):
+        """The numbers of one block by :func:`numpy.loadtxt`, or None when anything is off."""
+        import io
+
+        import numpy as np
+
+        if self.decimal == ",":
+            chunk = chunk.replace(b",", b".")
+        if not chunk.isascii():
+            return None
+        try:
+            values = np.loadtxt(
+                io.BytesIO(chunk),
+                delimiter=self.delimiter,
+                usecols=cols,
+                comments="#",
+                quotechar='"',
+                ndmin=2,
+                dtype=float,
+                encoding="latin-1",
+            )
+        except ValueError:
+            return None
+        if _count_fields(chunk, 0, self.delimiter) != values.shape[0] * (len(self.header) - 1):
+            return None
+        return values if np.isfinite(values).all() else None
+
+    def _scan_chunk(self, chunk: bytes, first_line: int, cols: list[int]):
+        """Line-by-line reading of one block: (problem count, problems, values or None)."""
+        import numpy as np
+
+        text = decode(chunk, self.file, first_line)
+        problems: list[Problem] = []
+        count = 0
+        out = []
+        n = len(self.header)
+        for number, line in enumerate(text.split("\n"), start=first_line):
+            stripped = line.strip()
+            if not stripped or stripped.startswith("#"):
+                continue
+            fields = split_line(line, self.delimiter)
+            if len(fields) != n:
+                count += 1
+                if len(problems) < MAX_PROBLEMS:
+                    problems.append(Problem(self.file, number, None, "", self._count_message(len(fields), line)))
+                continue
+            row = []
+            for j in cols:
+                cell, column = fields[j]
+                why = number_problem(cell, self.decimal)
                 if why:
                     count += 1
                     if len(problems) < MAX_PROBLEMS:
-                        problems.append(self.problem(i, j, why))
+                        problems.append(Problem(self.file, number, column, self.header[j].text, why))
                     continue
-                out[i, k] = float(text.strip().strip('"').replace(",", ".") if self.decimal == "," else text)
-        if problems:
-            raise InputError(counted(problems, count))
-        return out
+                v = cell.strip().strip('"')
+                row.append(float(v.replace(",", ".") if self.decimal == "," else v))
+            if len(row) == len(cols):
+                out.append(row)
+        return count, problems, (None if count else np.array(out, dtype=float).reshape(-1, len(cols)))
 
 
 def _count_fields(raw: bytes, offset: int, delimiter: str) -> int:
