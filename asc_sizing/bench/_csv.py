@@ -12,8 +12,9 @@ What rigs export, and what this reader copes with (docs/bench-data.md):
   decimal point in the numbers), or stated (``decimal=","``).
 
 Numbers are read in one pass by :func:`numpy.loadtxt` (C speed, no per-line Python objects).
-Only when that fails is the file re-read line by line to point at every bad cell with its line
-and column and to count the problems.
+Only when that fails is the file read again, in blocks: each block by :func:`numpy.loadtxt`, and
+only the failing blocks line by line, to point at every bad cell with its line and column and to
+count the problems.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Model against bench: identify the gear loss constant, the forward efficiency and (where a
 trace records voltage, current and angle) the motor constants, then run the transient model
 through each recorded test with the spec's and with the identified parameters and report the
-model-vs-measurement error (issue: Sec. 2.2.4 and Sec. 3).
+model-vs-measurement error (paper Sec. 2.2.4 and Sec. 3).
 
 The verdict of ``asc check`` does not depend on anything here; it is information for the
 engineer who tunes the model to the bench.
