@@ -179,39 +179,11 @@ class Table:
     def numbers(self, cols: list[int]):
         """The numeric columns ``cols`` (field indices) as a float array of shape (rows, len(cols)).
 
-        Read by :func:`numpy.loadtxt`; when it fails, or a value is not finite, every bad cell is
-        found by a second, line-by-line pass and raised as an :class:`InputError`.
+        Read by :func:`numpy.loadtxt` in one pass; when that fails, or a value is not finite, the
+        second pass (:meth:`_numbers_slow`) finds every bad cell and raises an :class:`InputError`.
         """
-        import io
-
-        import numpy as np
-
-        n_fields = len(self.header)
-        raw, offset = self.raw, self.offset
-        if self.decimal == ",":
-            raw, offset = raw[offset:].replace(b",", b"."), 0
-        try:
-            if not raw.isascii():
-                raise ValueError("non-ASCII text")
-            fh = io.BytesIO(raw)  # shares the bytes, no copy
-            fh.seek(offset)
-            values = np.loadtxt(
-                fh,
-                delimiter=self.delimiter,
-                usecols=cols,
-                comments="#",
-                quotechar='"',
-                ndmin=2,
-                dtype=float,
-                encoding="latin-1",
-            )
-            rows = values.shape[0]
-            # every row has the header's number of fields (cheap count; exact check on failure)
-            if rows == 0 or _count_fields(raw, offset, self.delimiter) != rows * (n_fields - 1):
-                raise ValueError("field count")
-        except ValueError:
-            values = None
-        if values is not None and np.isfinite(values).all():
+        values = self._block_numbers(self.raw, self.offset, cols)
+        if values is not None and values.shape[0]:
             return values
         return self._numbers_slow(cols)
 
@@ -230,7 +202,7 @@ class Table:
             end = raw.find(b"\n", min(pos + CHUNK_BYTES, len(raw) - 1))
             end = len(raw) if end < 0 else end + 1
             chunk = raw[pos:end]
-            values = self._chunk_numbers(chunk, cols)
+            values = self._block_numbers(chunk, 0, cols)
             if values is None:
                 c, found, values = self._scan_chunk(chunk, line, cols)
                 count += c
@@ -246,19 +218,22 @@ class Table:
             raise InputError([Problem(self.file, h.line, 1, "", f"no data rows below the header (line {h.line})")])
         return np.concatenate(blocks)
 
-    def _chunk_numbers(self, chunk: bytes, cols: list[int]):
-        """The numbers of one block by :func:`numpy.loadtxt`, or None when anything is off."""
+    def _block_numbers(self, raw: bytes, offset: int, cols: list[int]):
+        """The numbers of ``raw[offset:]`` by :func:`numpy.loadtxt`, or None when anything is off
+        (a value that is not a finite number, a row with another number of fields, non-ASCII)."""
         import io
 
         import numpy as np
 
         if self.decimal == ",":
-            chunk = chunk.replace(b",", b".")
-        if not chunk.isascii():
+            raw, offset = raw[offset:].replace(b",", b"."), 0
+        if not raw[offset:].isascii():
             return None
+        fh = io.BytesIO(raw)  # shares the bytes, no copy
+        fh.seek(offset)
         try:
             values = np.loadtxt(
-                io.BytesIO(chunk),
+                fh,
                 delimiter=self.delimiter,
                 usecols=cols,
                 comments="#",
@@ -269,7 +244,8 @@ class Table:
             )
         except ValueError:
             return None
-        if _count_fields(chunk, 0, self.delimiter) != values.shape[0] * (len(self.header) - 1):
+        # every row has the header's number of fields (a cheap count; the exact check on failure)
+        if _count_fields(raw, offset, self.delimiter) != values.shape[0] * (len(self.header) - 1):
             return None
         return values if np.isfinite(values).all() else None
 
