@@ -31,6 +31,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/drive_bench.py
 	$(BIN)/python benchmarks/drive_study.py
 	$(BIN)/python benchmarks/report_bench.py
+	$(BIN)/python benchmarks/bench_data.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -33,6 +33,8 @@ class Fit:
     rms_unit: str
     points: int
     method: str
+    ok: bool = True
+    reason: str = ""  # why the values are not identified, when ``ok`` is False
 
 
 def _ols(X, y):
@@ -154,9 +156,20 @@ class StepRecord:
     t_step: float
     offset: float = 0.0
     label: str = ""
+    current: np.ndarray | None = None  # recorded motor current [A], same sign as the torque
 
 
 MODEL_DT = 5e-4  # integration step of the identification runs [s]; halving it moves tau_b by 0.3 %
+MAX_CONDITION = 1e10  # a column-scaled Jacobian beyond this condition number leaves the values undetermined
+MAX_MODEL_STEPS = 40_000  # a model run over a record longer than this many steps (20 s) is refused
+MODEL_SPAN = MAX_MODEL_STEPS * MODEL_DT  # [s]
+MODEL_ERROR = 1e-3  # RMS discretisation error of the identification runs, share of the torque range
+CURRENT_RTOL_FIT = 0.05  # model current within 5 % of the recorded peak current (RMS over the record)
+RESIDUAL_MAX = 2.0  # a fit whose RMS residual exceeds twice the record's noise does not explain the record
+
+
+def _not_identified(reason: str, points: int, method: str) -> Fit:
+    return Fit({}, {}, (), float("nan"), "N*m", points, method, ok=False, reason=reason)
 
 
 def _model_torques(params, tau_b, eta_p, records, duration, dt):
@@ -196,6 +209,13 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     other parameters are those of ``params``. The uncertainty is the least-squares one from
     the residual scatter; model error that repeats from sample to sample makes it optimistic.
 
+    The values are refused (``ok`` False with the ``reason``) when the iterations fail
+    numerically or do not converge, when the Jacobian is ill-conditioned (column-scaled condition
+    number above :data:`MAX_CONDITION`), or when the RMS residual exceeds :data:`RESIDUAL_MAX`
+    times the noise of the records (:func:`~asc_sizing.bench.extract.noise_sigma`, at least
+    :data:`MODEL_ERROR` of the torque range for noise-free records): then the model
+    does not describe the record and its best fit is not a measurement.
+
     Parameters
     ----------
     params : ActuatorParams  the actuator (single set); its ``tau_b`` and ``eta_p`` start the fit
@@ -214,8 +234,21 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     ----------
     Paper, Sec. 3.3 (Eqs. 28-31, Table 5) and Sec. 2.2.4 (Table 4, Fig. 15).
     """
+    from asc_sizing.bench.extract import noise_sigma
+
     K = len(records)
     duration = max(float(r.t[-1] - r.t_step) for r in records) + 5 * dt
+    # the residual a good fit leaves: the records' noise, at least the model's own discretisation
+    # error (about 0.1 % of the torque range at MODEL_DT)
+    span = max(float(np.ptp(r.torque)) for r in records)
+    noise = max(max(noise_sigma(r.t, r.torque) for r in records), MODEL_ERROR * span)
+    if duration / dt > MAX_MODEL_STEPS:
+        return _not_identified(
+            f"the records last {duration:.4g} s, more than the {MAX_MODEL_STEPS * dt:.4g} s the model is run over; "
+            "a voltage step settles within seconds: check the unit of the time column (s or ms)",
+            sum(int(r.t.size) for r in records),
+            "transient model, least squares",
+        )
     y = np.concatenate([r.torque for r in records])
     tb, ep = float(params.tau_b), float(params.eta_p)
     t0 = np.array([r.t_step for r in records], dtype=float)
@@ -223,59 +256,158 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     d_tb, d_ep = 0.01, 0.002
     n_g = 2 if fit_eta_p else 1
 
-    def evaluate(tb_, ep_, t0_, off_, jacobian: bool):
-        cand_tb = [tb_, tb_ + d_tb] + ([tb_] if fit_eta_p else [])
-        cand_ep = [ep_, ep_] + ([min(ep_ + d_ep, 1.0)] if fit_eta_p else [])
-        if not jacobian:
-            cand_tb, cand_ep = cand_tb[:1], cand_ep[:1]
+    def evaluate_many(points, jacobian: bool):
+        """Residuals (and Jacobians) at several parameter points from one model batch."""
+        cand_tb, cand_ep, rows = [], [], []
+        for tb_, ep_, _, _ in points:
+            ctb = [tb_, tb_ + d_tb] + ([tb_] if fit_eta_p else [])
+            cep = [ep_, ep_] + ([min(ep_ + d_ep, 1.0)] if fit_eta_p else [])
+            if not jacobian:
+                ctb, cep = ctb[:1], cep[:1]
+            rows.append(len(cand_tb))
+            cand_tb += ctb
+            cand_ep += cep
         t_sim, T = _model_torques(params, cand_tb, cand_ep, records, duration, dt)
-        preds, cols = [], []
-        for k, rec in enumerate(records):
-            m, dm_dt0 = predict_torque(t_sim, T[0, k], rec, t0_[k], off_[k])
-            preds.append(m)
-            if jacobian:
-                c = np.zeros((rec.t.size, n_g + 2 * K))
-                c[:, 0] = (predict_torque(t_sim, T[1, k], rec, t0_[k], off_[k])[0] - m) / d_tb
-                if fit_eta_p:
-                    step = cand_ep[2] - ep_
-                    c[:, 1] = (predict_torque(t_sim, T[2, k], rec, t0_[k], off_[k])[0] - m) / step
-                c[:, n_g + k] = dm_dt0
-                c[:, n_g + K + k] = 1.0
-                cols.append(c)
-        r = y - np.concatenate(preds)
-        return r, (np.vstack(cols) if jacobian else None)
+        out = []
+        for (_, ep_, t0_, off_), a in zip(points, rows):
+            preds, cols = [], []
+            for k, rec in enumerate(records):
+                m, dm_dt0 = predict_torque(t_sim, T[a, k], rec, t0_[k], off_[k])
+                preds.append(m)
+                if jacobian:
+                    c = np.zeros((rec.t.size, n_g + 2 * K))
+                    c[:, 0] = (predict_torque(t_sim, T[a + 1, k], rec, t0_[k], off_[k])[0] - m) / d_tb
+                    if fit_eta_p:
+                        step = cand_ep[a + 2] - ep_
+                        c[:, 1] = (predict_torque(t_sim, T[a + 2, k], rec, t0_[k], off_[k])[0] - m) / step
+                    c[:, n_g + k] = dm_dt0
+                    c[:, n_g + K + k] = 1.0
+                    cols.append(c)
+            out.append((y - np.concatenate(preds), np.vstack(cols) if jacobian else None))
+        return out
 
-    r, Jm = evaluate(tb, ep, t0, off, True)
+    method = "transient model, least squares"
+    try:
+        with np.errstate(all="ignore"):
+            fit = _gauss_newton(evaluate_many, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method)
+            return _current_check(fit, params, records, duration, dt) if fit.ok else fit
+    except (np.linalg.LinAlgError, FloatingPointError, ValueError, OverflowError, ZeroDivisionError) as exc:
+        return _not_identified(f"the least-squares fit failed ({type(exc).__name__}: {exc})", int(y.size), method)
+
+
+def _current_check(fit: Fit, params, records, duration, dt) -> Fit:
+    """Refuse a fit whose model current does not follow the recorded current.
+
+    The torque alone cannot tell a loss constant from a winding resistance that differs from the
+    spec's: another ``eta_p`` can absorb it. Where the records hold the motor current, the fitted
+    model's current must match it within the current's noise plus :data:`CURRENT_RTOL_FIT` of
+    its peak (RMS over the record)."""
+    from asc_sizing.bench.extract import noise_sigma
+    from asc_sizing.model import simulate_step
+
+    with_current = [r for r in records if r.current is not None]
+    if not with_current:
+        return fit
+    tb, ep = fit.values["tau_b"], fit.values["eta_p"]
+    V = np.array([r.voltage for r in with_current])
+    I_max = np.array([r.current_limit for r in with_current])
+    p = params.replace(tau_b=tb, eta_p=ep, I_max=I_max)
+    res = simulate_step(p, voltage=V, duration=duration, dt=dt, record=True)
+    t_sim = np.asarray(res.series.t).reshape(-1, np.shape(res.series.t)[-1])[0]
+    i_sim = np.asarray(res.series.motor_current).reshape(len(with_current), -1)
+    labels = [r.label for r in records]
+    for k, rec in enumerate(with_current):
+        t0 = fit.values["t_step"][labels.index(rec.label)]
+        model = np.interp(rec.t - t0, t_sim, i_sim[k], left=0.0, right=i_sim[k, -1])
+        rms = float(np.sqrt(np.mean((rec.current - model) ** 2)))
+        limit = 2.0 * noise_sigma(rec.t, rec.current) + CURRENT_RTOL_FIT * float(np.max(np.abs(rec.current)))
+        if not rms <= limit:
+            return _not_identified(
+                f"the model's current differs from the recorded current of {rec.label or 'a record'} by "
+                f"{rms:.3g} A RMS (more than {limit:.3g} A): the spec's electrical constants (R, K_e) do not "
+                "describe this record, and the gear constants fitted to its torque would be wrong",
+                fit.points,
+                fit.method,
+            )
+    return fit
+
+
+LINE_SEARCH_BATCH = 3  # step fractions 1, 1/2, 1/4 run in one batch with their Jacobians
+
+
+def _gauss_newton(evaluate_many, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method) -> Fit:
+    """The iterations of :func:`fit_gear_loss_model`, with the checks that make a result trustworthy.
+
+    Gauss-Newton with step halving: the first step fraction (1, 1/2, 1/4, ...) that lowers the
+    residual is taken. The first :data:`LINE_SEARCH_BATCH` fractions and the Jacobians at them
+    come from one model batch, so an iteration costs one run of the model in the usual case."""
+
+    def point(delta, lam):
+        return (
+            max(tb + lam * delta[0], 0.0),
+            min(max(ep + lam * delta[1], 0.05), 1.0) if fit_eta_p else ep,
+            t0 + lam * delta[n_g : n_g + K],
+            off + lam * delta[n_g + K :],
+        )
+
+    ((r, Jm),) = evaluate_many([(tb, ep, t0, off)], True)
     ssr = float(r @ r)
+    converged = False
     for _ in range(max_iter):
+        if not (np.isfinite(r).all() and np.isfinite(Jm).all()):
+            return _not_identified("the model gives non-finite torques for these parameters", int(y.size), method)
         delta, *_ = np.linalg.lstsq(Jm, r, rcond=None)
-        lam = 1.0
-        improved = False
-        for _half in range(8):
-            ntb = max(tb + lam * delta[0], 0.0)
-            nep = min(max(ep + lam * delta[1], 0.05), 1.0) if fit_eta_p else ep
-            nt0 = t0 + lam * delta[n_g : n_g + K]
-            noff = off + lam * delta[n_g + K :]
-            r_new, _ = evaluate(ntb, nep, nt0, noff, False)
-            s_new = float(r_new @ r_new)
-            if s_new < ssr:
-                improved = True
+        lams = [0.5**k for k in range(8)]
+        first = [point(delta, lam) for lam in lams[:LINE_SEARCH_BATCH]]
+        found = None
+        for cand, (r_new, J_new) in zip(first, evaluate_many(first, True)):
+            if float(r_new @ r_new) < ssr:
+                found = (cand, r_new, J_new)
                 break
-            lam *= 0.5
-        if not improved:
+        if found is None:
+            for lam in lams[LINE_SEARCH_BATCH:]:
+                cand = point(delta, lam)
+                ((r_new, _),) = evaluate_many([cand], False)
+                if float(r_new @ r_new) < ssr:
+                    ((r_new, J_new),) = evaluate_many([cand], True)
+                    found = (cand, r_new, J_new)
+                    break
+        if found is None:
+            converged = True  # no step lowers the residual: at a minimum
             break
+        (ntb, nep, nt0, noff), r, Jm = found
         change = abs(ntb - tb) + (abs(nep - ep) if fit_eta_p else 0.0)
         tb, ep, t0, off = ntb, nep, nt0, noff
-        r, Jm = evaluate(tb, ep, t0, off, True)
         ssr = float(r @ r)
         if change < 1e-5:
+            converged = True
             break
-    dof = max(1, y.size - Jm.shape[1])
+    n = int(y.size)
+    if not (np.isfinite(r).all() and np.isfinite(Jm).all()):
+        return _not_identified("the model gives non-finite torques for these parameters", n, method)
+    if not converged:
+        return _not_identified(f"no convergence in {max_iter} Gauss-Newton iterations", n, method)
+    scale = np.linalg.norm(Jm, axis=0)
+    if not (scale > 0).all():
+        return _not_identified("the record does not depend on every parameter (a column of zeros)", n, method)
+    cond = float(np.linalg.cond(Jm / scale))
+    if not cond < MAX_CONDITION:
+        why = f"ill-conditioned: the parameters cannot be told apart (condition number {cond:.2g})"
+        return _not_identified(why, n, method)
+    rms = math.sqrt(ssr / n)
+    if noise > 0 and rms > RESIDUAL_MAX * noise:
+        return _not_identified(
+            f"the model does not explain the record: RMS residual {rms:.3g} N*m is {rms / noise:.1f} times the "
+            f"record's noise ({noise:.3g} N*m)",
+            n,
+            method,
+        )
+    dof = max(1, n - Jm.shape[1])
     cov = ssr / dof * np.linalg.pinv(Jm.T @ Jm)
     values = {"tau_b": tb, "eta_p": ep, "t_step": t0.tolist(), "offset": off.tolist()}
     se = {"tau_b": math.sqrt(cov[0, 0]), "eta_p": math.sqrt(cov[1, 1]) if fit_eta_p else None}
     fixed = () if fit_eta_p else ("eta_p",)
-    return Fit(values, se, fixed, math.sqrt(ssr / y.size), "N*m", int(y.size), "transient model, least squares")
+    return Fit(values, se, fixed, rms, "N*m", n, method)
 
 
 def _rest_torque(params, tau_b, voltage, duration):

@@ -1,7 +1,7 @@
 """Model against bench: identify the gear loss constant, the forward efficiency and (where a
 trace records voltage, current and angle) the motor constants, then run the transient model
 through each recorded test with the spec's and with the identified parameters and report the
-model-vs-measurement error (issue: Sec. 2.2.4 and Sec. 3).
+model-vs-measurement error (paper Sec. 2.2.4 and Sec. 3).
 
 The verdict of ``asc check`` does not depend on anything here; it is information for the
 engineer who tunes the model to the bench.
@@ -78,12 +78,46 @@ def _step_voltage(trace, cfg_act) -> tuple[float, str]:
     if "step_voltage" in trace.conditions:
         return float(trace.conditions["step_voltage"]), ""
     if trace.has("voltage"):
-        v = np.abs(trace.channels["voltage"])
-        level = float(np.median(v[v >= 0.97 * np.percentile(v, 95)]))  # the full-voltage plateau
+        level = extract.step_level(trace.channels["voltage"])
         return level, f"step voltage {level:.4g} V read from the voltage column"
     return float(
         cfg_act.circuit.test_voltage
     ), f"step voltage not stated: the spec's test voltage {cfg_act.circuit.test_voltage:g} V"
+
+
+NO_LIMIT = 1e6  # current limit of a model run whose record shows no active limit [A]
+
+
+def record_current_limit(trace, spec_limit: float) -> tuple[float, str]:
+    """The drive's current limit as the record shows it.
+
+    With a current channel, its peak (a moving mean over 1 % of the record, at least 5 samples,
+    so that noise does not raise it) is compared with the stated limit (or the spec's): within
+    :data:`~asc_sizing.bench.extract.CURRENT_RTOL` the limit was active and the recorded level is
+    used; above it the limit was not active and the model runs without one; below it the limit
+    was not reached and the stated one is kept. Without a current channel the stated limit is used.
+
+    Returns
+    -------
+    (I_max [A], note)
+    """
+    stated = float(trace.conditions.get("current_limit", spec_limit))
+    if not trace.has("current"):
+        return stated, ""
+    i = np.abs(np.asarray(trace.channels["current"], dtype=float))
+    k = max(5, i.size // 100)
+    if i.size < 2 * k:
+        return stated, ""
+    c = np.concatenate([[0.0], np.cumsum(i)])
+    peak = float(np.max((c[k:] - c[:-k]) / k))
+    if peak > (1.0 + extract.CURRENT_RTOL) * stated:
+        return NO_LIMIT, (
+            f"the recorded current reaches {peak:.4g} A, above the limit {stated:.4g} A: the model runs without "
+            "a current limit, as recorded"
+        )
+    if peak >= (1.0 - extract.CURRENT_RTOL) * stated:
+        return peak, ""
+    return stated, ""
 
 
 def step_records(traces, cfg, actuator: str):
@@ -100,9 +134,12 @@ def step_records(traces, cfg, actuator: str):
         V, note = _step_voltage(tr, act)
         if note:
             notes.append(f"{tr.file}: {note}")
-        I_max = float(tr.conditions.get("current_limit", act.circuit.current_limit))
+        I_max, note = record_current_limit(tr, float(act.circuit.current_limit))
+        if note:
+            notes.append(f"{tr.file}: {note}")
         sign = 1.0 if np.median(T[len(T) // 2 :] - off) >= 0 else -1.0
-        out.append(StepRecord(t, sign * T, V, I_max, float(t[i0]), sign * off, tr.file))
+        i_rec = sign * np.asarray(tr.channels["current"], dtype=float) if tr.has("current") else None
+        out.append(StepRecord(t, sign * T, V, I_max, float(t[i0]), sign * off, tr.file, i_rec))
     return out, notes
 
 
@@ -140,37 +177,39 @@ def _rms(a) -> float:
 
 
 def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, fit):
+    """Every record run through the model with the spec's and the identified gear constants, in
+    one batch (parameter set x record)."""
     from asc_sizing.model import simulate_step
 
     out = []
     duration = max(float(r.t[-1] - r.t_step) for r in records) + 0.01
+    sets = [p_spec] + ([p_fit] if p_fit is not None else [])
+    tb = np.array([[float(p.tau_b)] for p in sets])
+    ep = np.array([[float(p.eta_p)] for p in sets])
+    I_max = np.array([[r.current_limit for r in records]])
+    V = np.array([[r.voltage for r in records]])
+    batch = simulate_step(
+        p_spec.replace(tau_b=tb, eta_p=ep, I_max=I_max), voltage=V, duration=duration, dt=identify.MODEL_DT
+    )
+    t_sim = np.asarray(batch.series.t).reshape(-1, np.shape(batch.series.t)[-1])[0]
+    T_sim = np.asarray(batch.series.output_torque).reshape(len(sets), len(records), -1)
+    rate = np.asarray(batch.torque_rate_max).reshape(len(sets), len(records))
+    final = np.asarray(batch.torque_final).reshape(len(sets), len(records))
     for k, rec in enumerate(records):
         tr = traces_by_file[rec.label]
-        runs = []
-        for p in (p_spec, p_fit):
-            if p is None:
-                runs.append(None)
-                continue
-            q = p.replace(I_max=rec.current_limit)
-            runs.append(simulate_step(q, voltage=rec.voltage, duration=duration, dt=identify.MODEL_DT))
         t0s = [rec.t_step, fit.values["t_step"][k] if fit else None]
         offs = [rec.offset, fit.values["offset"][k] if fit else None]
-        rms, curves = [], []
-        for run, t0, off in zip(runs, t0s, offs):
-            if run is None:
-                rms.append(None)
-                curves.append(None)
-                continue
-            m, _ = identify.predict_torque(run.series.t, run.series.output_torque, rec, t0, off)
-            rms.append(_rms(rec.torque - m))
-            curves.append(m)
+        rms, curves = [None, None], [None, None]
+        for j in range(len(sets)):
+            m, _ = identify.predict_torque(t_sim, T_sim[j, k], rec, t0s[j], offs[j])
+            rms[j] = _rms(rec.torque - m)
+            curves[j] = m
         meas = reports_by_file[rec.label].measurements[0]
         if tr.test == "voltage_step":
-            fig, unit = "torque_rate", "N*m/s"
-            model = [float(r.torque_rate_max) if r is not None else None for r in runs]
+            fig, unit, figure = "torque_rate", "N*m/s", rate
         else:
-            fig, unit = "torque", "N*m"
-            model = [float(r.torque_final) if r is not None else None for r in runs]
+            fig, unit, figure = "torque", "N*m", final
+        model = [float(figure[j, k]) for j in range(len(sets))] + [None] * (2 - len(sets))
         out.append(
             Comparison(
                 source=rec.label,
@@ -182,7 +221,8 @@ def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, f
                 rms_spec=rms[0],
                 rms_fit=rms[1],
                 overlay=StepOverlay(rec.t, rec.torque, curves[0], curves[1]),
-                detail=f"{rec.voltage:.4g} V step, current limit {rec.current_limit:.4g} A"
+                detail=f"{rec.voltage:.4g} V step, "
+                + ("no current limit" if rec.current_limit >= NO_LIMIT else f"current limit {rec.current_limit:.4g} A")
                 + ("" if meas.usable else f"; measured: {meas.detail}"),
             )
         )
@@ -199,10 +239,13 @@ def _sine_comparisons(reports, p_spec, p_fit):
             continue
         f = np.array([pt.frequency for pt in pts])
         amp = float(np.median([pt.input_amplitude for pt in pts]))
-        lags = []
-        for p in (p_spec, p_fit):
-            run = simulate_sine(p, f, amplitude=amp, dt=SINE_DT, record=False) if p else None
-            lags.append(np.atleast_1d(run.phase_lag) if run else None)
+        # the spec's and the identified gear in one batch (parameter set x frequency)
+        sets = [p_spec] + ([p_fit] if p_fit is not None else [])
+        tb = np.array([[float(p.tau_b)] for p in sets])
+        ep = np.array([[float(p.eta_p)] for p in sets])
+        run = simulate_sine(p_spec.replace(tau_b=tb, eta_p=ep), f[None, :], amplitude=amp, dt=SINE_DT, record=False)
+        lag = np.asarray(run.phase_lag).reshape(len(sets), f.size)
+        lags = [lag[0], lag[1] if p_fit is not None else None]
         for j, pt in enumerate(pts):
             out.append(
                 Comparison(
@@ -275,11 +318,17 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
     p_fit = None
     if records:
         fit = identify.fit_gear_loss_model(p_spec, records)
-        p_fit = p_spec.replace(tau_b=fit.values["tau_b"], eta_p=fit.values["eta_p"])
         src = ", ".join(r.label for r in records)
-        method = f"transient model fitted to {len(records)} recorded step(s), RMS {fit.rms:.3g} N*m"
-        values.append(Identified("tau_b", fit.values["tau_b"], fit.se["tau_b"], "N*m", g.loss_constant, method, src))
-        values.append(Identified("eta_p", fit.values["eta_p"], fit.se["eta_p"], "-", g.eta_p, method, src))
+        if fit.ok:
+            p_fit = p_spec.replace(tau_b=fit.values["tau_b"], eta_p=fit.values["eta_p"])
+            method = f"transient model fitted to {len(records)} recorded step(s), RMS {fit.rms:.3g} N*m"
+            values.append(
+                Identified("tau_b", fit.values["tau_b"], fit.se["tau_b"], "N*m", g.loss_constant, method, src)
+            )
+            values.append(Identified("eta_p", fit.values["eta_p"], fit.se["eta_p"], "-", g.eta_p, method, src))
+        else:
+            notes.append(f"tau_b and eta_p not identified from {src}: {fit.reason}")
+            fit = None
 
     # motor constants where a step records voltage, current and angle
     for tr in bench.traces:
@@ -309,6 +358,8 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
         )
 
     comparisons: list[Comparison] = []
+    if records and fit is None and max(float(r.t[-1] - r.t_step) for r in records) > identify.MODEL_SPAN:
+        records = []  # too long to run the model through: no comparison either
     if records:
         traces_by_file = {t.file: t for t in bench.traces}
         reports_by_file = {r.file: r for r in bench.reports}
@@ -329,7 +380,7 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
                         detail="model: the spec's total stiffness",
                     )
                 )
-    if not values and not comparisons:
+    if not values and not comparisons and not notes:
         return None
     return IdentificationReport(actuator, tuple(values), tuple(comparisons), tuple(notes))
 
@@ -338,7 +389,13 @@ def identify_all(cfg, bench) -> tuple[IdentificationReport, ...]:
     """:func:`identify_actuator` for every actuator that has bench data."""
     out = []
     for actuator in sorted({m.actuator for m in bench.measurements} | {t.actuator for t in bench.traces}):
-        rep = identify_actuator(cfg, actuator, bench)
+        try:
+            with np.errstate(all="ignore"):
+                rep = identify_actuator(cfg, actuator, bench)
+        except (np.linalg.LinAlgError, FloatingPointError, OverflowError, ZeroDivisionError, ValueError) as exc:
+            # information only: a numerical failure is reported, it never replaces the verdict
+            why = f"identification failed ({type(exc).__name__}: {exc})"[:300]
+            rep = IdentificationReport(actuator, (), (), (why,))
         if rep is not None:
             out.append(rep)
     return tuple(out)

@@ -14,6 +14,7 @@ from asc_sizing.constants import G0
 from asc_sizing.drive.spec import DriveSpec
 from asc_sizing.model.spec import SimulationSpec
 from asc_sizing.motor.spec import MotorDesignSpec
+from asc_sizing.spec.bench_profile import BenchProfileSpec
 from asc_sizing.spec.quantity import Q
 
 
@@ -354,7 +355,11 @@ class Config(_Model):
                 if 1.0 + coef * (T - t.reference) <= 0:
                     raise ValueError(f"the {name} would not stay positive at {T:g} degC with {coef:g} /K")
         return self
+
     drive: DriveSpec | None = None
+    bench_profile: BenchProfileSpec | None = Field(
+        None, description="channel map of the rig's bench exports (docs/bench-data.md); --profile overrides it"
+    )
 
     def actuator(self, axle: str) -> ActuatorSpec:
         return self.actuators.front if axle == "front" else self.actuators.rear
