@@ -13,10 +13,17 @@ os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
 import typer  # noqa: E402
 
 from asc_sizing import __version__
+from asc_sizing.cli._runtime import AscGroup
+
+EXIT_CODES_HELP = (
+    "Exit codes: 0 pass, 1 fail (a failing verdict), 2 bad input or usage, 3 internal error (a bug; please report)."
+)
 
 app = typer.Typer(
     name="asc",
-    help="Size electric active stabilizer actuators, check bench data against the sheet, gate spec changes.",
+    cls=AscGroup,
+    help="Size electric active stabilizer actuators, check bench data against the sheet, gate spec changes.\n\n"
+    + EXIT_CODES_HELP,
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
@@ -35,8 +42,11 @@ def _root(
     version: bool = typer.Option(
         False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
     ),
+    debug: bool = typer.Option(
+        False, "--debug", help="Show the traceback of an internal error (exit 3); also ASC_DEBUG=1."
+    ),
 ) -> None:
-    """Electric active stabilizer actuator sizing (exit 0 pass, 1 fail, 2 bad input or usage)."""
+    """Electric active stabilizer actuator sizing (exit 0 pass, 1 fail, 2 bad input or usage, 3 internal error)."""
 
 
 # command modules, in help order; each defines its command with ``@app.command``

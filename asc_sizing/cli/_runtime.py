@@ -1,0 +1,129 @@
+"""What every command runs inside: the exit-code contract and a usable output stream.
+
+* Any exception that is not bad input, a usage error or an ordinary exit is a bug. It exits 3
+  with ``internal error, please report`` (the traceback only under ``--debug`` or with
+  ``ASC_DEBUG=1``), so a bug can never read as a failing verdict (exit 1) in CI.
+* On a stdout or stderr whose encoding cannot hold the sheet's symbols (``PYTHONIOENCODING=ascii``,
+  ``LC_ALL=C`` without locale coercion) the symbols are written in ASCII (``±`` as ``+/-``,
+  ``≥`` as ``>=``...) instead of raising ``UnicodeEncodeError``.
+"""
+
+from __future__ import annotations
+
+import codecs
+import os
+import sys
+import traceback
+
+import typer
+from typer.core import TyperGroup
+
+EXIT_INTERNAL = 3
+DEBUG_ENV = "ASC_DEBUG"
+
+# exceptions that carry their own exit code (typer/click's parse errors, Exit, Abort)
+_PASS_THROUGH: tuple[type[BaseException], ...] = (typer.Exit, typer.Abort, KeyboardInterrupt)
+if hasattr(typer, "TyperException"):
+    _PASS_THROUGH += (typer.TyperException,)
+try:  # older typer releases use click itself
+    import click
+
+    _PASS_THROUGH += (click.exceptions.ClickException, click.exceptions.Exit, click.exceptions.Abort)
+except ImportError:
+    pass
+
+# ASCII spellings of the non-ASCII symbols the tool prints
+ASCII_FALLBACK = {
+    "±": "+/-",
+    "≥": ">=",
+    "≤": "<=",
+    "→": "->",
+    "—": "--",
+    "–": "-",
+    "·": "*",
+    "°": "deg",
+    "²": "^2",
+    "³": "^3",
+    "¹": "^1",
+    "⁻": "^-",
+    "µ": "u",
+    "μ": "u",
+    "Ω": "ohm",
+    "φ": "phi",
+    "β": "beta",
+    "η": "eta",
+    "τ": "tau",
+    "γ": "gamma",
+    "α": "alpha",
+    "ω": "omega",
+    "✅": "[ok]",
+    "✗": "x",
+    "❌": "[x]",
+    "⚠": "[!]",
+    "⚑": "[!]",
+    "\ufe0f": "",
+    "…": "...",
+    "─": "-",
+    "━": "-",
+    "│": "|",
+    "┃": "|",
+}
+ERRORS_HANDLER = "asc-ascii"
+
+
+def _ascii_replace(exc: UnicodeError) -> tuple[str, int]:
+    if not isinstance(exc, UnicodeEncodeError):
+        raise exc
+    bad = exc.object[exc.start : exc.end]
+    return "".join(ASCII_FALLBACK.get(c, "?") for c in bad), exc.end
+
+
+codecs.register_error(ERRORS_HANDLER, _ascii_replace)
+
+
+def _is_unicode(encoding: str | None) -> bool:
+    return bool(encoding) and codecs.lookup(encoding).name.startswith("utf")
+
+
+def ascii_safe_streams() -> None:
+    """Make ``sys.stdout``/``sys.stderr`` write unencodable symbols in ASCII instead of failing."""
+    for stream in (sys.stdout, sys.stderr):
+        encoding = getattr(stream, "encoding", None)
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is None or encoding is None:
+            continue
+        try:
+            if not _is_unicode(encoding):
+                reconfigure(errors=ERRORS_HANDLER)
+        except (LookupError, ValueError, OSError):
+            pass
+
+
+def internal_error(exc: BaseException, debug: bool) -> typer.Exit:
+    """Report a bug on stderr; the caller raises the returned ``Exit(3)``."""
+    if debug:
+        traceback.print_exception(type(exc), exc, exc.__traceback__, file=sys.stderr)
+    text = str(exc).strip().splitlines()
+    detail = f"{type(exc).__name__}: {text[0][:300]}" if text else type(exc).__name__
+    hint = "" if debug else " (run `asc --debug ...` for the traceback)"
+    typer.echo(f"error: internal error, please report: {detail}{hint}", err=True)
+    return typer.Exit(EXIT_INTERNAL)
+
+
+def debug_requested(ctx) -> bool:
+    return bool(ctx.params.get("debug")) or os.environ.get(DEBUG_ENV, "") not in ("", "0")
+
+
+class AscGroup(TyperGroup):
+    """The ``asc`` command group: every command runs under the exit-code contract."""
+
+    def invoke(self, ctx):
+        ascii_safe_streams()
+        try:
+            return super().invoke(ctx)
+        except _PASS_THROUGH:
+            raise
+        except BrokenPipeError:
+            raise  # the reader went away (``asc size | head``): typer handles it
+        except Exception as exc:  # noqa: BLE001 - the point: no bug reads as a verdict
+            raise internal_error(exc, debug_requested(ctx)) from None
