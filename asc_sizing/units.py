@@ -74,6 +74,7 @@ _PREFIX = {
     "μ": 1e-6,
     "n": 1e-9,
 }
+MAX_EXPONENT = 12  # a unit's exponent; km^999 would overflow the factor
 _SUPERSCRIPT = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
 
 
@@ -109,7 +110,7 @@ def _lookup(name: str) -> Unit:
     raise UnitError(f"unknown unit {name!r}")
 
 
-_TOKEN = re.compile(r"\s*(?:(\*\*|\^)|([*·/()])|([A-Za-zΩµμ°%][A-Za-z0-9Ωµμ_]*)|(-?\d+))")
+_TOKEN = re.compile(r"\s*(?:(\*\*|\^)|([*·/()])|([A-Za-zΩµμ°%][A-Za-z0-9Ωµμ_]*)|(-?[0-9]+))")
 
 
 def _tokenize(text: str) -> list[str]:
@@ -177,6 +178,8 @@ class _Parser:
             exp = self.take()
             if not exp.lstrip("-").isdigit():
                 raise UnitError(f"exponent must be a whole number in {self.text!r}")
+            if abs(int(exp)) > MAX_EXPONENT:
+                raise UnitError(f"exponent {exp} is out of range (at most {MAX_EXPONENT}) in {self.text!r}")
             u = u ** int(exp)
         return u
 
@@ -194,15 +197,24 @@ def parse_unit(text: str) -> Unit:
     return u
 
 
-_NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$", re.S)
+# plain ASCII decimals only: ``\d`` would also take Arabic-Indic and other Unicode digits
+_NUMBER = re.compile(r"^\s*([-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)\s*(.*?)\s*$", re.S)
 
 
 def parse_quantity(text: str) -> tuple[float, Unit | None]:
     """Split ``"1762 kg"`` into (1762.0, Unit(kg)); a bare number gives (value, None)."""
     m = _NUMBER.match(text)
     if not m:
-        raise UnitError(f"expected a number followed by a unit, got {text!r}")
-    return float(m.group(1)), (parse_unit(m.group(2)) if m.group(2) else None)
+        raise UnitError(f"expected a number (plain digits 0-9) followed by a unit, got {_short(text)!r}")
+    number = float(m.group(1))
+    if not math.isfinite(number):
+        raise UnitError(f"{_short(m.group(1))} is too large (the largest number is about 1.8e308)")
+    return number, (parse_unit(m.group(2)) if m.group(2) else None)
+
+
+def _short(text: str, limit: int = 60) -> str:
+    """``text`` cut to ``limit`` characters for a message (a 400-digit number is not echoed)."""
+    return text if len(text) <= limit else f"{text[: limit - 20]}...({len(text)} characters)"
 
 
 def to_si(value: object, unit: str) -> float:
@@ -215,12 +227,12 @@ def to_si(value: object, unit: str) -> float:
     if isinstance(value, bool):
         raise UnitError(f"expected a number or a quantity in {unit}, got a boolean")
     if isinstance(value, (int, float)):
-        return float(value) * expected.factor
+        return _finite(_as_float(value) * expected.factor, value, unit)
     if not isinstance(value, str):
         raise UnitError(f"expected a number or a quantity string in {unit}, got {type(value).__name__}")
     number, got = parse_quantity(value)
     if got is None:  # a bare number inside a string: read it in the field's documented unit
-        return number * expected.factor
+        return _finite(number * expected.factor, value, unit)
     if got.dim != expected.dim:
         hint = ""
         if got.dim[0] == 1 and expected.dim[:2] == (0, 1) and re.search(r"(?<![A-Za-z])g(?![A-Za-z0-9])", value):
@@ -229,7 +241,25 @@ def to_si(value: object, unit: str) -> float:
             f"{value!r} has dimension {describe(got.dim)}, expected {describe(expected.dim)} "
             f"(a quantity in {unit}){hint}"
         )
-    return number * got.factor
+    return _finite(number * got.factor, value, unit)
+
+
+def _as_float(value: int | float) -> float:
+    try:
+        return float(value)
+    except OverflowError:
+        digits = int(abs(value).bit_length() * math.log10(2)) + 1
+        raise UnitError(f"a number of about {digits} digits is too large (the largest is about 1.8e308)") from None
+
+
+def _finite(si: float, given: object, unit: str) -> float:
+    """``si`` when finite; ``.inf``, ``.nan`` or a value that overflows on conversion (``1e308
+    kN*m``) is an error."""
+    if math.isfinite(si):
+        return si
+    if isinstance(given, float) and not math.isfinite(given):
+        raise UnitError(f"{given} is not a finite number")
+    raise UnitError(f"{_short(str(given))} is too large: it overflows once converted to {unit}")
 
 
 _DIM_NAMES = ("kg", "m", "s", "A", "rad")

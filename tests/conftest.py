@@ -109,3 +109,21 @@ def write_config(tmp_path, reference_text) -> Callable[..., WrittenConfig]:
         return WrittenConfig(path, body)
 
     return write
+
+
+def assert_input_error(res, path, *, line=None, field=None, message=None, count=1):
+    """Exit 2, nothing on stdout, ``count`` error lines; the first names file, line, field, message."""
+    assert res.exit_code == 2, res.output
+    assert "Traceback" not in res.output
+    assert res.stdout == ""
+    errors = res.error_lines()
+    assert len(errors) == count, res.stderr
+    first = errors[0]
+    assert f"error: {path}" in first
+    if line is not None:
+        assert f"{path}:{line}:" in first, f"expected line {line} in {first!r}"
+    if field is not None:
+        assert f": {field}: " in first, f"expected field {field!r} in {first!r}"
+    if message is not None:
+        assert message in first, f"expected {message!r} in {first!r}"
+    return first

@@ -9,28 +9,11 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import assert_input_error
 
 from asc_sizing.spec.loader import MAX_NODES, InputError, Problem, load_config
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def assert_input_error(res, path, *, line=None, field=None, message=None, count=1):
-    """Exit 2, nothing on stdout, ``count`` error lines; the first names file, line, field, message."""
-    assert res.exit_code == 2, res.output
-    assert "Traceback" not in res.output
-    assert res.stdout == ""
-    errors = res.error_lines()
-    assert len(errors) == count, res.stderr
-    first = errors[0]
-    assert f"error: {path}" in first
-    if line is not None:
-        assert f"{path}:{line}:" in first, f"expected line {line} in {first!r}"
-    if field is not None:
-        assert f": {field}: " in first, f"expected field {field!r} in {first!r}"
-    if message is not None:
-        assert message in first, f"expected {message!r} in {first!r}"
-    return first
 
 
 # (id, substitutions, regex?, field path, text on the line the message must point at, message)

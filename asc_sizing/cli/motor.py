@@ -41,8 +41,10 @@ def motor(
 ) -> None:
     """Size the N_s = 1.5 P motor candidates, select the smallest core that fits, and study magnet
     arc against cogging torque (exit 0 a candidate fits, 1 none fits, 2 bad input)."""
-    if poles is not None and (poles < 4 or poles % 2):
-        usage_error(f"--poles must be an even number >= 4, got {poles}")
+    from asc_sizing.motor.spec import MAX_POLES
+
+    if poles is not None and (poles < 4 or poles % 2 or poles > MAX_POLES):
+        usage_error(f"--poles must be an even number from 4 to {MAX_POLES}, got {poles}")
     if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
         usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
     from asc_sizing.engine.sheet import build_sheet

@@ -14,7 +14,7 @@ from asc_sizing.spec.quantity import Q
 class SimulationSpec(BaseModel):
     """Settings of the bench scenarios (``asc simulate`` and the model checks of ``asc size``)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     step_dt: Q("s", "integration step of the voltage-step scenario (Fig. 15)", gt=0, le=0.05) = 0.002
     step_duration: (

@@ -269,6 +269,9 @@ def arc_condition_roots(geom: CoggingGeometry, lo: float, hi: float, n_scan: int
     return roots
 
 
+GOLDEN_MAX_STEPS = 200
+
+
 def optimal_magnet_arc(geom: CoggingGeometry, lo: float, hi: float, n_scan: int = 181) -> tuple[float, float]:
     """Arc ratio in ``[lo, hi]`` of least peak cogging torque: scan, then golden-section search.
 
@@ -283,7 +286,11 @@ def optimal_magnet_arc(geom: CoggingGeometry, lo: float, hi: float, n_scan: int 
     r = (math.sqrt(5.0) - 1.0) / 2.0
     c, d = x1 - r * (x1 - x0), x0 + r * (x1 - x0)
     fc, fd = peak_cogging_torque(c, geom), peak_cogging_torque(d, geom)
-    while x1 - x0 > 1e-9:
+    # the bracket shrinks by 0.618 a step: 1 -> 1e-9 takes 44 steps; the cap guards a NaN or
+    # infinite bracket
+    for _ in range(GOLDEN_MAX_STEPS):
+        if not x1 - x0 > 1e-9:
+            break
         if fc < fd:
             x1, d, fd = d, c, fc
             c = x1 - r * (x1 - x0)

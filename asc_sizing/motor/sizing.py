@@ -134,6 +134,9 @@ def fundamental_airgap_flux_density(B_r, mu_r, alpha_p, p, N_s, R_g, g, h_m, b_0
     return field.MU_0 * M_1 * field._gap_factor(k, c, R_s / R_m)
 
 
+MAX_DOUBLINGS = 1100
+
+
 def magnet_thickness(B_g1, B_r, mu_r, alpha_p, p, N_s, R_g, g, b_0):
     """Magnet thickness that gives the air-gap flux density ``B_g1`` (root of
     :func:`fundamental_airgap_flux_density`). More poles leak more flux between magnets and need
@@ -160,14 +163,16 @@ def magnet_thickness(B_g1, B_r, mu_r, alpha_p, p, N_s, R_g, g, b_0):
     f_lo = f(lo)
     if f_lo >= 0.0:
         return lo
-    while True:
+    # from 1e-3 g to half the magnet radius: 2**DOUBLINGS covers any R_m / g below 1e300
+    for _ in range(MAX_DOUBLINGS):
         hi = 2.0 * lo
-        if hi > 0.5 * R_m:
+        if not hi <= 0.5 * R_m:
             return math.nan
         f_hi = f(hi)
         if f_hi >= 0.0:
             return _illinois(f, lo, hi, f_lo, f_hi, xtol=1e-10 * R_m)
         lo, f_lo = hi, f_hi
+    return math.nan
 
 
 def _illinois(f, a, b, fa, fb, xtol):
@@ -395,6 +400,11 @@ def size_candidate(P: int, d: MotorDesignSpec, tau_m: float, D_max: float) -> Mo
         "electrical_frequency": winding.electrical_frequency(p, d.design_speed),
     }
 
+    if not D_torque < D_max:
+        # the bore alone is wider than the housing may be: no magnet design can make it fit
+        return _infeasible(
+            common, f"the torque needs an air-gap diameter of {D_torque:.4g} m, above the {D_max:.4g} m limit", D_torque
+        )
     D_g = D_torque
     for _ in range(60):
         R_g = 0.5 * D_g

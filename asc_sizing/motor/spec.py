@@ -20,12 +20,15 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 from asc_sizing.spec.quantity import Q
 
 RPM = 2.0 * math.pi / 60.0  # [rad/s] per rev/min
+# most magnet poles a candidate may have: 200 poles leave a pole pitch of about 1.5 mm on a
+# 100 mm bore, far beyond any actuator motor; the field model overflows for thousands
+MAX_POLES = 200
 
 
 class MotorDesignSpec(BaseModel):
     """Assumptions of the analytic motor sizing, slot/pole selection and magnet-arc study."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     # -- torque production
     stack_length: Q(
@@ -144,15 +147,17 @@ class MotorDesignSpec(BaseModel):
         default=(4, 6, 8, 10, 12, 14, 16),
         min_length=1,
         description="magnet pole counts 2p of the candidates, even and at least 4; each gets N_s = 1.5 x 2p slots "
-        "(6/4, 9/6, 12/8, ...) [-]; default 4, 6, 8, 10, 12, 14, 16",
+        "(6/4, 9/6, 12/8, ...), at most 200 [-]; default 4, 6, 8, 10, 12, 14, 16",
     )
 
     @field_validator("candidate_poles")
     @classmethod
     def _poles(cls, v: tuple[int, ...]) -> tuple[int, ...]:
         for P in v:
-            if P < 4 or P % 2:
-                raise ValueError(f"every pole count must be an even number >= 4 (N_s = 1.5 x poles), got {P}")
+            if P < 4 or P % 2 or P > MAX_POLES:
+                raise ValueError(
+                    f"every pole count must be an even number from 4 to {MAX_POLES} (N_s = 1.5 x poles), got {P}"
+                )
         if len(set(v)) != len(v):
             raise ValueError("pole counts must not repeat")
         return tuple(sorted(v))

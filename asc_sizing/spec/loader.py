@@ -3,6 +3,7 @@ plain messages that name file, line, field path and what was expected."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -11,6 +12,7 @@ import yaml
 
 MAX_NODES = 100_000  # expanded size limit: an alias bomb fails fast instead of eating memory
 MAX_BYTES = 5_000_000
+MAX_DEPTH = 50  # nesting levels; a spec needs five
 
 
 @dataclass(frozen=True)
@@ -44,46 +46,68 @@ class InputError(Exception):
 Positions = dict[tuple, tuple[int, int]]  # field path -> (line, column), 1-based
 
 
-def _build(node: yaml.Node, path: tuple, pos: Positions, budget: list[int], file: str) -> Any:
+def _at(node: yaml.Node, file: str, path: tuple, message: str) -> InputError:
+    """An :class:`InputError` at ``node``'s position."""
+    mark = node.start_mark
+    return InputError([Problem(file, mark.line + 1, mark.column + 1, ".".join(map(str, path)), message)])
+
+
+_NUMBER_TAGS = {"tag:yaml.org,2002:int", "tag:yaml.org,2002:float"}
+# plain scalars YAML 1.1 reads as numbers most readers would not expect: sexagesimal ``1:20``
+# (= 80) and a leading-zero octal ``0200`` (= 128)
+_YAML11_NUMBER = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?|0[0-7_]*[1-7][0-7_]*)$")
+_KIND = {yaml.SequenceNode: "a list", yaml.MappingNode: "a mapping", yaml.ScalarNode: "a value"}
+
+
+def _scalar(node: yaml.ScalarNode, file: str, path: tuple) -> Any:
+    """The Python value of a scalar; an explicit tag that does not fit (``!!float 1762 kg``,
+    ``!!int 2.5``) or a number too long to read is an :class:`InputError` at the node."""
+    if not node.style and node.tag in _NUMBER_TAGS and _YAML11_NUMBER.match(node.value):
+        raise _at(
+            node,
+            file,
+            path,
+            f"{node.value!r} is a base-60 or octal number in YAML 1.1 (it would read as "
+            f"{_SCALARS.construct_object(node)}); quote it or write a plain decimal number",
+        )
+    try:
+        return _SCALARS.construct_object(node)
+    except (ValueError, OverflowError, TypeError, yaml.constructor.ConstructorError):
+        tag = node.tag.removeprefix(_YAML_TAG)
+        value = node.value if len(node.value) <= 60 else f"{node.value[:40]}...({len(node.value)} characters)"
+        raise _at(node, file, path, f"cannot read {value!r} as {tag}") from None
+
+
+def _build(
+    node: yaml.Node, path: tuple, pos: Positions, budget: list[int], file: str, open_nodes: frozenset = frozenset()
+) -> Any:
     budget[0] -= 1
     if budget[0] < 0:
-        mark = node.start_mark
-        raise InputError(
-            [
-                Problem(
-                    file,
-                    mark.line + 1,
-                    mark.column + 1,
-                    "",
-                    f"document expands to more than {MAX_NODES} nodes (alias bomb?)",
-                )
-            ]
-        )
+        raise _at(node, file, (), f"document expands to more than {MAX_NODES} nodes (alias bomb?)")
+    if id(node) in open_nodes:
+        raise _at(node, file, path, "recursive alias: the node contains itself")
+    if len(path) > MAX_DEPTH:
+        raise _at(node, file, (), f"nested deeper than {MAX_DEPTH} levels")
     pos.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
     if node.tag not in _PLAIN_TAGS.get(type(node), ()):
         # a tag such as !!python/object/apply on a list or mapping must not pass as plain data
-        mark = node.start_mark
-        raise InputError(
-            [
-                Problem(
-                    file,
-                    mark.line + 1,
-                    mark.column + 1,
-                    ".".join(map(str, path)),
-                    f"YAML tag {node.tag!r} is not allowed; a spec holds plain numbers, strings, lists and mappings",
-                )
-            ]
+        raise _at(
+            node,
+            file,
+            path,
+            f"YAML tag {node.tag!r} is not allowed; a spec holds plain numbers, strings, lists and mappings",
         )
     if isinstance(node, yaml.ScalarNode):
-        return _SCALARS.construct_object(node)
+        return _scalar(node, file, path)
+    inner = open_nodes | {id(node)}
     if isinstance(node, yaml.SequenceNode):
-        return [_build(child, (*path, i), pos, budget, file) for i, child in enumerate(node.value)]
+        return [_build(child, (*path, i), pos, budget, file, inner) for i, child in enumerate(node.value)]
     if isinstance(node, yaml.MappingNode):
         out: dict[Any, Any] = {}
         from_merge: set = set()  # keys a merge (<<) supplied; an explicit key may override them once
         for key_node, value_node in node.value:
             if key_node.tag == "tag:yaml.org,2002:merge":
-                merged = _build(value_node, path, pos, budget, file)
+                merged = _build(value_node, path, pos, budget, file, inner)
                 for m in merged if isinstance(merged, list) else [merged]:
                     if isinstance(m, dict):
                         for k, v in m.items():
@@ -91,16 +115,15 @@ def _build(node: yaml.Node, path: tuple, pos: Positions, budget: list[int], file
                                 out[k] = v
                                 from_merge.add(k)
                 continue
-            key = _SCALARS.construct_object(key_node) if isinstance(key_node, yaml.ScalarNode) else str(key_node)
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise _at(key_node, file, path, f"a key must be a plain name, got {_KIND[type(key_node)]}")
+            key = _scalar(key_node, file, path)
             if key in from_merge:
                 from_merge.discard(key)
             elif key in out:
-                mark = key_node.start_mark
-                raise InputError(
-                    [Problem(file, mark.line + 1, mark.column + 1, ".".join(map(str, (*path, key))), "duplicate key")]
-                )
+                raise _at(key_node, file, (*path, key), "duplicate key")
             pos[(*path, key)] = (key_node.start_mark.line + 1, key_node.start_mark.column + 1)
-            out[key] = _build(value_node, (*path, key), pos, budget, file)
+            out[key] = _build(value_node, (*path, key), pos, budget, file, inner)
         return out
     raise InputError([Problem(file, None, None, "", "unsupported YAML node")])
 
@@ -121,6 +144,12 @@ _PLAIN_TAGS = {
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
+def line_column(text: str, index: int) -> tuple[int, int]:
+    """1-based line and column of character ``index`` of ``text``."""
+    line_start = text.rfind("\n", 0, index) + 1
+    return text.count("\n", 0, index) + 1, index - line_start + 1
+
+
 def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
     """Parse YAML text into plain Python data plus the position of every field path.
 
@@ -137,8 +166,14 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
         line = mark.line + 1 if mark else None
         col = mark.column + 1 if mark else None
         raise InputError([Problem(file, line, col, "", msg)]) from None
+    except yaml.reader.ReaderError as exc:  # a control character: it has a position, not a mark
+        line, col = line_column(text, exc.position)
+        code = ord(exc.character) if isinstance(exc.character, str) else int(exc.character)
+        raise InputError([Problem(file, line, col, "", f"invalid YAML: character U+{code:04X} is not allowed")]) from None
     except yaml.YAMLError as exc:
         raise InputError([Problem(file, None, None, "", f"invalid YAML: {exc}")]) from None
+    except RecursionError:
+        raise InputError([Problem(file, None, None, "", "invalid YAML: nested too deeply")]) from None
     if node is None:
         raise InputError(
             [Problem(file, 1, 1, "", "the file is empty; expected a mapping with vehicle, targets, actuators")]
@@ -209,7 +244,12 @@ def _describe_error(err: dict) -> str:
         msg = msg[len("Value error, ") :]
     got = err.get("input")
     if kind not in ("model_type", "dict_type") and not isinstance(got, (dict, list)) and repr(got) not in msg:
-        msg += f" (got {got!r})"
+        long_int = isinstance(got, int) and got.bit_length() > 200  # not echoed digit by digit
+        shown = "" if long_int else repr(got)
+        if len(shown) > 80:
+            shown = shown[:60] + f"... ({len(shown)} characters)"
+        if shown:
+            msg += f" (got {shown})"
     return msg
 
 

@@ -18,7 +18,7 @@ G0 = 9.80665  # standard gravity [m/s^2]
 
 
 class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 def _empty_list() -> list:
@@ -166,7 +166,7 @@ class MotorSpec(_Model):
     inertia: Q("kg*m^2", "J: rotor moment of inertia", gt=0)
     torque_constant: Q("N*m/A", "K_t: torque constant", gt=0)
     emf_constant: Q("V*s/rad", "K_e: back-EMF constant; default K_t (equal in SI)", gt=0) | None = None
-    pole_pairs: int = Field(gt=0, description="p: number of pole pairs [-]")
+    pole_pairs: int = Field(gt=0, le=100, description="p: number of pole pairs, at most 100 [-]")
     cogging_torque: Q("N*m", "peak cogging torque", ge=0) = 0.0
     inductance: Q("H", "L: winding self-inductance; not given by the paper, the default is an assumed value", gt=0) = (
         1.0e-4
