@@ -169,7 +169,9 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
     except yaml.reader.ReaderError as exc:  # a control character: it has a position, not a mark
         line, col = line_column(text, exc.position)
         code = ord(exc.character) if isinstance(exc.character, str) else int(exc.character)
-        raise InputError([Problem(file, line, col, "", f"invalid YAML: character U+{code:04X} is not allowed")]) from None
+        raise InputError(
+            [Problem(file, line, col, "", f"invalid YAML: character U+{code:04X} is not allowed")]
+        ) from None
     except yaml.YAMLError as exc:
         raise InputError([Problem(file, None, None, "", f"invalid YAML: {exc}")]) from None
     except RecursionError:
