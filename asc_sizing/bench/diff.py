@@ -1,8 +1,9 @@
 """``asc diff``: what a spec change does to the requirement sheet, and whether the recorded
 bench evidence still covers it (the CI gate on changes to ``configs/``).
 
-BASE and NEW are spec files or ``REV:path`` read through ``git show`` (``path`` as git reads it:
-from the top of the repository, or ``./path`` from the current directory).
+BASE and NEW are spec files or ``REV:path`` read through git (``path`` from the top of the
+repository, or ``./path`` from the current directory; it must stay inside the repository, and
+the blob obeys the same size limit as a file).
 
 The gate fails when the new spec fails its own checks, or when a *tightened* requirement is no
 longer covered by the bench evidence: the evidence fails the new value, or it verified the old
@@ -40,21 +41,88 @@ def is_git_spec(arg: str) -> bool:
     return bool(rev) and bool(path)
 
 
-def git_show(arg: str, cwd: str | Path | None = None) -> bytes:
-    """Contents of ``REV:path`` from git; failures become an :class:`InputError` naming ``arg``."""
+def _git(args: list[str], arg: str, cwd, stdin: bytes | None = None) -> subprocess.CompletedProcess:
+    """Run ``git ARGS`` (no user text in option position: callers pass it after
+    ``--end-of-options``, as a hex object id, or on stdin)."""
     try:
-        proc = subprocess.run(["git", "show", arg], cwd=cwd, capture_output=True, timeout=GIT_TIMEOUT, check=False)
+        return subprocess.run(
+            ["git", *args], cwd=cwd, input=stdin, capture_output=True, timeout=GIT_TIMEOUT, check=False
+        )
     except FileNotFoundError:
         raise InputError(
             [Problem(arg, None, None, "", "cannot run git to read REV:path (is git installed?)")]
         ) from None
     except subprocess.TimeoutExpired:
-        raise InputError([Problem(arg, None, None, "", f"git show took longer than {GIT_TIMEOUT:g} s")]) from None
+        raise InputError([Problem(arg, None, None, "", f"git took longer than {GIT_TIMEOUT:g} s")]) from None
+
+
+def _git_failure(arg: str, proc: subprocess.CompletedProcess, what: str) -> InputError:
+    lines = proc.stderr.decode("utf-8", "replace").strip().splitlines()
+    why = lines[-1].removeprefix("fatal: ") if lines else what
+    return InputError([Problem(arg, None, None, "", f"git cannot read it: {why}")])
+
+
+def repository_path(path: str, prefix: str) -> str | None:
+    """``path`` of ``REV:path`` relative to the top of the repository, or ``None`` when it leaves
+    the repository. ``./x`` and ``../x`` are taken from the current directory (git's ``prefix``),
+    any other path from the top; an absolute path is refused."""
+    if path.startswith("/") or "\n" in path or "\0" in path:
+        return None
+    if path == "." or path.startswith(("./", "../")) or path == "..":
+        path = prefix + path
+    parts: list[str] = []
+    for part in path.split("/"):
+        if part in ("", "."):
+            continue
+        if part == "..":
+            if not parts:
+                return None
+            parts.pop()
+        else:
+            parts.append(part)
+    return "/".join(parts) or None
+
+
+def git_show(arg: str, cwd: str | Path | None = None, limit: int | None = None) -> bytes:
+    """Contents of ``REV:path`` from git; failures become an :class:`InputError` naming ``arg``.
+
+    No part of ``arg`` reaches git in option position: the revision is checked with ``git
+    rev-parse --verify --end-of-options REV^{commit}``, the path must stay inside the repository,
+    and the blob is read by object id after its size is checked against the same limit as a
+    file's.
+    """
+    from asc_sizing.spec.loader import MAX_BYTES
+
+    limit = MAX_BYTES if limit is None else limit
+    rev, path = arg.split(":", 1)
+    if rev.startswith("-"):
+        raise InputError([Problem(arg, None, None, "", f"revision {rev!r} must not start with '-'")])
+    proc = _git(["rev-parse", "--verify", "--quiet", "--end-of-options", rev + "^{commit}"], arg, cwd)
     if proc.returncode != 0:
-        lines = proc.stderr.decode("utf-8", "replace").strip().splitlines()
-        why = lines[-1].removeprefix("fatal: ") if lines else f"git show exited {proc.returncode}"
-        raise InputError([Problem(arg, None, None, "", f"git cannot read it: {why}")])
-    return proc.stdout
+        inside = _git(["rev-parse", "--show-prefix"], arg, cwd)
+        if inside.returncode != 0:
+            raise _git_failure(arg, inside, "not in a git repository")
+        raise InputError([Problem(arg, None, None, "", f"git cannot read it: {rev!r} is not a commit")])
+    commit = proc.stdout.decode("ascii", "replace").strip()
+    prefix = _git(["rev-parse", "--show-prefix"], arg, cwd).stdout.decode("utf-8", "replace").strip()
+    rel = repository_path(path, prefix)
+    if rel is None:
+        raise InputError(
+            [Problem(arg, None, None, "", f"path {path!r} must lie inside the repository (relative, no leading '/')")]
+        )
+    check = _git(["cat-file", "--batch-check"], arg, cwd, stdin=f"{commit}:{rel}\n".encode())
+    fields = check.stdout.decode("utf-8", "replace").split()
+    if check.returncode != 0 or len(fields) != 3:
+        raise InputError([Problem(arg, None, None, "", f"git cannot read it: {rel!r} does not exist in {rev}")])
+    oid, kind, size = fields
+    if kind != "blob":
+        raise InputError([Problem(arg, None, None, "", f"git cannot read it: {rel!r} is a {kind}, expected a file")])
+    if int(size) > limit:
+        raise InputError([Problem(arg, None, None, "", f"file is larger than {limit} bytes")])
+    blob = _git(["cat-file", "blob", oid], arg, cwd)
+    if blob.returncode != 0:
+        raise _git_failure(arg, blob, f"git cat-file exited {blob.returncode}")
+    return blob.stdout
 
 
 def load_spec(arg: str, cwd: str | Path | None = None):
