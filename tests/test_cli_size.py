@@ -221,10 +221,12 @@ def test_low_current_limit_fails_torque_at_current_limit(run_cli, write_config):
 
 
 def test_high_limit_lateral_acceleration_fails_the_holding_check(run_cli, write_config):
-    cfg = write_config({"limit_lateral_acceleration: 10 m/s^2": "limit_lateral_acceleration: 20 m/s^2"})
+    cfg = write_config({"limit_lateral_acceleration: 10 m/s^2": "limit_lateral_acceleration: 13 m/s^2"})
     code, doc, _ = size_json(run_cli, cfg.path)
     assert code == 1
-    failed = check(doc, "front", "holding_torque")
+    # 13 m/s^2 is below the 14 m/s^2 at which the reference vehicle would tip over (a higher limit
+    # is refused); the rear actuator's 256 N*m no longer holds the bar there
+    failed = check(doc, "rear", "holding_torque")
     assert failed["passed"] is False and failed["value"] < failed["limit"]
 
 

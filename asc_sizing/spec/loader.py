@@ -255,15 +255,21 @@ def _describe_error(err: dict) -> str:
     return msg
 
 
+def locate(pos: Positions, loc: tuple) -> tuple[int | None, int | None]:
+    """Line and column of field path ``loc``, or of its nearest written parent (a default or a
+    missing field has none of its own)."""
+    probe = loc
+    while probe and probe not in pos:
+        probe = probe[:-1]
+    return pos.get(probe, (None, None))
+
+
 def validation_problems(exc, data: Any, pos: Positions, file: str) -> list[Problem]:
     """Map a pydantic ValidationError onto file positions."""
     problems = []
     for err in exc.errors(include_url=False):
         loc = tuple(err["loc"])
-        probe = loc
-        while probe and probe not in pos:
-            probe = probe[:-1]
-        line, col = pos.get(probe, (None, None))
+        line, col = locate(pos, loc)
         field = ".".join(str(p) for p in loc)
         problems.append(Problem(file, line, col, field, _describe_error(err)))
     # one message per problem, in file order
@@ -303,4 +309,11 @@ def _validate(text: str, raw: bytes, file: str):
         cfg = Config.model_validate(data)
     except ValidationError as exc:
         raise InputError(validation_problems(exc, data, pos, file)) from None
+    from asc_sizing.spec.consistency import refusals
+
+    refused = refusals(cfg)
+    if refused:
+        problems = [Problem(file, *locate(pos, tuple(f.split("."))), f, msg) for f, msg in refused]
+        problems.sort(key=lambda p: (p.line or 0, p.column or 0, p.field))
+        raise InputError(problems)
     return cfg, file, raw

@@ -113,6 +113,7 @@ class TargetSpec(_Model):
     )
     beta_table: list[float] = Field(
         default_factory=_empty_list,
+        min_length=1,
         description="beta values to tabulate torque against lateral acceleration (Fig. 8) [-]",
     )
     normal_use_lateral_acceleration: Q(

@@ -1,0 +1,148 @@
+"""Specs that cannot describe a vehicle: refused with exit 2, naming the field.
+
+The schema checks each value on its own (a unit, a sign, a range). The rules here relate values
+to each other. A spec is *refused* when no vehicle or bench can satisfy it: it contradicts
+itself, or the method would produce a requirement of the wrong sign or a check without meaning.
+A spec that is possible but unusual gets a ``WARN`` check on the sheet instead
+(:mod:`asc_sizing.engine.plausibility`). docs/spec-checks.md states the rule and lists every case.
+"""
+
+from __future__ import annotations
+
+import math
+
+from asc_sizing.spec.models import AXLES, G0, Config
+
+DEG = math.pi / 180.0
+# two statements of one axle's roll stiffness (K_phi and Eq. 2's 2 k_c + 2 k_t) farther apart
+# than this factor cannot both describe the axle
+ROLL_STIFFNESS_FACTOR = 2.0
+NARROW_TRACK = 0.8  # [m] below this the track is blamed for a vehicle that tips over
+
+
+def cg_height(cfg: Config) -> float:
+    """Height of the centre of gravity above ground [m]: the roll axis (a straight line between
+    the two roll centres) at the centre of gravity, plus the roll arm h_s."""
+    v = cfg.vehicle
+    h_axis = v.front.roll_centre_height + (v.rear.roll_centre_height - v.front.roll_centre_height) * v.l_f / (
+        v.l_f + v.l_r
+    )
+    return h_axis + v.roll_arm
+
+
+def tip_over_acceleration(track: float, h_cg: float) -> float:
+    """Lateral acceleration at which the inner wheels of an axle lift off, rigid-body estimate
+    ``a = g0 * d / (2 h_cg)`` [m/s^2] (track ``d`` [m], centre-of-gravity height ``h_cg`` [m])."""
+    return G0 * track / (2.0 * h_cg)
+
+
+def passive_roll_angle(cfg: Config, mu: float) -> float:
+    """Roll angle [rad] of the vehicle at lateral acceleration ``mu`` [m/s^2] with the actuators
+    holding their angle (Eq. 1 with no active moment)."""
+    from asc_sizing.engine.roll import passive_roll_gradient
+
+    v = cfg.vehicle
+    return mu * passive_roll_gradient(v.sprung_mass, v.roll_arm, v.front.roll_stiffness, v.rear.roll_stiffness, G0)
+
+
+def refusals(cfg: Config) -> list[tuple[str, str]]:
+    """``(field path, message)`` for every rule the spec breaks; empty when it is usable."""
+    out: list[tuple[str, str]] = []
+    v, t, s = cfg.vehicle, cfg.targets, cfg.simulation
+
+    # the target roll angle must lie below the passive one, or the actuators have nothing to do and
+    # every torque requirement comes out zero or negative
+    phi_p = passive_roll_angle(cfg, t.roll_angle_at)
+    if t.roll_angle >= phi_p:
+        out.append(
+            (
+                "targets.roll_angle",
+                f"the target roll angle {t.roll_angle / DEG:.4g} deg at {t.roll_angle_at:.4g} m/s^2 is not below "
+                f"the passive roll angle {phi_p / DEG:.4g} deg there (sprung mass, roll arm and roll stiffness): "
+                "the actuators would have no roll moment to supply and every torque requirement would be <= 0",
+            )
+        )
+
+    # the vehicle must stay on its wheels up to its own limit lateral acceleration
+    h_cg = cg_height(cfg)
+    for axle in AXLES:
+        spec = v.axle(axle)
+        a_tip = tip_over_acceleration(spec.track, h_cg)
+        if a_tip < t.limit_lateral_acceleration:
+            # point at the value out of the ordinary: a narrow track, else the largest part of h_cg
+            heights = {
+                "vehicle.front.roll_centre_height": v.front.roll_centre_height,
+                "vehicle.rear.roll_centre_height": v.rear.roll_centre_height,
+                "vehicle.roll_arm": v.roll_arm,
+            }
+            culprit = f"vehicle.{axle}.track" if spec.track < NARROW_TRACK else max(heights, key=heights.get)
+            if any(field == culprit for field, _ in out):
+                continue
+            out.append(
+                (
+                    culprit,
+                    f"with a track of {spec.track:.4g} m and a centre of gravity {h_cg:.4g} m high (roll-centre "
+                    f"heights + roll arm) the inner {axle} wheels lift off at about {a_tip:.3g} m/s^2 "
+                    f"(g0*d/(2 h_cg)), below the limit lateral acceleration "
+                    f"{t.limit_lateral_acceleration:.4g} m/s^2",
+                )
+            )
+        K_parts = 2.0 * spec.coil_roll_rate + 2.0 * spec.torsion_roll_rate
+        ratio = K_parts / spec.roll_stiffness
+        if not 1.0 / ROLL_STIFFNESS_FACTOR <= ratio <= ROLL_STIFFNESS_FACTOR:
+            out.append(
+                (
+                    f"vehicle.{axle}.roll_stiffness",
+                    f"{spec.roll_stiffness:.6g} N*m/rad contradicts Eq. (2): 2 coil_roll_rate + 2 torsion_roll_rate "
+                    f"= {K_parts:.6g} N*m/rad, a factor {max(ratio, 1 / ratio):.3g} apart "
+                    f"(at most {ROLL_STIFFNESS_FACTOR:g} is accepted, with a warning beyond 10 %)",
+                )
+            )
+
+    if t.normal_use_lateral_acceleration > t.limit_lateral_acceleration:
+        out.append(
+            (
+                "targets.normal_use_lateral_acceleration",
+                f"{t.normal_use_lateral_acceleration:.4g} m/s^2 lies above the vehicle's limit lateral acceleration "
+                f"{t.limit_lateral_acceleration:.4g} m/s^2: normal use cannot exceed the limit",
+            )
+        )
+
+    for axle in AXLES:
+        act = cfg.actuator(axle)
+        p = f"actuators.{axle}"
+        if act.circuit.test_voltage > act.circuit.supply_voltage:
+            out.append(
+                (
+                    f"{p}.circuit.test_voltage",
+                    f"{act.circuit.test_voltage:.4g} V is above the supply voltage {act.circuit.supply_voltage:.4g} V: "
+                    "the torque-rate test cannot be run on this supply",
+                )
+            )
+        st = act.stiffness
+        if st.tolerance >= st.total:
+            out.append(
+                (
+                    f"{p}.stiffness.tolerance",
+                    f"{st.tolerance * DEG:.4g} N*m/deg is not smaller than the total stiffness {st.total * DEG:.4g} "
+                    "N*m/deg: the band would admit a zero or negative stiffness",
+                )
+            )
+
+    # a controller sampled at the integration step cannot act above the step's Nyquist frequency
+    steps = (
+        ("simulation.hold_dt", s.hold_dt),
+        ("simulation.sine_steps_per_period", 1.0 / (s.sine_frequency_max * s.sine_steps_per_period)),
+    )
+    for field, dt in steps:
+        nyquist = 0.5 / dt
+        if s.controller_bandwidth >= nyquist:
+            out.append(
+                (
+                    "simulation.controller_bandwidth",
+                    f"{s.controller_bandwidth:.4g} Hz is not below the Nyquist frequency {nyquist:.4g} Hz of the "
+                    f"integration step {dt:.3g} s ({field}): the controller could not act at it",
+                )
+            )
+            break
+    return out
