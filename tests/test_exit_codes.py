@@ -22,9 +22,9 @@ def _boom(*args, **kwargs):
 @pytest.mark.parametrize(
     "target, args",
     [
-        ("asc_sizing.engine.sheet.build_sheet", ["size"]),
-        ("asc_sizing.bench.check.run_check", ["check", "configs/bench/reference-table4.csv"]),
-        ("asc_sizing.bench.diff.run_diff", ["diff", "configs/reference.yaml", "configs/reference.yaml"]),
+        ("asc_sizing.sheet.build.build_sheet", ["size"]),
+        ("asc_sizing.sheet.check.run_check", ["check", "configs/bench/reference-table4.csv"]),
+        ("asc_sizing.sheet.diff.run_diff", ["diff", "configs/reference.yaml", "configs/reference.yaml"]),
         ("asc_sizing.motor.study.motor_study", ["motor"]),
         ("asc_sizing.model.scenarios.simulate_step", ["simulate", "step"]),
     ],
@@ -41,7 +41,7 @@ def test_unexpected_exception_is_exit_3_without_traceback(run_cli, monkeypatch, 
 
 
 def test_debug_shows_the_traceback(run_cli, monkeypatch):
-    monkeypatch.setattr("asc_sizing.engine.sheet.build_sheet", _boom)
+    monkeypatch.setattr("asc_sizing.sheet.build.build_sheet", _boom)
     res = run_cli(["--debug", "size"])
     assert res.exit_code == 3
     assert "Traceback (most recent call last)" in res.stderr
@@ -49,7 +49,7 @@ def test_debug_shows_the_traceback(run_cli, monkeypatch):
 
 
 def test_debug_environment_variable_shows_the_traceback(run_cli, monkeypatch):
-    monkeypatch.setattr("asc_sizing.engine.sheet.build_sheet", _boom)
+    monkeypatch.setattr("asc_sizing.sheet.build.build_sheet", _boom)
     monkeypatch.setenv("ASC_DEBUG", "1")
     res = run_cli(["size"])
     assert res.exit_code == 3 and "Traceback" in res.stderr
@@ -69,7 +69,7 @@ def test_exit_codes_are_in_the_help(run_cli):
 def test_internal_error_of_a_real_process_exits_3(tmp_path):
     # the installed entry point, not only the in-process runner: a bug in a command is exit 3
     code = (
-        "import sys, asc_sizing.engine.sheet as s\n"
+        "import sys, asc_sizing.sheet.build as s\n"
         "def boom(*a, **k):\n    raise RuntimeError('bug')\n"
         "s.build_sheet = boom\n"
         "sys.argv = ['asc', 'size']\n"
