@@ -18,6 +18,8 @@ import traceback
 import typer
 from typer.core import TyperGroup
 
+from asc_sizing.spec.loader import InputError
+
 EXIT_INTERNAL = 3
 DEBUG_ENV = "ASC_DEBUG"
 
@@ -123,6 +125,10 @@ class AscGroup(TyperGroup):
             return super().invoke(ctx)
         except _PASS_THROUGH:
             raise
+        except InputError as err:  # bad input found after loading (e.g. a meaningless sheet)
+            from asc_sizing.cli.common import input_error
+
+            input_error(err)
         except BrokenPipeError:
             raise  # the reader went away (``asc size | head``): typer handles it
         except Exception as exc:  # noqa: BLE001 - the point: no bug reads as a verdict

@@ -7,6 +7,7 @@ Composes the sizing engine (requirement rows, Eqs. 1-15), the checks of
 from __future__ import annotations
 
 import hashlib
+import math
 
 import numpy as np
 
@@ -14,6 +15,7 @@ from asc_sizing.constants import DEG_PER_RAD, G0, RAD_PER_DEG
 from asc_sizing.engine import rate, stiffness
 from asc_sizing.engine.torques import actuator_torques, roll_curve
 from asc_sizing.requirements import REQUIREMENTS
+from asc_sizing.sheet import plausibility  # noqa: F401 - registers its checks after the others
 from asc_sizing.sheet.checks import AxleContext, axle_checks, override_checks
 from asc_sizing.sheet.types import ActuatorSheet, BetaTable, Condition, Requirement, Sheet
 from asc_sizing.spec.models import AXLES, Config
@@ -255,9 +257,37 @@ def build_sheet(cfg: Config, config_path: str, raw: bytes, strict: bool = False,
         from asc_sizing.model.batch import config_model_results
 
         model_results = config_model_results(cfg)  # one transient-model batch for both axles
+    sheets = tuple(actuator_sheet(cfg, axle, model_results) for axle in AXLES)
+    findings = meaningless_requirements(sheets)
+    if findings:
+        from asc_sizing.spec.loader import spec_error
+
+        raise spec_error(findings, raw, config_path)
     return Sheet(
         config_path=config_path,
         config_sha256=hashlib.sha256(raw).hexdigest(),
-        actuators=tuple(actuator_sheet(cfg, axle, model_results) for axle in AXLES),
+        actuators=sheets,
         strict=strict,
     )
+
+
+def meaningless_requirements(sheets) -> list[tuple[str, str]]:
+    """``(field path, message)`` for every requirement that comes out zero, negative or not
+    finite: such a sheet would pass any bench, so the spec is refused (exit 2). The field is the
+    first input the requirement row names."""
+    out = []
+    for a in sheets:
+        for r in a.requirements:
+            for what, x in (("computed", r.computed), ("effective", r.value)):
+                if x is not None and not (math.isfinite(x) and x > 0.0):
+                    inputs = r.basis.get("inputs") or [f"actuators.{a.axle}"]
+                    field = next((f for f in inputs if "." in f), f"actuators.{a.axle}")
+                    out.append(
+                        (
+                            field,
+                            f"the {what} {r.label.lower()} requirement of the {a.axle} actuator comes out "
+                            f"{x:.4g} {r.unit}; a requirement must be positive, or any bench would pass it",
+                        )
+                    )
+                    break
+    return out

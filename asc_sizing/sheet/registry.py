@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from asc_sizing.requirements import REQUIREMENTS, RequirementDef, requirement_def
 from asc_sizing.sheet.types import Level, Op
 
-__all__ = ["CHECKS", "CheckDef", "REQUIREMENTS", "RequirementDef", "check_def", "requirement_def"]
+__all__ = ["CHECKS", "CheckDef", "REQUIREMENTS", "RequirementDef", "check_def", "check_family", "requirement_def"]
 
 
 @dataclass(frozen=True)
@@ -72,13 +72,25 @@ CHECKS: dict[str, CheckDef] = {
         CheckDef("holding_current_ratio", "Holding current ratio (transient model)", "info", ">=", "Sec. 3.5", "model"),
         CheckDef("motor_fit", "Motor fits the packaging diameter", "required", "<=", "Sec. 2.2.2 a", "motor"),
         CheckDef("override", "Override weaker than computed", "warning", ">=", "", "spec"),
+        CheckDef("plausible", "Spec value outside the usual range", "warning", "within", "", "spec"),
     )
 }
-"""Check id -> :class:`CheckDef`. ``override_<requirement id>`` checks share the ``override`` entry."""
+"""Check id -> :class:`CheckDef`. ``override_<requirement id>`` checks share the ``override`` entry,
+``plausible_<name>`` checks (:mod:`asc_sizing.sheet.plausibility`) the ``plausible`` entry."""
+
+
+FAMILIES = ("override", "plausible")
+"""Check ids ``<family>_<name>`` that share the registry entry of their family."""
+
+
+def check_family(cid: str) -> str:
+    """The registry key of check ``cid``: its family for ``override_*`` and ``plausible_*`` ids."""
+    for family in FAMILIES:
+        if cid.startswith(family + "_"):
+            return family
+    return cid
 
 
 def check_def(cid: str) -> CheckDef:
-    """The definition of check ``cid`` (``override_*`` ids map to ``"override"``)."""
-    if cid.startswith("override_"):
-        return CHECKS["override"]
-    return CHECKS[cid]
+    """The definition of check ``cid`` (``override_*`` and ``plausible_*`` ids map to their family)."""
+    return CHECKS[check_family(cid)]

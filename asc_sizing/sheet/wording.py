@@ -28,7 +28,9 @@ def describes(cid: str):
 
 def check_detail(c: Check) -> str:
     """The check in one sentence, with its equation and substituted numbers."""
-    key = "override" if c.id.startswith("override_") else c.id
+    from asc_sizing.sheet.registry import check_family
+
+    key = check_family(c.id)
     fn = _DETAIL.get(key, generic_detail)
     return fn(c)
 
@@ -104,6 +106,11 @@ def _roll_stiffness_split(c: Check) -> str:
         f"{c.eq}: {c.expression} = {c.value:.6g} {c.unit} against {c.term_of('K_phi').sym} = {c.limit:.6g} {c.unit} "
         f"({(c.value / c.limit - 1) * 100:+.1f} %)"
     )
+
+
+@describes("plausible")
+def _plausible(c: Check) -> str:
+    return "; ".join(c.notes)
 
 
 @describes("override")

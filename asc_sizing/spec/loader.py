@@ -313,7 +313,18 @@ def _validate(text: str, raw: bytes, file: str):
 
     refused = refusals(cfg)
     if refused:
-        problems = [Problem(file, *locate(pos, tuple(f.split("."))), f, msg) for f, msg in refused]
-        problems.sort(key=lambda p: (p.line or 0, p.column or 0, p.field))
-        raise InputError(problems)
+        raise _located(refused, pos, file)
     return cfg, file, raw
+
+
+def _located(findings: list[tuple[str, str]], pos: Positions, file: str) -> InputError:
+    problems = [Problem(file, *locate(pos, tuple(f.split("."))), f, msg) for f, msg in findings]
+    problems.sort(key=lambda p: (p.line or 0, p.column or 0, p.field))
+    return InputError(problems)
+
+
+def spec_error(findings: list[tuple[str, str]], raw: bytes, file: str) -> InputError:
+    """An :class:`InputError` for ``(field path, message)`` findings about a validated spec, each
+    at the line of its field in ``raw`` (parsed again: this is the error path only)."""
+    _, pos = parse_yaml(decode_utf8(raw, file), file)
+    return _located(findings, pos, file)

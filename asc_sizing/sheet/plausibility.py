@@ -1,0 +1,123 @@
+"""Implausible but possible specs: a ``WARN`` check on the sheet (fails under ``--strict``).
+
+A value far outside what road vehicles and stabilizer actuators use is usually a typing or unit
+mistake (``1 kg`` for ``1 t``, ``1e-9 ohm`` for ``1e-3 ohm``), but it can describe a real, if
+unusual, design, so it is reported, not refused. Specs that cannot describe a vehicle at all are
+refused before the sheet is built (:mod:`asc_sizing.spec.consistency`); docs/spec-checks.md gives
+the rule and every case.
+
+Each finding is a check ``plausible_<name>`` (registry family ``plausible``) whose value is the
+questioned number and whose limit is the bound it crosses.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from asc_sizing import gear
+from asc_sizing.constants import DEG_PER_RAD
+from asc_sizing.sheet.checks import AxleContext, axle_check, make_check
+from asc_sizing.sheet.types import Check, Term
+
+ROLL_STIFFNESS_SPLIT = 0.10  # Eq. (2) parts and K_phi further apart than this fraction: warn
+
+
+@dataclass(frozen=True)
+class Range:
+    """The usual range of one spec value, in the unit shown (``scale`` converts from SI)."""
+
+    name: str  # check id suffix
+    field: str  # dotted spec path; ``{axle}`` is replaced by the actuator's axle
+    lo: float | None
+    hi: float | None
+    unit: str
+    scale: float = 1.0
+    why: str = ""
+
+    def value(self, ctx: AxleContext) -> float:
+        obj = ctx.cfg
+        for part in self.field.format(axle=ctx.axle).split("."):
+            obj = getattr(obj, part)
+        return float(obj) * self.scale
+
+
+RANGES = (
+    Range("sprung_mass", "vehicle.sprung_mass", 300.0, 40_000.0, "kg", why="passenger cars to heavy trucks"),
+    Range("roll_arm", "vehicle.roll_arm", 0.1, 1.5, "m"),
+    Range("track", "vehicle.{axle}.track", 1.0, 2.6, "m", why="road vehicles"),
+    Range("roll_centre_height", "vehicle.{axle}.roll_centre_height", None, 0.8, "m"),
+    Range("roll_angle", "targets.roll_angle", None, 6.0, "deg", DEG_PER_RAD, "an active system's roll target"),
+    Range("gear_ratio", "actuators.{axle}.gear.ratio", 20.0, 500.0, "-", why="strain-wave gears"),
+    Range("resistance", "actuators.{axle}.motor.resistance", 1e-3, 10.0, "ohm", why="12-48 V actuator motors"),
+    Range("pole_pairs", "actuators.{axle}.motor.pole_pairs", None, 24.0, "-"),
+    Range("controller_bandwidth", "simulation.controller_bandwidth", 0.2, 50.0, "Hz"),
+)
+
+
+def _outside(ctx: AxleContext, r: Range) -> Check | None:
+    x = r.value(ctx)
+    if r.lo is not None and x < r.lo:
+        bound, op = r.lo, ">="
+    elif r.hi is not None and x > r.hi:
+        bound, op = r.hi, "<="
+    else:
+        return None
+    lo = "" if r.lo is None else f"{r.lo:g}"
+    hi = "" if r.hi is None else f"{r.hi:g}"
+    usual = f"{lo} to {hi}" if lo and hi else (f"at most {hi}" if hi else f"at least {lo}")
+    unit = "" if r.unit == "-" else f" {r.unit}"
+    note = (
+        f"{r.field.format(axle=ctx.axle)} = {x:.4g}{unit} lies outside the usual {usual}{unit}"
+        + (f" ({r.why})" if r.why else "")
+        + "; check the value and its unit"
+    )
+    return _warn(r.name, x, bound, r.unit, op, note)
+
+
+def _warn(name: str, value: float, limit: float, unit: str, op: str, note: str, terms=()) -> Check:
+    """The failed warning ``plausible_<name>``: ``value op limit`` does not hold."""
+    return replace(make_check(f"plausible_{name}", False, value, limit, unit, terms=terms, notes=(note,)), op=op)
+
+
+@axle_check
+def plausibility(ctx: AxleContext) -> list[Check]:
+    """Warnings for values far outside the usual ranges and for unusual combinations."""
+    out = [c for c in (_outside(ctx, r) for r in RANGES) if c is not None]
+    cfg, axle = ctx.cfg, ctx.axle
+    v, t, s = cfg.vehicle.axle(axle), cfg.targets, cfg.simulation
+    act = cfg.actuator(axle)
+
+    K_parts = 2.0 * v.coil_roll_rate + 2.0 * v.torsion_roll_rate
+    dev = K_parts / v.roll_stiffness - 1.0
+    if abs(dev) > ROLL_STIFFNESS_SPLIT:
+        note = (
+            f"Eq. (2): 2 k_c_phi + 2 k_t_phi = {K_parts:.6g} N*m/rad differs from vehicle.{axle}.roll_stiffness "
+            f"= {v.roll_stiffness:.6g} N*m/rad by {dev * 100:+.1f} % (more than {ROLL_STIFFNESS_SPLIT:.0%})"
+        )
+        out.append(_warn("roll_stiffness_split", abs(dev) * 100.0, ROLL_STIFFNESS_SPLIT * 100.0, "%", "<=", note))
+
+    if t.normal_use_lateral_acceleration > t.control_range_end:
+        note = (
+            f"targets.normal_use_lateral_acceleration = {t.normal_use_lateral_acceleration:.4g} m/s^2 lies beyond the "
+            f"end of the control range {t.control_range_end:.4g} m/s^2, where the active moment no longer follows "
+            "the target curve"
+        )
+        out.append(_warn("normal_use", t.normal_use_lateral_acceleration, t.control_range_end, "m/s^2", "<=", note))
+
+    # what the actuator can give at its current limit (Eq. 16 with Table 5)
+    g = act.gear
+    m_max = gear.output_torque_from_motor(
+        act.motor.torque_constant * act.circuit.current_limit, g.ratio, g.eta_p, g.loss_constant
+    )
+    for name, field, torque in (
+        ("hold_torque", "simulation.hold_torque", s.hold_torque),
+        ("sine_amplitude", "simulation.sine_amplitude", s.sine_amplitude),
+    ):
+        if torque > m_max:
+            note = (
+                f"{field} = {torque:.4g} N*m is more than the {axle} actuator gives at its current limit, "
+                f"n*(eta_p*K_t*I_max - tau_b) = {m_max:.4g} N*m: the scenario cannot reach it"
+            )
+            terms = (Term("m_max", m_max, "N*m"),)
+            out.append(_warn(name, torque, m_max, "N*m", "<=", note, terms))
+    return out
