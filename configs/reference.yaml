@@ -130,6 +130,8 @@ actuators:
       tolerance: 1.8 N*m/deg          # ASSUMED (10 %)
 
 simulation:                           # transient model scenarios (asc simulate, model checks of asc size)
+  # asc size runs its model checks in one batch of sine_cycles x sine_steps_per_period steps;
+  # step_dt and hold_dt are the steps of asc simulate step / hold (docs/simulate.md)
   step_dt: 2 ms                       # voltage step: integration step (convergence study, docs/simulate.md)
   # step_duration: 1.5 s              # omitted: 1.3 x the stall time estimated from the torque-speed line
   controller_bandwidth: 5 Hz          # ASSUMED: PID angle-controller poles at -2*pi*5 Hz (the paper gives no controller)

@@ -33,7 +33,9 @@ TEST_HELP = "Test kind of traces that do not state it: voltage_step, current_lim
 @app.command("check")
 def check(
     bench: list[Path] = typer.Argument(..., help="Bench files: Table 4 style summaries and/or recorded traces (CSV)."),
-    config: Path = typer.Option(None, "--config", "-c", help="Spec YAML. Omitted: the embedded reference vehicle."),
+    config: Path = typer.Option(
+        None, "--config", "-c", help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle."
+    ),
     fmt: CheckFormat = typer.Option(CheckFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(False, "--strict", help="A requirement without bench evidence fails."),

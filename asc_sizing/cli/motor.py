@@ -18,7 +18,9 @@ MotorFormat = format_enum("motor", "MotorFormat")
 @app.command("motor")
 def motor(
     config: Path = typer.Argument(
-        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+        None,
+        help="Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        show_default=False,
     ),
     axle: Axle = typer.Option(Axle.front, "--axle", help="Which actuator's motor."),
     poles: int = typer.Option(

@@ -27,6 +27,17 @@ class SummaryFormat(str, Enum):
 
 
 PROGRESS_MIN_WORK = 400_000  # scenario-steps from which a terminal shows a progress bar
+MAX_STEPS = 2_000_000  # integration steps of one run unless --max-steps says otherwise
+SECONDS_PER_STEP = 10e-6  # rough cost of one step of a small batch, for the refusal's estimate
+
+
+def _bounded(what: str, steps: int, cap: int) -> None:
+    """Refuse (exit 2) a run of more than ``cap`` integration steps, with the estimate."""
+    if steps > cap:
+        usage_error(
+            f"{what} would take {steps:,} integration steps (about {steps * SECONDS_PER_STEP:,.0f} s of computing), "
+            f"more than the cap of {cap:,}: use a larger --dt or a shorter --duration, or raise --max-steps"
+        )
 
 
 def _positive(name: str, value: float | None) -> None:
@@ -72,7 +83,9 @@ class _Progress:
 @app.command("simulate")
 def simulate(
     scenario: Scenario = typer.Argument(..., help="step: voltage step; sine: torque sine sweep; hold: hold a target."),
-    config: Path = typer.Argument(None, help="Spec YAML. Omitted: the embedded reference vehicle.", show_default=False),
+    config: Path = typer.Argument(
+        None, help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.", show_default=False
+    ),
     axle: Axle = typer.Option(Axle.front, "--axle", help="Actuator to simulate."),
     voltage: list[float] = typer.Option(
         None,
@@ -90,10 +103,17 @@ def simulate(
     ),
     output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE ('-': stdout)."),
     fmt: SummaryFormat = typer.Option(SummaryFormat.table, "--format", "-f", help="Summary format."),
+    max_steps: int = typer.Option(
+        MAX_STEPS,
+        "--max-steps",
+        min=1,
+        help="Refuse a run of more integration steps than this (estimated before it starts).",
+    ),
 ) -> None:
     """Simulate a bench scenario, print a summary and optionally write the time series (CSV).
 
-    Exit 0 when the run completes, 2 on bad input or usage.
+    Exit 0 when the run completes, 2 on bad input or usage (a run longer than --max-steps steps
+    is refused before it starts).
     """
     for name, value in (
         ("--torque", torque),
@@ -138,6 +158,7 @@ def simulate(
             V = np.array(voltage, dtype=float) if voltage else np.array([params.V_test])
             dur = duration if duration is not None else (s.step_duration or default_step_duration(params, V))
             step = dt if dt is not None else s.step_dt
+            _bounded("the voltage step", round(dur / step), max_steps)
             work = V.size * dur / step
             with _Progress(work >= PROGRESS_MIN_WORK) as bar:
                 res = simulate_step(
@@ -162,6 +183,10 @@ def simulate(
                 cycles = max(2, int(round(duration * lowest)))
             opts = {"cycles": cycles, "dt": dt, "bandwidth": bandwidth}
             M = s.sine_steps_per_period
+            if dt is not None:  # the least steps per period that keep the step at most dt
+                lowest = min(float(grid.min()), min(frequency) if frequency else math.inf)
+                M = max(16, math.ceil(1.0 / (lowest * dt) - 1e-9))
+            _bounded("the sine sweep", (cycles or s.sine_cycles) * M, max_steps)
             work = grid.size * (cycles or s.sine_cycles) * M
             with _Progress(work >= PROGRESS_MIN_WORK) as bar:
                 sweep = sine_sweep(
@@ -203,6 +228,7 @@ def simulate(
                 if duration is not None
                 else (s.hold_move_time + s.hold_time + s.hold_return_time + s.hold_rest_time)
             )
+            _bounded("the hold", round(total / step), max_steps)
             with _Progress(2 * total / step >= PROGRESS_MIN_WORK) as bar:
                 res = simulate_hold(
                     params,

@@ -17,7 +17,9 @@ SheetFormat = format_enum("sheet", "SheetFormat")
 @app.command("size")
 def size(
     config: Path = typer.Argument(
-        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+        None,
+        help="Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        show_default=False,
     ),
     fmt: SheetFormat = typer.Option(SheetFormat.table, "--format", "-f", help="Output format."),
     output: Path = typer.Option(

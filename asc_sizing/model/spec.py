@@ -16,7 +16,13 @@ class SimulationSpec(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
-    step_dt: Q("s", "integration step of the voltage-step scenario (Fig. 15)", gt=0, le=0.05) = 0.002
+    step_dt: Q(
+        "s",
+        "integration step of `asc simulate step` (Fig. 15); the model checks of `asc size` run one batch of "
+        "sine_cycles x sine_steps_per_period steps instead",
+        gt=0,
+        le=0.05,
+    ) = 0.002
     step_duration: (
         Q(
             "s",
@@ -46,7 +52,13 @@ class SimulationSpec(BaseModel):
     hold_time: Q("s", "time the target angle stays constant", gt=0) = 1.0
     hold_return_time: Q("s", "time the target angle takes to return to zero", gt=0) = 0.8
     hold_rest_time: Q("s", "time simulated after the return", ge=0) = 0.2
-    hold_dt: Q("s", "integration step of the hold scenario", gt=0, le=0.05) = 0.001
+    hold_dt: Q(
+        "s",
+        "integration step of `asc simulate hold`; the model checks of `asc size` run one batch of "
+        "sine_cycles x sine_steps_per_period steps instead",
+        gt=0,
+        le=0.05,
+    ) = 0.001
     hold_dead_band: Q("rad", "dead band of the target output angle (Sec. 4.2)", gt=0) = 0.0017453292519943296
     hold_reduction_rate: Q("A/s", "rate at which the reduction logic lowers the holding current", gt=0) = 50.0
     hold_slip: Q("rad", "output-angle slip back from the furthest angle that ends the current reduction", gt=0) = (

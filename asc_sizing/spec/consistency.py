@@ -17,6 +17,8 @@ DEG = math.pi / 180.0
 # two statements of one axle's roll stiffness (K_phi and Eq. 2's 2 k_c + 2 k_t) farther apart
 # than this factor cannot both describe the axle
 ROLL_STIFFNESS_FACTOR = 2.0
+MAX_BATCH_STEPS = 200_000  # steps of the sheet's transient-model batch (default 1200)
+MAX_BATCH_DT = 0.05  # [s] coarsest step of that batch, the limit of step_dt and hold_dt
 NARROW_TRACK = 0.8  # [m] below this the track is blamed for a vehicle that tips over
 
 
@@ -128,6 +130,32 @@ def refusals(cfg: Config) -> list[tuple[str, str]]:
                     "N*m/deg: the band would admit a zero or negative stiffness",
                 )
             )
+
+    # the sheet's model checks run one batch of sine_cycles x sine_steps_per_period steps
+    # (docs/simulate.md): bounded work, and a step no coarser than the scenarios' own limit
+    n = s.sine_cycles * s.sine_steps_per_period
+    if n > MAX_BATCH_STEPS:
+        out.append(
+            (
+                "simulation.sine_steps_per_period",
+                f"sine_cycles x sine_steps_per_period = {n:,} steps for the model checks of the sheet, "
+                f"more than {MAX_BATCH_STEPS:,}",
+            )
+        )
+    else:
+        for field, span in (
+            ("simulation.hold_time", s.hold_move_time + s.hold_time),
+            ("simulation.step_duration", s.step_duration),
+        ):
+            if span is not None and span / n > MAX_BATCH_DT:
+                out.append(
+                    (
+                        field,
+                        f"the sheet's model batch of {n:,} steps would integrate {span:.4g} s in steps of "
+                        f"{span / n:.3g} s, coarser than {MAX_BATCH_DT:g} s: shorten it or raise "
+                        "sine_steps_per_period",
+                    )
+                )
 
     # a controller sampled at the integration step cannot act above the step's Nyquist frequency
     steps = (

@@ -3,7 +3,9 @@ plain messages that name file, line, field path and what was expected."""
 
 from __future__ import annotations
 
+import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -191,23 +193,49 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
     return data, pos
 
 
+STDIN = "-"  # the file name that reads standard input
+STDIN_DISPLAY = "<stdin>"
+
+
 def read_bytes(path: str | Path, what: str = "file", limit: int = MAX_BYTES) -> bytes:
-    """Read an input file of at most ``limit`` bytes; any failure becomes an :class:`InputError`."""
+    """Read an input file of at most ``limit`` bytes; any failure becomes an :class:`InputError`.
+
+    ``-`` reads standard input. Anything else must be a regular file: a FIFO or a device would
+    block or never end, so it is refused before it is opened.
+    """
+    if str(path) == STDIN:
+        import sys
+
+        raw = sys.stdin.buffer.read(limit + 1)
+        if len(raw) > limit:
+            raise InputError([Problem(STDIN_DISPLAY, None, None, "", f"input is larger than {limit} bytes")])
+        return raw
     p = Path(path)
     try:
-        if p.is_dir():
+        st = os.stat(p)
+        if stat.S_ISDIR(st.st_mode):
             raise InputError([Problem(str(path), None, None, "", f"is a directory, expected a {what}")])
+        if not stat.S_ISREG(st.st_mode):
+            raise InputError(
+                [Problem(str(path), None, None, "", f"is not a regular file (a FIFO or device?), expected a {what}")]
+            )
         with p.open("rb") as fh:
             raw = fh.read(limit + 1)
     except InputError:
         raise
     except FileNotFoundError:
         raise InputError([Problem(str(path), None, None, "", "no such file")]) from None
-    except OSError as exc:
-        raise InputError([Problem(str(path), None, None, "", f"cannot read: {exc.strerror or exc}")]) from None
+    except (OSError, ValueError) as exc:
+        why = getattr(exc, "strerror", None) or exc
+        raise InputError([Problem(str(path), None, None, "", f"cannot read: {why}")]) from None
     if len(raw) > limit:
         raise InputError([Problem(str(path), None, None, "", f"file is larger than {limit} bytes")])
     return raw
+
+
+def display_name(path: str | Path) -> str:
+    """How an input is named in messages and reports (``<stdin>`` for ``-``)."""
+    return STDIN_DISPLAY if str(path) == STDIN else str(path)
 
 
 def decode_utf8(raw: bytes, file: str) -> str:
@@ -227,7 +255,7 @@ def decode_utf8(raw: bytes, file: str) -> str:
 def read_text(path: str | Path) -> tuple[str, bytes]:
     """Read a UTF-8 input file: ``(text, raw bytes)``; any failure becomes an :class:`InputError`."""
     raw = read_bytes(path)
-    return decode_utf8(raw, str(path)), raw
+    return decode_utf8(raw, display_name(path)), raw
 
 
 def _describe_error(err: dict) -> str:
@@ -288,7 +316,7 @@ def load_config(path: str | Path | None = None):
         raw = resources.files("asc_sizing.data").joinpath("reference.yaml").read_bytes()
         return load_config_bytes(raw, "embedded:reference.yaml")
     text, raw = read_text(path)
-    return _validate(text, raw, str(path))
+    return _validate(text, raw, display_name(path))
 
 
 def load_config_bytes(raw: bytes, display: str):
