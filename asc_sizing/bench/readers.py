@@ -120,7 +120,21 @@ def _file_actuator(table: Table, defaults: dict[str, str]) -> str:
     """The actuator a file is about: its ``# actuator:`` line, else ``--actuator``, else front."""
     if "actuator" in table.meta:
         m = table.meta["actuator"]
-        return _actuator(m.text, table.file, m.line, m.column, "actuator")
+        stated = _actuator(m.text, table.file, m.line, m.column, "actuator")
+        if "actuator" in defaults and defaults["actuator"].strip().lower() != stated:
+            raise InputError(
+                [
+                    Problem(
+                        table.file,
+                        m.line,
+                        m.column,
+                        "actuator",
+                        f"the file says {stated!r}, the command line --actuator {defaults['actuator'].strip()!r}; "
+                        "drop one",
+                    )
+                ]
+            )
+        return stated
     if "actuator" in defaults:
         return _actuator(defaults["actuator"], "command line", None, None, "--actuator")
     return "front"

@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Axle, emit, input_error, quantity_option, usage_error
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
@@ -40,7 +40,9 @@ def check(
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(False, "--strict", help="A requirement without bench evidence fails."),
     test: str = typer.Option(None, "--test", help=TEST_HELP),
-    actuator: str = typer.Option(None, "--actuator", help="Actuator (front|rear) of files that do not state it."),
+    actuator: Axle = typer.Option(
+        None, "--actuator", help="Actuator of files that do not state it (a file that states another is an error)."
+    ),
     step_voltage: str = typer.Option(None, "--step-voltage", help="Step voltage of voltage_step traces, e.g. '17 V'."),
     current_limit: str = typer.Option(None, "--current-limit", help="Current limit of current_limit traces, '40 A'."),
     frequency: str = typer.Option(None, "--frequency", help="Frequency of single-frequency sine traces, '2 Hz'."),
@@ -51,10 +53,21 @@ def check(
 ) -> None:
     """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
     from asc_sizing.bench.check import load_bench
+    from asc_sizing.bench.readers import TESTS
     from asc_sizing.sheet.check import run_check
     from asc_sizing.spec.loader import load_config
 
-    defaults = trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude)
+    if test is not None and test.strip().lower() not in TESTS:
+        usage_error(f"--test must be one of {', '.join(TESTS)}, got {test!r}")
+    for name, text, unit in (
+        ("--step-voltage", step_voltage, "V"),
+        ("--current-limit", current_limit, "A"),
+        ("--frequency", frequency, "Hz"),
+        ("--amplitude", amplitude, "N*m"),
+    ):
+        quantity_option(name, text, unit)  # checked here; the readers take the text
+    axle = actuator.value if actuator is not None else None
+    defaults = trace_defaults(test, axle, step_voltage, current_limit, frequency, amplitude)
     try:
         cfg, path, raw = load_config(config)
         data = load_bench(bench, defaults)

@@ -40,6 +40,24 @@ def usage_error(message: str) -> NoReturn:
     raise typer.Exit(EXIT_INPUT)
 
 
+def quantity_option(name: str, text: str | None, unit: str) -> float | None:
+    """A positive, finite quantity given on the command line, in SI ``unit``: ``17``, ``17V`` and
+    ``'17 V'`` alike (the spec's quantity syntax; a bare number is read in ``unit``). ``None``
+    stays ``None``; anything else is exit 2 with ``command line: <option>: <why>``."""
+    if text is None:
+        return None
+    from asc_sizing.spec.loader import Problem
+    from asc_sizing.units import UnitError, to_si
+
+    try:
+        value = to_si(text, unit)
+    except UnitError as exc:
+        input_error(InputError([Problem("command line", None, None, name, str(exc))]))
+    if not value > 0:
+        input_error(InputError([Problem("command line", None, None, name, f"must be positive, got {text!r}")]))
+    return value
+
+
 def write_output(text: str, output: Path | None) -> None:
     """Write ``text`` to ``output`` atomically (temp file + rename), or to stdout."""
     if output is None or str(output) == "-":

@@ -11,7 +11,16 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_PASS, Axle, input_error, print_rich, render_rich, usage_error, write_output
+from asc_sizing.cli.common import (
+    EXIT_PASS,
+    Axle,
+    input_error,
+    print_rich,
+    quantity_option,
+    render_rich,
+    usage_error,
+    write_output,
+)
 from asc_sizing.spec.loader import InputError
 
 
@@ -38,11 +47,6 @@ def _bounded(what: str, steps: int, cap: int) -> None:
             f"{what} would take {steps:,} integration steps (about {steps * SECONDS_PER_STEP:,.0f} s of computing), "
             f"more than the cap of {cap:,}: use a larger --dt or a shorter --duration, or raise --max-steps"
         )
-
-
-def _positive(name: str, value: float | None) -> None:
-    if value is not None and not (math.isfinite(value) and value > 0):
-        usage_error(f"{name} must be a positive number, got {value:g}")
 
 
 class _Progress:
@@ -87,19 +91,34 @@ def simulate(
         None, help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.", show_default=False
     ),
     axle: Axle = typer.Option(Axle.front, "--axle", help="Actuator to simulate."),
-    voltage: list[float] = typer.Option(
+    voltage_text: list[str] = typer.Option(
         None,
         "--voltage",
         "-V",
-        help="step: step voltage(s) [V], repeat for a sweep (default: test voltage); sine, hold: supply voltage [V].",
+        metavar="VOLTAGE",
+        help="step: step voltage(s), repeat for a sweep (default: test voltage); sine, hold: supply voltage. "
+        "17, 17V or '17 V'.",
     ),
-    frequency: list[float] = typer.Option(None, "--frequency", help="sine: frequency(ies) [Hz] to record."),
-    torque: float = typer.Option(None, "--torque", help="hold: output torque at the target [N*m]."),
-    amplitude: float = typer.Option(None, "--amplitude", help="sine: command amplitude [N*m]."),
-    bandwidth: float = typer.Option(None, "--bandwidth", help="sine, hold: controller pole frequency [Hz]."),
-    dt: float = typer.Option(None, "--dt", help="Integration step in seconds (sine: the largest step)."),
-    duration: float = typer.Option(
-        None, "--duration", help="Simulated time in seconds (sine: periods = duration x lowest frequency, at least 2)."
+    frequency_text: list[str] = typer.Option(
+        None, "--frequency", metavar="FREQUENCY", help="sine: frequency(ies) to record, e.g. 2 or '2 Hz'."
+    ),
+    torque_text: str = typer.Option(
+        None, "--torque", metavar="TORQUE", help="hold: output torque at the target, e.g. 500 or '500 N*m'."
+    ),
+    amplitude_text: str = typer.Option(
+        None, "--amplitude", metavar="TORQUE", help="sine: command amplitude, e.g. 130 or '130 N*m'."
+    ),
+    bandwidth_text: str = typer.Option(
+        None, "--bandwidth", metavar="FREQUENCY", help="sine, hold: controller pole frequency, e.g. '5 Hz'."
+    ),
+    dt_text: str = typer.Option(
+        None, "--dt", metavar="TIME", help="Integration step, e.g. 0.001 or '1 ms' (sine: the largest step)."
+    ),
+    duration_text: str = typer.Option(
+        None,
+        "--duration",
+        metavar="TIME",
+        help="Simulated time, e.g. 2 or '2 s' (sine: periods = duration x lowest frequency, at least 2).",
     ),
     output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE ('-': stdout)."),
     fmt: SummaryFormat = typer.Option(SummaryFormat.table, "--format", "-f", help="Summary format."),
@@ -115,18 +134,13 @@ def simulate(
     Exit 0 when the run completes, 2 on bad input or usage (a run longer than --max-steps steps
     is refused before it starts).
     """
-    for name, value in (
-        ("--torque", torque),
-        ("--amplitude", amplitude),
-        ("--bandwidth", bandwidth),
-        ("--dt", dt),
-        ("--duration", duration),
-    ):
-        _positive(name, value)
-    for v in voltage or []:
-        _positive("--voltage", v)
-    for f in frequency or []:
-        _positive("--frequency", f)
+    torque = quantity_option("--torque", torque_text, "N*m")
+    amplitude = quantity_option("--amplitude", amplitude_text, "N*m")
+    bandwidth = quantity_option("--bandwidth", bandwidth_text, "Hz")
+    dt = quantity_option("--dt", dt_text, "s")
+    duration = quantity_option("--duration", duration_text, "s")
+    voltage = [quantity_option("--voltage", v, "V") for v in voltage_text or []]
+    frequency = [quantity_option("--frequency", f, "Hz") for f in frequency_text or []]
     if scenario is not Scenario.step and voltage and len(voltage) > 1:
         usage_error(f"{scenario.value}: give at most one --voltage (the supply voltage)")
     if scenario is not Scenario.sine and (frequency or amplitude is not None):

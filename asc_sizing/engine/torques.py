@@ -33,7 +33,9 @@ class Torques:
     rear: AxleTorques
 
     def axle(self, name: str) -> AxleTorques:
-        return self.front if name == "front" else self.rear
+        if name not in ("front", "rear"):
+            raise ValueError(f"unknown axle {name!r}; expected front or rear")
+        return getattr(self, name)
 
 
 def roll_curve(vehicle: VehicleSpec, targets: TargetSpec, mu):

@@ -16,6 +16,12 @@ from asc_sizing.motor.spec import MotorDesignSpec
 from asc_sizing.spec.quantity import Q
 
 
+def _axle_name(name: str) -> str:
+    if name not in ("front", "rear"):
+        raise ValueError(f"unknown axle {name!r}; expected front or rear")
+    return name
+
+
 class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
@@ -81,7 +87,8 @@ class VehicleSpec(_Model):
         return self.front.roll_stiffness / (self.front.roll_stiffness + self.rear.roll_stiffness)
 
     def axle(self, name: str) -> AxleSpec:
-        return self.front if name == "front" else self.rear
+        """The ``"front"`` or ``"rear"`` axle; any other name is a ``ValueError`` (a bug)."""
+        return getattr(self, _axle_name(name))
 
 
 # ---------------------------------------------------------------- targets (Sec. 2.1.2, 2.1.4)
@@ -258,7 +265,7 @@ class Config(_Model):
     simulation: SimulationSpec = SimulationSpec()
 
     def actuator(self, axle: str) -> ActuatorSpec:
-        return self.actuators.front if axle == "front" else self.actuators.rear
+        return getattr(self.actuators, _axle_name(axle))
 
 
 AXLES = ("front", "rear")
