@@ -7,7 +7,17 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Axle, emit, input_error, quantity_option, usage_error
+from asc_sizing.cli.common import (
+    EXIT_FAIL,
+    EXIT_PASS,
+    FORMAT_HELP,
+    Axle,
+    emit,
+    input_error,
+    output_format,
+    quantity_option,
+    usage_error,
+)
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
@@ -36,7 +46,7 @@ def check(
     config: Path = typer.Option(
         None, "--config", "-c", help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle."
     ),
-    fmt: CheckFormat = typer.Option(CheckFormat.table, "--format", "-f", help="Output format."),
+    fmt: CheckFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(False, "--strict", help="A requirement without bench evidence fails."),
     test: str = typer.Option(None, "--test", help=TEST_HELP),
@@ -52,6 +62,7 @@ def check(
     ),
 ) -> None:
     """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
+    fmt = output_format("check", fmt, output, [config, *bench])
     from asc_sizing.bench.check import load_bench
     from asc_sizing.bench.readers import TESTS
     from asc_sizing.sheet.check import run_check

@@ -4,6 +4,7 @@ exit code 2 with a readable message."""
 from __future__ import annotations
 
 import os
+import stat
 import sys
 import tempfile
 from enum import Enum
@@ -58,25 +59,109 @@ def quantity_option(name: str, text: str | None, unit: str) -> float | None:
     return value
 
 
+FORMAT_HELP = "Output format. Default: from the extension of -o (.json, .md, .xml), else table."
+
+# output file extensions and the format they imply (``-o out.json`` writes JSON)
+EXTENSION_FORMATS = {".json": "json", ".md": "markdown", ".markdown": "markdown", ".xml": "junit", ".csv": "csv"}
+
+
+def _to_stdout(output: Path | None) -> bool:
+    return output is None or str(output) == "-"
+
+
+def output_format(kind: str, fmt, output: Path | None, inputs=()) -> str:
+    """The format to write and a checked ``-o``: called before any work is done.
+
+    * ``-o ''`` is a usage error; ``-o`` naming one of ``inputs`` is refused (a run never writes
+      over its own input);
+    * without ``--format`` (``fmt`` None) the format follows the extension of ``-o``
+      (``.json``, ``.md``, ``.xml``, ``.csv``), else the command's first format (``table``);
+      a ``--format`` that contradicts the extension is refused.
+    """
+    from asc_sizing.render.registry import formats
+
+    available = formats(kind)
+    given = getattr(fmt, "value", fmt)
+    check_output(output, inputs)
+    if _to_stdout(output):
+        return given or available[0]
+    implied = EXTENSION_FORMATS.get(Path(output).suffix.lower())
+    if given and implied and given != implied:
+        usage_error(f"--format {given} contradicts the extension of {output} ({implied}); drop one")
+    if implied is not None and implied not in available:
+        usage_error(f"{output} asks for {implied}, but this command writes {', '.join(available)}")
+    return given or implied or available[0]
+
+
+def check_output(output: Path | None, inputs=()) -> None:
+    """Refuse ``-o ''`` and an ``-o`` that names one of ``inputs`` (a run never writes over its input)."""
+    if output is not None and str(output) == "":
+        usage_error("-o/--output needs a file name ('-' for standard output)")
+    if _to_stdout(output):
+        return
+    for item in inputs:
+        if item is not None and str(item) not in ("", "-") and _same_file(Path(item), Path(output)):
+            usage_error(f"refusing to write {output}: it is the input file {item}")
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return a.exists() and b.exists() and os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
 def write_output(text: str, output: Path | None) -> None:
-    """Write ``text`` to ``output`` atomically (temp file + rename), or to stdout."""
-    if output is None or str(output) == "-":
+    """Write ``text`` to ``output``, or to stdout for ``None`` and ``-``.
+
+    A regular file (new or existing) is replaced atomically (temp file + rename) and keeps its
+    mode (a new file gets the umask's). A symbolic link is written through to its target; a
+    character device (``/dev/null``) is written to directly; any other non-regular file is
+    refused.
+    """
+    if _to_stdout(output):
         sys.stdout.write(text)
         sys.stdout.flush()
         return
-    target = Path(output)
-    directory = target.parent if str(target.parent) else Path(".")
+    if str(output) == "":
+        usage_error("-o/--output needs a file name ('-' for standard output)")
+    target = Path(os.path.realpath(output))  # through symbolic links to the file they name
     try:
-        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{target.name}.", suffix=".tmp")
+        st = os.stat(target)
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        usage_error(f"cannot write {output}: {exc.strerror or exc}")
+    if st is not None and stat.S_ISDIR(st.st_mode):
+        usage_error(f"-o {output}: is a directory; -o needs a file name ('-' for standard output)")
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        if stat.S_ISCHR(st.st_mode):
+            try:
+                with open(target, "w", encoding="utf-8", newline="\n") as fh:
+                    fh.write(text)
+            except OSError as exc:
+                usage_error(f"cannot write {output}: {exc.strerror or exc}")
+            return
+        usage_error(f"refusing to write {output}: it is not a regular file")
+    mode = stat.S_IMODE(st.st_mode) if st is not None else 0o666 & ~_umask()
+    try:
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
     except OSError as exc:
         usage_error(f"cannot write {output}: {exc.strerror or exc}")
     try:
+        os.fchmod(fd, mode)
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
         os.replace(tmp, target)
     except OSError as exc:
         Path(tmp).unlink(missing_ok=True)
         usage_error(f"cannot write {output}: {exc.strerror or exc}")
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 def render_rich(renderable, width: int = 110) -> str:
@@ -96,10 +181,10 @@ def print_rich(renderable) -> None:
     Console().print(renderable)
 
 
-def emit(kind: str, result, fmt: Enum, output: Path | None) -> None:
+def emit(kind: str, result, fmt: Enum | str, output: Path | None) -> None:
     """Render ``result`` (a result of ``kind``, see :mod:`asc_sizing.render.registry`) in ``fmt``
     and write it. A ``table`` renderer returns a rich renderable; the others return text."""
-    produced = render(kind, fmt.value, result)
+    produced = render(kind, getattr(fmt, "value", fmt), result)
     if isinstance(produced, str):
         write_output(produced, output)
     elif output is None or str(output) == "-":

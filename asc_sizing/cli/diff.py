@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, emit, input_error, output_format
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
@@ -23,7 +23,7 @@ def diff(
     bench: list[Path] = typer.Option(
         None, "--bench", "-b", help="Bench file whose evidence must still cover the spec."
     ),
-    fmt: DiffFormat = typer.Option(DiffFormat.table, "--format", "-f", help="Output format."),
+    fmt: DiffFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(
         False, "--strict", help="Warnings fail the new spec; a tightened requirement needs evidence."
@@ -34,6 +34,7 @@ def diff(
     Fails when the new spec fails its checks, or when a tightened requirement is no longer
     covered by the bench evidence given with --bench.
     """
+    fmt = output_format("diff", fmt, output, [base, new, *(bench or [])])
     from asc_sizing.bench.check import load_bench
     from asc_sizing.sheet.diff import run_diff
 

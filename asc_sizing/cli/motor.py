@@ -8,7 +8,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Axle, emit, input_error, usage_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, Axle, emit, input_error, output_format, usage_error
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
@@ -26,7 +26,7 @@ def motor(
     poles: int = typer.Option(
         None, "--poles", help="Magnet poles of the magnet-arc study. Default: the spec motor's 2 x pole_pairs."
     ),
-    fmt: MotorFormat = typer.Option(MotorFormat.table, "--format", "-f", help="Output format."),
+    fmt: MotorFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
     plot: Path = typer.Option(
         None, "--plot", help="Also draw Figs. 12 and 13 into FILE.png or FILE.svg (needs matplotlib)."
@@ -40,6 +40,7 @@ def motor(
         usage_error(f"--poles must be an even number from 4 to {MAX_POLES}, got {poles}")
     if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
         usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+    fmt = output_format("motor", fmt, output, [config, plot])
     from asc_sizing.motor.study import motor_study
     from asc_sizing.sheet.build import torque_requirement
     from asc_sizing.spec.loader import load_config

@@ -14,6 +14,7 @@ from asc_sizing.cli.app import app
 from asc_sizing.cli.common import (
     EXIT_PASS,
     Axle,
+    check_output,
     input_error,
     print_rich,
     quantity_option,
@@ -150,6 +151,7 @@ def simulate(
     if scenario is Scenario.step and bandwidth is not None:
         usage_error("--bandwidth applies to the sine and hold scenarios only")
 
+    check_output(output, [config])
     from asc_sizing.spec.loader import load_config
 
     try:

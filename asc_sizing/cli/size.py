@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, emit, input_error, output_format
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
@@ -21,13 +21,14 @@ def size(
         help="Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
         show_default=False,
     ),
-    fmt: SheetFormat = typer.Option(SheetFormat.table, "--format", "-f", help="Output format."),
+    fmt: SheetFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
     output: Path = typer.Option(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
+    fmt = output_format("sheet", fmt, output, [config])
     from asc_sizing.sheet.build import build_sheet
     from asc_sizing.spec.loader import load_config
 

@@ -1,0 +1,151 @@
+"""Property-based fuzzing of the spec: random mutations of configs/reference.yaml give exit 0, 1
+or 2 -- never 3 (an internal error), never a traceback, within 10 s each -- and leave ``-o``
+untouched on exit 2.
+
+Fixed seed (``derandomize``) and a bounded number of examples, so the suite stays fast and
+repeatable; run with ``ASC_FUZZ_EXAMPLES=2000`` for a longer search.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+import time
+from pathlib import Path
+
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from asc_sizing.cli import app
+
+ROOT = Path(__file__).resolve().parents[1]
+REFERENCE = yaml.safe_load((ROOT / "configs" / "reference.yaml").read_text(encoding="utf-8"))
+EXAMPLES = int(os.environ.get("ASC_FUZZ_EXAMPLES", "60"))
+SENTINEL = "previous output\n"
+
+
+def _paths(node, prefix=()):
+    """Every path to a value (mappings and lists included) of the reference data."""
+    out = []
+    if isinstance(node, dict):
+        for k, v in node.items():
+            out.append((*prefix, k))
+            out += _paths(v, (*prefix, k))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            out.append((*prefix, i))
+            out += _paths(v, (*prefix, i))
+    return out
+
+
+PATHS = _paths(REFERENCE)
+
+HOSTILE = st.one_of(
+    st.sampled_from(
+        [
+            -1,
+            0,
+            -0.0,
+            float("nan"),
+            float("inf"),
+            float("-inf"),
+            1e308,
+            -1e308,
+            5e-324,
+            10**400,
+            -(10**30),
+            "",
+            "banana",
+            "1e999 N*m",
+            "1e308 kN*m",
+            "-5 kg",
+            "12 parsecs",
+            "3 m/s^2",
+            "49 N*m",
+            "0.5 g",
+            "1:20",
+            "0200",
+            "\u0666\u0666\u0665",
+            True,
+            None,
+            [],
+            {},
+            [1, 2, 3],
+            {"value": 1},
+        ]
+    ),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.integers(min_value=-(10**6), max_value=10**6),
+    st.text(max_size=12),
+    st.builds(
+        lambda x, u: f"{x:g} {u}",
+        st.floats(-1e6, 1e6),
+        st.sampled_from(["kg", "m", "N*m/deg", "V", "A", "Hz", "s", "deg", "ohm", "T"]),
+    ),
+)
+
+
+def _get(data, path):
+    for p in path:
+        data = data[p]
+    return data
+
+
+@st.composite
+def mutated(draw):
+    """A mutated copy of the reference data, plus optional text-level edits."""
+    data = copy.deepcopy(REFERENCE)
+    for _ in range(draw(st.integers(1, 3))):
+        path = draw(st.sampled_from(PATHS))
+        try:
+            parent = _get(data, path[:-1])
+            parent[path[-1]]
+        except (KeyError, IndexError, TypeError):
+            continue  # an earlier mutation removed or replaced it
+        kind = draw(st.sampled_from(["replace", "replace", "replace", "delete", "add"]))
+        if kind == "replace":
+            parent[path[-1]] = draw(HOSTILE)
+        elif kind == "delete":
+            del parent[path[-1]]
+        elif isinstance(parent, dict):
+            parent[draw(st.sampled_from(["colour", "extra", "tolerance", "value", "front"]))] = draw(HOSTILE)
+        else:
+            parent.append(draw(HOSTILE))
+    text = yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
+    lines = text.splitlines(keepends=True)
+    edit = draw(st.sampled_from(["none", "none", "duplicate_line", "truncate"]))
+    if edit == "duplicate_line" and lines:
+        i = draw(st.integers(0, len(lines) - 1))
+        lines.insert(i, lines[i])  # a duplicated key, or a line that no longer parses
+    elif edit == "truncate" and lines:
+        lines = lines[: draw(st.integers(0, len(lines) - 1))]
+    return "".join(lines)
+
+
+@settings(
+    max_examples=EXAMPLES,
+    derandomize=True,
+    deadline=None,
+    database=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(text=mutated())
+def test_mutated_spec_never_crashes(tmp_path_factory, text):
+    tmp = tmp_path_factory.mktemp("fuzz")
+    spec, out = tmp / "spec.yaml", tmp / "out.json"
+    spec.write_text(text, encoding="utf-8")
+    out.write_text(SENTINEL, encoding="utf-8")
+    start = time.perf_counter()
+    res = CliRunner().invoke(app, ["size", str(spec), "--format", "json", "-o", str(out)])
+    elapsed = time.perf_counter() - start
+    assert res.exit_code in (0, 1, 2), f"exit {res.exit_code}: {res.stderr}\n--- spec:\n{text}"
+    assert res.exception is None or isinstance(res.exception, SystemExit), repr(res.exception)
+    assert "Traceback" not in res.stdout + res.stderr
+    assert elapsed <= 10.0, f"took {elapsed:.1f} s"
+    if res.exit_code == 2:
+        assert out.read_text(encoding="utf-8") == SENTINEL
+        assert res.stderr.startswith("error: "), res.stderr
+    else:
+        assert out.read_text(encoding="utf-8") != SENTINEL
