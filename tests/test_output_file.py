@@ -129,3 +129,17 @@ def test_contradicting_format_is_refused(run_cli, tmp_path):
 def test_extension_of_a_format_the_command_lacks_is_refused(run_cli, tmp_path):
     res = run_cli(["motor", "-o", tmp_path / "motor.csv"])
     assert res.exit_code == 2 and "this command writes" in res.stderr
+
+
+def test_piped_table_never_cuts_a_file_name(run_cli, tmp_path):
+    # the in-process runner is not a terminal: the table grows instead of ending names with "…"
+    folder = tmp_path / ("a_rather_long_directory_name_for_bench_data" * 2)
+    folder.mkdir()
+    bench = folder / "reference-table4.csv"
+    bench.write_text(open("configs/bench/reference-table4.csv", encoding="utf-8").read(), encoding="utf-8")
+    for args in (["check", bench], ["check", bench, "-o", tmp_path / "report.txt"]):
+        res = run_cli(args)
+        assert res.exit_code == 0, res.output
+        text = res.stdout or (tmp_path / "report.txt").read_text(encoding="utf-8")
+        assert "…" not in text
+        assert f"{bench}:5" in text.replace("\n", "")

@@ -164,21 +164,41 @@ def _umask() -> int:
     return mask
 
 
-def render_rich(renderable, width: int = 110) -> str:
-    """Render a rich object to plain text (for ``--format table -o FILE``)."""
+FILE_WIDTH = 110  # columns of a table written with -o
+MAX_WIDTH = 400  # widest a non-terminal table grows so that no cell is cut
+
+
+def _fitting_width(renderable, base: int) -> int:
+    """``base`` columns, or more when a cell that may not wrap (a file name, an id) needs them:
+    text on a file or a pipe wraps but is never cut."""
+    from rich.console import Console
+
+    probe = Console(width=MAX_WIDTH, color_system=None, force_terminal=False, legacy_windows=False)
+    return max(base, min(probe.measure(renderable).minimum + 8, MAX_WIDTH))
+
+
+def render_rich(renderable, width: int = FILE_WIDTH) -> str:
+    """Render a rich object to plain text (for ``--format table -o FILE``), at least ``width``
+    columns wide and wide enough that no cell is cut."""
     import io
 
     from rich.console import Console
 
     buf = io.StringIO()
+    width = _fitting_width(renderable, width)
     Console(file=buf, width=width, color_system=None, force_terminal=False, legacy_windows=False).print(renderable)
     return "\n".join(line.rstrip() for line in buf.getvalue().splitlines()) + "\n"
 
 
 def print_rich(renderable) -> None:
+    """Print a rich object on stdout: at the terminal's width, or on a pipe or file at least 80
+    columns (``COLUMNS``) and as wide as the cells that may not wrap need."""
     from rich.console import Console
 
-    Console().print(renderable)
+    console = Console()
+    if not console.is_terminal:
+        console = Console(width=_fitting_width(renderable, console.width))
+    console.print(renderable)
 
 
 def emit(kind: str, result, fmt: Enum | str, output: Path | None) -> None:
