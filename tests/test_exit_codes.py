@@ -22,7 +22,7 @@ def _boom(*args, **kwargs):
 @pytest.mark.parametrize(
     "target, args",
     [
-        ("asc_sizing.sheet.build.build_sheet", ["size"]),
+        ("asc_sizing.sheet.build.build_sheet", ["size", "--no-cache"]),
         ("asc_sizing.sheet.check.run_check", ["check", "configs/bench/reference-table4.csv"]),
         ("asc_sizing.sheet.diff.run_diff", ["diff", "configs/reference.yaml", "configs/reference.yaml"]),
         ("asc_sizing.motor.study.motor_study", ["motor"]),
@@ -42,7 +42,7 @@ def test_unexpected_exception_is_exit_3_without_traceback(run_cli, monkeypatch, 
 
 def test_debug_shows_the_traceback(run_cli, monkeypatch):
     monkeypatch.setattr("asc_sizing.sheet.build.build_sheet", _boom)
-    res = run_cli(["--debug", "size"])
+    res = run_cli(["--debug", "size", "--no-cache"])
     assert res.exit_code == 3
     assert "Traceback (most recent call last)" in res.stderr
     assert "_boom" in res.stderr
@@ -51,7 +51,7 @@ def test_debug_shows_the_traceback(run_cli, monkeypatch):
 def test_debug_environment_variable_shows_the_traceback(run_cli, monkeypatch):
     monkeypatch.setattr("asc_sizing.sheet.build.build_sheet", _boom)
     monkeypatch.setenv("ASC_DEBUG", "1")
-    res = run_cli(["size"])
+    res = run_cli(["size", "--no-cache"])
     assert res.exit_code == 3 and "Traceback" in res.stderr
 
 
@@ -72,7 +72,7 @@ def test_internal_error_of_a_real_process_exits_3(tmp_path):
         "import sys, asc_sizing.sheet.build as s\n"
         "def boom(*a, **k):\n    raise RuntimeError('bug')\n"
         "s.build_sheet = boom\n"
-        "sys.argv = ['asc', 'size']\n"
+        "sys.argv = ['asc', 'size', '--no-cache']\n"
         "from asc_sizing.cli import main\nmain()\n"
     )
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=60)

@@ -121,7 +121,7 @@ def test_hand_numbers_of_the_refusals():
 def test_requirement_that_comes_out_negative_is_refused(run_cli, monkeypatch):
     # a safety net behind the rules: any requirement <= 0 refuses the spec, naming an input
     monkeypatch.setattr("asc_sizing.engine.rate.required_torque_rate", lambda *a: -32909.0)
-    res = run_cli(["size", "configs/reference.yaml"])
+    res = run_cli(["size", "configs/reference.yaml", "--no-cache"])
     assert res.exit_code == 2, res.output
     first = res.error_lines()[0]
     assert "targets.design_steering_rate" in first

@@ -168,13 +168,15 @@ FILE_WIDTH = 110  # columns of a table written with -o
 MAX_WIDTH = 400  # widest a non-terminal table grows so that no cell is cut
 
 
-def _fitting_width(renderable, base: int) -> int:
-    """``base`` columns, or more when a cell that may not wrap (a file name, an id) needs them:
-    text on a file or a pipe wraps but is never cut."""
+def _fitting_width(renderable, base: int, unwrapped: bool = False) -> int:
+    """``base`` columns, or more when a cell that may not wrap (a file name, an id) needs them, so
+    nothing is cut; with ``unwrapped``, as wide as the longest line (up to ``MAX_WIDTH``)."""
     from rich.console import Console
 
     probe = Console(width=MAX_WIDTH, color_system=None, force_terminal=False, legacy_windows=False)
-    return max(base, min(probe.measure(renderable).minimum + 8, MAX_WIDTH))
+    m = probe.measure(renderable)
+    need = m.maximum if unwrapped else m.minimum + 8  # rich's minimum leaves no room for padding
+    return max(base, min(need, MAX_WIDTH))
 
 
 def render_rich(renderable, width: int = FILE_WIDTH) -> str:
@@ -191,13 +193,14 @@ def render_rich(renderable, width: int = FILE_WIDTH) -> str:
 
 
 def print_rich(renderable) -> None:
-    """Print a rich object on stdout: at the terminal's width, or on a pipe or file at least 80
-    columns (``COLUMNS``) and as wide as the cells that may not wrap need."""
+    """Print a rich object on stdout: at the terminal's width; on a pipe or a redirected file at
+    least 80 columns (``COLUMNS``) and as wide as its longest line, so that nothing is cut or
+    broken for ``grep``."""
     from rich.console import Console
 
     console = Console()
     if not console.is_terminal:
-        console = Console(width=_fitting_width(renderable, console.width))
+        console = Console(width=_fitting_width(renderable, console.width, unwrapped=True))
     console.print(renderable)
 
 
