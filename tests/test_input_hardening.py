@@ -182,3 +182,12 @@ def test_motor_poles_option_is_bounded(run_cli):
     res = run_cli(["motor", "--poles", "100000"])
     assert res.exit_code == 2
     assert "--poles must be an even number from 4 to 200" in res.stderr
+
+
+def test_millions_of_digits_are_named_not_echoed(run_cli, write_config):
+    # beyond Python's 4300-digit limit for int(): reported as too large, not blamed on W_s*g0*h_s
+    cfg = write_config({"sprung_mass: 1762 kg": "sprung_mass: 1" + "0" * 100_000})
+    res = run_cli(["size", cfg.path])
+    first = assert_input_error(res, cfg.path, line=cfg.line_of("sprung_mass: 1000"), field="vehicle.sprung_mass")
+    assert "a number of 100001 digits is too large" in first
+    assert len(first) < 300

@@ -76,6 +76,9 @@ def _scalar(node: yaml.ScalarNode, file: str, path: tuple) -> Any:
         return _SCALARS.construct_object(node)
     except (ValueError, OverflowError, TypeError, yaml.constructor.ConstructorError):
         tag = node.tag.removeprefix(_YAML_TAG)
+        digits = node.value.lstrip("+-").replace("_", "")
+        if tag == "int" and digits.isascii() and digits.isdigit():  # beyond Python's 4300-digit limit
+            raise _at(node, file, path, f"a number of {len(digits)} digits is too large") from None
         value = node.value if len(node.value) <= 60 else f"{node.value[:40]}...({len(node.value)} characters)"
         raise _at(node, file, path, f"cannot read {value!r} as {tag}") from None
 
