@@ -1,20 +1,27 @@
-# make run   : set up .venv on first use, then size the embedded reference vehicle
-# make test  : set up .venv on first use, then run the whole test suite
+# make run   : set up .venv with the runtime only on first use, then size the embedded reference vehicle
+# make test  : set up .venv with the test extras on first use, then run the whole test suite
 # make bench : the benchmarks and accuracy studies (minutes; not part of the tests)
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+RUNTIME_STAMP := $(VENV)/.runtime
 
 .PHONY: run test lint bench clean
 
-$(STAMP): pyproject.toml
+$(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
+
+$(RUNTIME_STAMP): pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install --quiet -e .
+	touch $(RUNTIME_STAMP)
+
+$(STAMP): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-run: $(STAMP)
+run: $(RUNTIME_STAMP)
 	$(BIN)/asc size
 
 test: $(STAMP)

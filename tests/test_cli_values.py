@@ -80,3 +80,22 @@ def test_unknown_axle_is_an_error_not_the_rear():
         cfg.vehicle.axle("middle")
     with pytest.raises(ValueError, match="unknown axle 'Front'"):
         cfg.actuator("Front")
+
+
+@pytest.mark.parametrize(
+    "args",
+    [["size"], ["check", TABLE4], ["motor"], ["simulate", "hold"], ["simulate", "step"], ["simulate", "sine"]],
+)
+def test_every_json_output_names_the_tool_and_the_config(run_cli, args):
+    import hashlib
+    from pathlib import Path
+
+    res = run_cli([*args, "-f", "json"])
+    assert res.exit_code in (0, 1), res.output
+    doc = json.loads(res.stdout)
+    assert doc["tool"]["name"] == "asc-sizing" and doc["tool"]["version"]
+    embedded = Path(__file__).resolve().parents[1] / "asc_sizing" / "data" / "reference.yaml"
+    assert doc["config"] == {
+        "path": "embedded:reference.yaml",
+        "sha256": hashlib.sha256(embedded.read_bytes()).hexdigest(),
+    }

@@ -41,6 +41,18 @@ MAX_STEPS = 2_000_000  # integration steps of one run unless --max-steps says ot
 SECONDS_PER_STEP = 10e-6  # rough cost of one step of a small batch, for the refusal's estimate
 
 
+def json_document(summary: dict, path: str, raw: bytes) -> dict:
+    """The JSON summary with the ``tool`` and ``config`` blocks every JSON output carries."""
+    import hashlib
+
+    from asc_sizing import __version__
+
+    doc = {"tool": {"name": "asc-sizing", "version": __version__}}
+    doc["config"] = {"path": path, "sha256": hashlib.sha256(raw).hexdigest()}
+    doc.update((k, v) for k, v in summary.items() if k != "config")
+    return doc
+
+
 def _bounded(what: str, steps: int, cap: int) -> None:
     """Refuse (exit 2) a run of more than ``cap`` integration steps, with the estimate."""
     if steps > cap:
@@ -155,7 +167,7 @@ def simulate(
     from asc_sizing.spec.loader import load_config
 
     try:
-        cfg, path, _raw = load_config(config)
+        cfg, path, raw = load_config(config)
     except InputError as err:
         input_error(err)
 
@@ -258,7 +270,7 @@ def simulate(
     if csv is not None:
         write_output(csv, output)
     if fmt is SummaryFormat.json:
-        text = json.dumps(summary, indent=2) + "\n"
+        text = json.dumps(json_document(summary, path, raw), indent=2) + "\n"
         if to_stdout:
             sys.stderr.write(text)
         else:
