@@ -99,3 +99,30 @@ def test_every_json_output_names_the_tool_and_the_config(run_cli, args):
         "path": "embedded:reference.yaml",
         "sha256": hashlib.sha256(embedded.read_bytes()).hexdigest(),
     }
+
+
+def test_quiet_prints_nothing_and_keeps_the_exit_code(run_cli, write_config, tmp_path):
+    assert run_cli(["-q", "size"]).stdout == ""
+    failing = write_config({"current_limit: 40 A": "current_limit: 20 A"})
+    res = run_cli(["--quiet", "size", failing.path, "-o", tmp_path / "sheet.json"])
+    assert res.exit_code == 1 and res.stdout == "" and res.stderr == ""
+    assert json.loads((tmp_path / "sheet.json").read_text())["verdict"] == "fail"
+    assert run_cli(["-q", "simulate", "step", "-f", "json"]).stdout == ""
+
+
+def test_verbose_names_the_files_written(run_cli, tmp_path):
+    out = tmp_path / "sheet.json"
+    res = run_cli(["-v", "size", "-o", out])
+    assert res.exit_code == 0 and f"wrote {out}" in res.stderr
+
+
+def test_quiet_and_verbose_exclude_each_other(run_cli):
+    assert run_cli(["-q", "-v", "size"]).exit_code == 2
+
+
+@pytest.mark.parametrize("command", ["size", "check", "diff", "motor", "simulate", "schema"])
+def test_help_metavars_are_readable(run_cli, command):
+    res = run_cli([command, "--help"])
+    assert res.exit_code == 0
+    for unreadable in ("<bool>", "<path>", "<list[", "{bench}", "<str>"):
+        assert unreadable not in res.stdout, unreadable

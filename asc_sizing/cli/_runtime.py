@@ -101,6 +101,32 @@ def ascii_safe_streams() -> None:
             pass
 
 
+# readable help: FILE rather than <path>, nothing rather than <bool> after a flag
+_HELP_TYPES = {"<bool>": None, "<path>": "FILE", "<list[Path]>": "FILE...", "<str>": "TEXT", "<int>": "N"}
+
+
+def _readable_type(original):
+    def display_type_rich(self, ctx):
+        if getattr(self, "is_flag", False):
+            return None
+        shown = original(self, ctx)
+        if self.metavar is not None:
+            return self.metavar
+        return _HELP_TYPES.get(shown, shown)
+
+    return display_type_rich
+
+
+try:  # the help layout of typer >= 0.16; older releases print click's metavars, already readable
+    from typer.core import TyperArgument, TyperOption
+
+    for _cls in (TyperOption, TyperArgument):
+        if hasattr(_cls, "display_type_rich"):
+            _cls.display_type_rich = _readable_type(_cls.display_type_rich)
+except ImportError:
+    pass
+
+
 def internal_error(exc: BaseException, debug: bool) -> typer.Exit:
     """Report a bug on stderr; the caller raises the returned ``Exit(3)``."""
     if debug:

@@ -45,8 +45,17 @@ def _root(
     debug: bool = typer.Option(
         False, "--debug", help="Show the traceback of an internal error (exit 3); also ASC_DEBUG=1."
     ),
+    quiet: bool = typer.Option(
+        False, "--quiet", "-q", help="No report on stdout (only the exit code; -o files are still written)."
+    ),
+    verbose: bool = typer.Option(False, "--verbose", "-v", help="Also say on stderr which files were written."),
 ) -> None:
     """Electric active stabilizer actuator sizing (exit 0 pass, 1 fail, 2 bad input or usage, 3 internal error)."""
+    from asc_sizing.cli.common import OUTPUT
+
+    if quiet and verbose:
+        raise typer.BadParameter("--quiet and --verbose exclude each other")
+    OUTPUT.update(quiet=quiet, verbose=verbose)
 
 
 # command modules, in help order; each defines its command with ``@app.command``

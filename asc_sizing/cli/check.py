@@ -42,7 +42,9 @@ TEST_HELP = "Test kind of traces that do not state it: voltage_step, current_lim
 
 @app.command("check")
 def check(
-    bench: list[Path] = typer.Argument(..., help="Bench files: Table 4 style summaries and/or recorded traces (CSV)."),
+    bench: list[Path] = typer.Argument(
+        ..., metavar="BENCH", help="Bench files: Table 4 style summaries and/or recorded traces (CSV)."
+    ),
     config: Path = typer.Option(
         None, "--config", "-c", help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle."
     ),

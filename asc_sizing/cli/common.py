@@ -17,6 +17,7 @@ from asc_sizing.render.registry import render
 from asc_sizing.spec.loader import InputError
 
 EXIT_PASS, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+OUTPUT = {"quiet": False, "verbose": False}  # set by ``asc --quiet`` / ``asc --verbose``
 
 
 class Axle(str, Enum):
@@ -120,8 +121,9 @@ def write_output(text: str, output: Path | None) -> None:
     refused.
     """
     if _to_stdout(output):
-        sys.stdout.write(text)
-        sys.stdout.flush()
+        if not OUTPUT["quiet"]:
+            sys.stdout.write(text)
+            sys.stdout.flush()
         return
     if str(output) == "":
         usage_error("-o/--output needs a file name ('-' for standard output)")
@@ -156,6 +158,8 @@ def write_output(text: str, output: Path | None) -> None:
     except OSError as exc:
         Path(tmp).unlink(missing_ok=True)
         usage_error(f"cannot write {output}: {exc.strerror or exc}")
+    if OUTPUT["verbose"]:
+        typer.echo(f"wrote {output}", err=True)
 
 
 def _umask() -> int:
@@ -198,6 +202,8 @@ def print_rich(renderable) -> None:
     broken for ``grep``."""
     from rich.console import Console
 
+    if OUTPUT["quiet"]:
+        return
     console = Console()
     if not console.is_terminal:
         console = Console(width=_fitting_width(renderable, console.width, unwrapped=True))

@@ -13,6 +13,7 @@ import typer
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import (
     EXIT_PASS,
+    OUTPUT,
     Axle,
     check_output,
     input_error,
@@ -269,7 +270,9 @@ def simulate(
 
     if csv is not None:
         write_output(csv, output)
-    if fmt is SummaryFormat.json:
+    if OUTPUT["quiet"]:
+        pass
+    elif fmt is SummaryFormat.json:
         text = json.dumps(json_document(summary, path, raw), indent=2) + "\n"
         if to_stdout:
             sys.stderr.write(text)
