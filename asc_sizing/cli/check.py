@@ -63,7 +63,10 @@ def check(
         True, "--model/--no-model", help="Identify tau_b, eta_p (and R, K_e) and compare the transient model."
     ),
 ) -> None:
-    """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
+    """Compare bench data with the effective requirements of the sheet.
+
+    Exit 0 pass, 1 fail, 2 bad input, 3 internal error.
+    """
     fmt = output_format("check", fmt, output, [config, *bench])
     from asc_sizing.bench.check import load_bench
     from asc_sizing.bench.readers import TESTS

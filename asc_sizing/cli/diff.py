@@ -29,7 +29,7 @@ def diff(
         False, "--strict", help="Warnings fail the new spec; a tightened requirement needs evidence."
     ),
 ) -> None:
-    """List requirement changes between two specs and gate them (exit 0 pass, 1 fail, 2 bad input).
+    """List requirement changes between two specs and gate them (exit 0 pass, 1 fail, 2 bad input, 3 internal error).
 
     Fails when the new spec fails its checks, or when a tightened requirement is no longer
     covered by the bench evidence given with --bench.

@@ -30,7 +30,10 @@ def size(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
     ),
 ) -> None:
-    """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
+    """Size the actuators of a spec and print the requirement sheet.
+
+    Exit 0 pass, 1 fail, 2 bad input, 3 internal error.
+    """
     fmt = output_format("sheet", fmt, output, [config])
     from asc_sizing.sheet.cache import size_sheet
 

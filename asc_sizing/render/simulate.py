@@ -185,7 +185,7 @@ def summary_table(summary: dict):
     parts = []
     if sc == "step":
         t = Table(title=title, title_justify="left")
-        for col in ("V [V]", "max rate [N*m/s]", "torque [N*m]", "current [A]", "at limit", "stalled [s]"):
+        for col in ("V [V]", "max rate [N*m/s]", "torque [N*m]", "current [A]", "at limit", "stall time [s]"):
             t.add_column(col, justify="right")
         for c in summary["cases"]:
             t.add_row(
@@ -194,7 +194,7 @@ def summary_table(summary: dict):
                 _fmt(c["torque_final"]),
                 _fmt(c["current_final"]),
                 _fmt(c["at_current_limit"]),
-                _fmt(c["settle_time"]) if c["settled"] else "no",
+                _fmt(c["settle_time"]) if c["settled"] else "-",  # "-": no stall within the run
             )
         parts.append(t)
         parts.append(
