@@ -38,7 +38,11 @@ def _code_fingerprint() -> str:
     root = Path(__file__).resolve().parents[1]
     parts = [f"{__version__}|{FORMAT}|{sys.version}"]
     for path in sorted(root.rglob("*.py")):
-        st = path.stat()
+        try:
+            st = path.stat()
+        except OSError:  # removed while listed (the package is being updated): a distinct key
+            parts.append(f"{path.relative_to(root)}|gone")
+            continue
         parts.append(f"{path.relative_to(root)}|{st.st_size}|{st.st_mtime_ns}")
     for dep in ("numpy", "pydantic", "pydantic_core"):
         spec = importlib.util.find_spec(dep)
