@@ -149,3 +149,27 @@ def test_mutated_spec_never_crashes(tmp_path_factory, text):
         assert res.stderr.startswith("error: "), res.stderr
     else:
         assert out.read_text(encoding="utf-8") != SENTINEL
+
+
+@settings(
+    max_examples=max(1, EXAMPLES // 4),
+    derandomize=True,
+    deadline=None,
+    database=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(text=mutated())
+def test_mutated_spec_in_check_and_diff_never_crashes(tmp_path_factory, text):
+    tmp = tmp_path_factory.mktemp("fuzz")
+    spec = tmp / "spec.yaml"
+    spec.write_text(text, encoding="utf-8")
+    table4 = str(ROOT / "configs" / "bench" / "reference-table4.csv")
+    for args in (
+        ["check", table4, "--config", str(spec), "--no-model", "-f", "json"],
+        ["diff", str(ROOT / "configs" / "reference.yaml"), str(spec), "--bench", table4, "-f", "json"],
+    ):
+        start = time.perf_counter()
+        res = CliRunner().invoke(app, args)
+        assert res.exit_code in (0, 1, 2), f"{args[0]}: exit {res.exit_code}: {res.stderr}\n--- spec:\n{text}"
+        assert "Traceback" not in res.stdout + res.stderr
+        assert time.perf_counter() - start <= 10.0
