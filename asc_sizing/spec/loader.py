@@ -193,6 +193,8 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
         raise InputError(
             [Problem(file, mark.line + 1 if mark else None, mark.column + 1 if mark else None, "", f"{exc.problem}")]
         ) from None
+    except RecursionError:  # merge chains do not deepen the field path; the node budget ends most first
+        raise InputError([Problem(file, None, None, "", "aliases and merges nested too deeply")]) from None
     return data, pos
 
 
