@@ -191,3 +191,23 @@ def test_millions_of_digits_are_named_not_echoed(run_cli, write_config):
     first = assert_input_error(res, cfg.path, line=cfg.line_of("sprung_mass: 1000"), field="vehicle.sprung_mass")
     assert "a number of 100001 digits is too large" in first
     assert len(first) < 300
+
+
+def test_recursion_in_merge_expansion_is_bad_input(write_config):
+    # a merge chain does not deepen the field path, so MAX_DEPTH does not stop it; with a low
+    # recursion limit the expansion recurses out before the node budget ends it (400 levels are
+    # 80,000 nodes): still bad input, never an internal error
+    import inspect
+    import sys
+
+    from asc_sizing.spec.loader import InputError, load_config
+
+    lines = ["a0: &a0 {x: 1}"] + [f"a{i}: &a{i} {{<<: *a{i - 1}}}" for i in range(1, 400)]
+    cfg = write_config(text="\n".join(lines) + "\n")
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(len(inspect.stack()) + 200)
+    try:
+        with pytest.raises(InputError, match="nested too deeply"):
+            load_config(cfg.path)
+    finally:
+        sys.setrecursionlimit(old)
