@@ -143,3 +143,12 @@ def test_piped_table_never_cuts_a_file_name(run_cli, tmp_path):
         text = res.stdout or (tmp_path / "report.txt").read_text(encoding="utf-8")
         assert "…" not in text
         assert f"{bench}:5" in text.replace("\n", "")
+
+
+def test_schema_format_follows_the_extension(run_cli, tmp_path):
+    md, js = tmp_path / "fields.md", tmp_path / "schema.json"
+    assert run_cli(["schema", "-o", md]).exit_code == 0
+    assert md.read_text(encoding="utf-8").startswith("| Field |")
+    assert run_cli(["schema", "-o", js]).exit_code == 0
+    assert json.loads(js.read_text(encoding="utf-8"))["title"] == "asc-sizing spec"
+    assert run_cli(["schema", "-f", "markdown", "-o", js]).exit_code == 2

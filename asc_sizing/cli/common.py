@@ -70,7 +70,7 @@ def _to_stdout(output: Path | None) -> bool:
     return output is None or str(output) == "-"
 
 
-def output_format(kind: str, fmt, output: Path | None, inputs=()) -> str:
+def output_format(kind: str | tuple[str, ...], fmt, output: Path | None, inputs=()) -> str:
     """The format to write and a checked ``-o``: called before any work is done.
 
     * ``-o ''`` is a usage error; ``-o`` naming one of ``inputs`` is refused (a run never writes
@@ -81,7 +81,7 @@ def output_format(kind: str, fmt, output: Path | None, inputs=()) -> str:
     """
     from asc_sizing.render.registry import formats
 
-    available = formats(kind)
+    available = formats(kind) if isinstance(kind, str) else tuple(kind)  # a result kind, or its formats
     given = getattr(fmt, "value", fmt)
     check_output(output, inputs)
     if _to_stdout(output):

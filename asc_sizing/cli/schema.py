@@ -9,7 +9,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import write_output
+from asc_sizing.cli.common import output_format, write_output
 
 
 class SchemaFormat(str, Enum):
@@ -20,12 +20,17 @@ class SchemaFormat(str, Enum):
 @app.command("schema")
 def schema(
     fmt: SchemaFormat = typer.Option(
-        SchemaFormat.json, "--format", "-f", help="json: JSON Schema; markdown: field table."
+        None,
+        "--format",
+        "-f",
+        help="json: JSON Schema; markdown: field table. Default: from the extension of -o, else json.",
+        show_default=False,
     ),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
 ) -> None:
     """Print the JSON Schema of the spec YAML (point your editor's YAML plugin at it)."""
-    if fmt is SchemaFormat.markdown:
+    fmt = output_format(tuple(f.value for f in SchemaFormat), fmt, output)
+    if fmt == SchemaFormat.markdown.value:
         from asc_sizing.spec.reference_doc import config_reference_markdown
 
         write_output(config_reference_markdown(), output)
