@@ -152,3 +152,9 @@ def test_schema_format_follows_the_extension(run_cli, tmp_path):
     assert run_cli(["schema", "-o", js]).exit_code == 0
     assert json.loads(js.read_text(encoding="utf-8"))["title"] == "asc-sizing spec"
     assert run_cli(["schema", "-f", "markdown", "-o", js]).exit_code == 2
+
+
+def test_simulate_output_is_csv_only(run_cli, tmp_path):
+    res = run_cli(["simulate", "step", "-o", tmp_path / "run.json"])
+    assert res.exit_code == 2 and "this command writes csv" in res.stderr
+    assert run_cli(["simulate", "step", "-o", tmp_path / "run.csv"]).exit_code == 0

@@ -15,8 +15,8 @@ from asc_sizing.cli.common import (
     EXIT_PASS,
     OUTPUT,
     Axle,
-    check_output,
     input_error,
+    output_format,
     print_rich,
     quantity_option,
     render_rich,
@@ -164,7 +164,7 @@ def simulate(
     if scenario is Scenario.step and bandwidth is not None:
         usage_error("--bandwidth applies to the sine and hold scenarios only")
 
-    check_output(output, [config])
+    output_format(("csv",), None, output, [config])  # -o takes the time series as CSV
     from asc_sizing.spec.loader import load_config
 
     try:
