@@ -178,6 +178,13 @@ def simulate(
     from asc_sizing.render import simulate as report
 
     params = ActuatorParams.from_config(cfg, axle.value)
+    if scenario is not Scenario.step and (torque is None or amplitude is None):
+        from asc_sizing.sheet.build import scenario_torques
+
+        # the spec's values, or the defaults scaled to this actuator's torque requirement
+        hold_default, amplitude_default = scenario_torques(cfg, axle.value)
+        torque = hold_default if torque is None else torque
+        amplitude = amplitude_default if amplitude is None else amplitude
     s = cfg.simulation
     to_stdout = output is not None and str(output) == "-"
     try:

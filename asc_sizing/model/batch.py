@@ -60,8 +60,8 @@ class ModelResults:
         [-]
     eq18_ratio : float
         [-]
-    hold_torque : float
-        [N*m]
+    hold_torque, sine_amplitude : numpy.ndarray
+        Hold target and sine amplitude of each axle [N*m]
     n_steps : float
         Steps of the shared run
     """
@@ -78,20 +78,23 @@ class ModelResults:
     holding_current_ratio: np.ndarray
     slip_current_ratio: np.ndarray
     eq18_ratio: np.ndarray
-    hold_torque: float
-    sine_amplitude: float
+    hold_torque: np.ndarray
+    sine_amplitude: np.ndarray
     bandwidth: float
     n_steps: int
     step_dt: np.ndarray
     hold_dt: float
 
 
-def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: SimulationSpec) -> ModelResults:
+def model_results(
+    params: ActuatorParams, axles: tuple[str, ...], settings: SimulationSpec, hold_torque=None, sine_amplitude=None
+) -> ModelResults:
     """Run the sheet's scenarios for a flat batch ``params`` (one entry per axle) in one batch.
 
     The run has ``sine_cycles * sine_steps_per_period`` steps. Each voltage-step row takes
     1.3 times its estimated stall time over them (``settings.step_duration`` when set), each hold
     row its move and hold time (no return), each sine row ``sine_cycles`` periods.
+    ``hold_torque`` and ``sine_amplitude`` [N*m] (one per axle) replace the settings' values.
     """
     s = settings
     pf = params.flat()
@@ -106,10 +109,13 @@ def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: Simu
     # sine sweep
     grid = np.asarray(sweep_grid(pf, s))  # (na, F)
     p_sine = pf.reshape((na, 1)).broadcast(grid.shape).reshape(grid.size)
-    sine = _sine_rows(p_sine, grid.ravel(), s.sine_amplitude, M, cycles, s.controller_bandwidth)
+    A = np.broadcast_to(np.asarray(s.sine_amplitude if sine_amplitude is None else sine_amplitude, float), (na,))
+    T_hold = np.broadcast_to(np.asarray(s.hold_torque if hold_torque is None else hold_torque, float), (na,))
+    A_rows = np.broadcast_to(A[:, None], grid.shape).ravel()
+    sine = _sine_rows(p_sine, grid.ravel(), A_rows, M, cycles, s.controller_bandwidth)
     # hold without and with reduction, up to the end of the hold
     times = _hold_timeline(s, include_return=False, duration=None)
-    shape_h, p_hold, (T_target, red) = _hold_batch(pf, s.hold_torque)
+    shape_h, p_hold, (T_target, red) = _hold_batch(pf, T_hold)
     hold = _hold_rows(p_hold, T_target, red > 0.5, s, float(times[:2].sum() / n_steps), times, s.controller_bandwidth)
     run, ctrl, sl = _run_rows([step, sine, hold], n_steps, record=False)
 
@@ -137,8 +143,8 @@ def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: Simu
         holding_current_ratio=np.atleast_1d((i_hold[..., 1] / i_hold[..., 0]).ravel()),
         slip_current_ratio=np.atleast_1d(slip.ravel()),
         eq18_ratio=np.atleast_1d(p_eq18.eta_p * p_eq18.eta_n),
-        hold_torque=float(s.hold_torque),
-        sine_amplitude=float(s.sine_amplitude),
+        hold_torque=np.array(T_hold),
+        sine_amplitude=np.array(A),
         bandwidth=float(s.controller_bandwidth),
         n_steps=n_steps,
         step_dt=np.asarray(step.dt),
@@ -146,7 +152,7 @@ def model_results(params: ActuatorParams, axles: tuple[str, ...], settings: Simu
     )
 
 
-def config_model_results(cfg) -> ModelResults:
+def config_model_results(cfg, hold_torque=None, sine_amplitude=None) -> ModelResults:
     """Model results of both axles of ``cfg`` in one batch (what the sheet's model checks judge).
 
     The sheet builder calls this once per config and hands the result to each axle's checks.
@@ -155,4 +161,4 @@ def config_model_results(cfg) -> ModelResults:
 
     settings = getattr(cfg, "simulation", None) or SimulationSpec()
     params = ActuatorParams.stack([ActuatorParams.from_config(cfg, a) for a in AXLES])
-    return model_results(params, AXLES, settings)
+    return model_results(params, AXLES, settings, hold_torque, sine_amplitude)

@@ -35,7 +35,12 @@ class SimulationSpec(BaseModel):
     controller_bandwidth: Q(
         "Hz", "f_c: all three closed-loop poles of the PID angle controller at -2*pi*f_c (sine and hold)", gt=0
     ) = 5.0
-    sine_amplitude: Q("N*m", "amplitude of the sinusoidal torque command (Fig. 16: +/-130 N*m)", gt=0) = 130.0
+    sine_amplitude: Q(
+        "N*m",
+        "amplitude of the sinusoidal torque command (Fig. 16: +/-130 N*m); not set: 130 N*m scaled by the "
+        "actuator's torque requirement over the paper's 585 N*m",
+        gt=0,
+    ) = 130.0
     sine_steps_per_period: int = Field(
         default=400, ge=16, le=100_000, description="integration steps per period of the sine command [-]"
     )
@@ -47,7 +52,12 @@ class SimulationSpec(BaseModel):
     sine_sweep_points: int = Field(
         default=12, ge=3, le=1000, description="frequencies of the sweep, log-spaced between min and max [-]"
     )
-    hold_torque: Q("N*m", "output torque at the hold target (Sec. 2.1.4 b gives 501 N*m at normal use)", gt=0) = 500.0
+    hold_torque: Q(
+        "N*m",
+        "output torque at the hold target (Sec. 2.1.4 b gives 501 N*m at normal use); not set: 500 N*m scaled by "
+        "the actuator's torque requirement over the paper's 585 N*m",
+        gt=0,
+    ) = 500.0
     hold_move_time: Q("s", "time the target angle takes to reach the hold target (minimum-jerk ramp)", gt=0) = 0.8
     hold_time: Q("s", "time the target angle stays constant", gt=0) = 1.0
     hold_return_time: Q("s", "time the target angle takes to return to zero", gt=0) = 0.8

@@ -75,6 +75,35 @@ def _condition(rid: str, value: float) -> Condition:
     return Condition(d.condition, value, d.condition_unit)
 
 
+PAPER_TORQUE_REQUIREMENT = 585.0  # [N*m] Table 2: the front actuator the scenario defaults belong to
+
+
+def scenario_torques(cfg: Config, axle: str) -> tuple[float, float]:
+    """Hold target and sine amplitude [N*m] of one actuator's model scenarios.
+
+    The spec's ``simulation.hold_torque`` / ``sine_amplitude`` when it sets them; otherwise their
+    defaults (500 N*m, Sec. 2.1.4 b; +/-130 N*m, Fig. 16: the paper's front actuator) scaled by
+    the actuator's torque requirement over that actuator's 585 N*m (Table 2), so that a smaller
+    actuator is not asked to hold more than it can give.
+    """
+    s = cfg.simulation
+    given = s.model_fields_set
+    if {"hold_torque", "sine_amplitude"} <= given:
+        return s.hold_torque, s.sine_amplitude
+    k = torque_requirement(cfg, axle).value / PAPER_TORQUE_REQUIREMENT
+    hold = s.hold_torque if "hold_torque" in given else s.hold_torque * k
+    sine = s.sine_amplitude if "sine_amplitude" in given else s.sine_amplitude * k
+    return hold, sine
+
+
+def model_batch(cfg: Config):
+    """The transient model's batch of both axles with each actuator's scenario torques."""
+    from asc_sizing.model.batch import config_model_results
+
+    loads = [scenario_torques(cfg, axle) for axle in AXLES]
+    return config_model_results(cfg, [h for h, _ in loads], [a for _, a in loads])
+
+
 def torque_requirement(cfg: Config, axle: str) -> Requirement:
     """The torque row: peak active torque over the control range and beta range (Eqs. 1-13, Fig. 8).
 
@@ -257,9 +286,7 @@ def build_sheet(cfg: Config, config_path: str, raw: bytes, strict: bool = False,
     Sheet
     """
     if model_results is None:
-        from asc_sizing.model.batch import config_model_results
-
-        model_results = config_model_results(cfg)  # one transient-model batch for both axles
+        model_results = model_batch(cfg)  # one transient-model batch for both axles
     batches: dict = {}  # further shared computations of the checks, run at most once per sheet
     sheets = tuple(actuator_sheet(cfg, axle, model_results, batches) for axle in AXLES)
     findings = meaningless_requirements(sheets)

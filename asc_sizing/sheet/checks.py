@@ -98,9 +98,9 @@ def sheet_batch(name: str):
 @sheet_batch("model")
 def _model_batch(cfg: Config):
     """The transient model's figures of both axles in one batch run."""
-    from asc_sizing.model.batch import config_model_results
+    from asc_sizing.sheet.build import model_batch
 
-    return config_model_results(cfg)
+    return model_batch(cfg)
 
 
 AxleCheck = Callable[[AxleContext], list[Check]]
@@ -280,7 +280,7 @@ def model_checks(ctx: AxleContext) -> list[Check]:
             None,
             "Hz",
             "phase lag = 45 deg",
-            (Term("amplitude", res.sine_amplitude, "N*m"), Term("bandwidth", res.bandwidth, "Hz")),
+            (Term("amplitude", float(res.sine_amplitude[j]), "N*m"), Term("bandwidth", res.bandwidth, "Hz")),
         ),
         make_check(
             "holding_current_ratio",
@@ -290,7 +290,7 @@ def model_checks(ctx: AxleContext) -> list[Check]:
             "-",
             "i_with/i_without",
             (
-                Term("hold_torque", res.hold_torque, "N*m"),
+                Term("hold_torque", float(res.hold_torque[j]), "N*m"),
                 Term("I_without", i0, "A"),
                 Term("I_with", i1, "A"),
                 Term("slip_ratio", float(res.slip_current_ratio[j])),

@@ -84,7 +84,7 @@ def plausibility(ctx: AxleContext) -> list[Check]:
     """Warnings for values far outside the usual ranges and for unusual combinations."""
     out = [c for c in (_outside(ctx, r) for r in RANGES) if c is not None]
     cfg, axle = ctx.cfg, ctx.axle
-    v, t, s = cfg.vehicle.axle(axle), cfg.targets, cfg.simulation
+    v, t = cfg.vehicle.axle(axle), cfg.targets
     act = cfg.actuator(axle)
 
     K_parts = 2.0 * v.coil_roll_rate + 2.0 * v.torsion_roll_rate
@@ -109,9 +109,12 @@ def plausibility(ctx: AxleContext) -> list[Check]:
     m_max = gear.output_torque_from_motor(
         act.motor.torque_constant * act.circuit.current_limit, g.ratio, g.eta_p, g.loss_constant
     )
+    from asc_sizing.sheet.build import scenario_torques
+
+    hold, amplitude = scenario_torques(cfg, axle)
     for name, field, torque in (
-        ("hold_torque", "simulation.hold_torque", s.hold_torque),
-        ("sine_amplitude", "simulation.sine_amplitude", s.sine_amplitude),
+        ("hold_torque", "simulation.hold_torque", hold),
+        ("sine_amplitude", "simulation.sine_amplitude", amplitude),
     ):
         if torque > m_max:
             note = (
