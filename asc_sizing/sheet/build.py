@@ -85,6 +85,20 @@ def scenario_torques(cfg: Config, axle: str) -> tuple[float, float]:
     defaults (500 N*m, Sec. 2.1.4 b; +/-130 N*m, Fig. 16: the paper's front actuator) scaled by
     the actuator's torque requirement over that actuator's 585 N*m (Table 2), so that a smaller
     actuator is not asked to hold more than it can give.
+
+    Parameters
+    ----------
+    cfg : Config
+        Validated spec.
+    axle : str
+        ``"front"`` or ``"rear"``.
+
+    Returns
+    -------
+    hold_torque : float
+        Output torque at the hold target [N*m].
+    sine_amplitude : float
+        Amplitude of the sine torque command [N*m].
     """
     s = cfg.simulation
     given = s.model_fields_set
