@@ -8,7 +8,17 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error, usage_error
+from asc_sizing.cli.common import (
+    EXIT_FAIL,
+    EXIT_PASS,
+    FORMAT_HELP,
+    Axle,
+    emit,
+    input_error,
+    output_format,
+    quantity_option,
+    usage_error,
+)
 from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
@@ -40,13 +50,19 @@ TEST_HELP = "Test kind of traces that do not state it: voltage_step, current_lim
 
 @app.command("check")
 def check(
-    bench: list[Path] = typer.Argument(..., help="Bench files: Table 4 style summaries and/or recorded traces (CSV)."),
-    config: Path = typer.Option(None, "--config", "-c", help="Spec YAML. Omitted: the embedded reference vehicle."),
-    fmt: CheckFormat = typer.Option(CheckFormat.table, "--format", "-f", help="Output format."),
+    bench: list[Path] = typer.Argument(
+        ..., metavar="BENCH", help="Bench files: Table 4 style summaries and/or recorded traces (CSV)."
+    ),
+    config: Path = typer.Option(
+        None, "--config", "-c", help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle."
+    ),
+    fmt: CheckFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(False, "--strict", help="A requirement without bench evidence fails."),
     test: str = typer.Option(None, "--test", help=TEST_HELP),
-    actuator: str = typer.Option(None, "--actuator", help="Actuator (front|rear) of files that do not state it."),
+    actuator: Axle = typer.Option(
+        None, "--actuator", help="Actuator of files that do not state it (a file that states another is an error)."
+    ),
     step_voltage: str = typer.Option(None, "--step-voltage", help="Step voltage of voltage_step traces, e.g. '17 V'."),
     current_limit: str = typer.Option(None, "--current-limit", help="Current limit of current_limit traces, '40 A'."),
     frequency: str = typer.Option(None, "--frequency", help="Frequency of single-frequency sine traces, '2 Hz'."),
@@ -65,13 +81,28 @@ def check(
         None, "--plot", help="Also draw each recorded trace beside the model into FILE (.png, .svg or .pdf)."
     ),
 ) -> None:
-    """Compare bench data with the effective requirements of the sheet (exit 0 pass, 1 fail, 2 bad input)."""
+    """Compare bench data with the effective requirements of the sheet.
+
+    Exit 0 pass, 1 fail, 2 bad input, 3 internal error.
+    """
+    fmt = output_format("check", fmt, output, [config, *bench])
     from asc_sizing.bench.check import load_bench
+    from asc_sizing.bench.readers import TESTS
     from asc_sizing.sheet.check import run_check
     from asc_sizing.spec.loader import load_config
 
     check_plot_path(plot)
-    defaults = trace_defaults(test, actuator, step_voltage, current_limit, frequency, amplitude)
+    if test is not None and test.strip().lower() not in TESTS:
+        usage_error(f"--test must be one of {', '.join(TESTS)}, got {test!r}")
+    for name, text, unit in (
+        ("--step-voltage", step_voltage, "V"),
+        ("--current-limit", current_limit, "A"),
+        ("--frequency", frequency, "Hz"),
+        ("--amplitude", amplitude, "N*m"),
+    ):
+        quantity_option(name, text, unit)  # checked here; the readers take the text
+    axle = actuator.value if actuator is not None else None
+    defaults = trace_defaults(test, axle, step_voltage, current_limit, frequency, amplitude)
     try:
         cfg, path, raw = load_config(config)
         if profile is not None:

@@ -4,6 +4,7 @@ exit code 2 with a readable message."""
 from __future__ import annotations
 
 import os
+import stat
 import sys
 import tempfile
 from enum import Enum
@@ -16,6 +17,7 @@ from asc_sizing.render.registry import render
 from asc_sizing.spec.loader import InputError
 
 EXIT_PASS, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+OUTPUT = {"quiet": False, "verbose": False}  # set by ``asc --quiet`` / ``asc --verbose``
 
 
 class Axle(str, Enum):
@@ -40,48 +42,178 @@ def usage_error(message: str) -> NoReturn:
     raise typer.Exit(EXIT_INPUT)
 
 
-def write_output(text: str, output: Path | None) -> None:
-    """Write ``text`` to ``output`` atomically (temp file + rename), or to stdout."""
-    if output is None or str(output) == "-":
-        sys.stdout.write(text)
-        sys.stdout.flush()
-        return
-    target = Path(output)
-    directory = target.parent if str(target.parent) else Path(".")
+def quantity_option(name: str, text: str | None, unit: str) -> float | None:
+    """A positive, finite quantity given on the command line, in SI ``unit``: ``17``, ``17V`` and
+    ``'17 V'`` alike (the spec's quantity syntax; a bare number is read in ``unit``). ``None``
+    stays ``None``; anything else is exit 2 with ``command line: <option>: <why>``."""
+    if text is None:
+        return None
+    from asc_sizing.spec.loader import Problem
+    from asc_sizing.units import UnitError, to_si
+
     try:
-        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{target.name}.", suffix=".tmp")
+        value = to_si(text, unit)
+    except UnitError as exc:
+        input_error(InputError([Problem("command line", None, None, name, str(exc))]))
+    if not value > 0:
+        input_error(InputError([Problem("command line", None, None, name, f"must be positive, got {text!r}")]))
+    return value
+
+
+FORMAT_HELP = "Output format. Default: from the extension of -o (.json, .md, .xml), else table."
+
+# output file extensions and the format they imply (``-o out.json`` writes JSON)
+EXTENSION_FORMATS = {".json": "json", ".md": "markdown", ".markdown": "markdown", ".xml": "junit", ".csv": "csv"}
+
+
+def _to_stdout(output: Path | None) -> bool:
+    return output is None or str(output) == "-"
+
+
+def output_format(kind: str | tuple[str, ...], fmt, output: Path | None, inputs=()) -> str:
+    """The format to write and a checked ``-o``: called before any work is done.
+
+    * ``-o ''`` is a usage error; ``-o`` naming one of ``inputs`` is refused (a run never writes
+      over its own input);
+    * without ``--format`` (``fmt`` None) the format follows the extension of ``-o``
+      (``.json``, ``.md``, ``.xml``, ``.csv``), else the command's first format (``table``);
+      a ``--format`` that contradicts the extension is refused.
+    """
+    from asc_sizing.render.registry import formats
+
+    available = formats(kind) if isinstance(kind, str) else tuple(kind)  # a result kind, or its formats
+    given = getattr(fmt, "value", fmt)
+    check_output(output, inputs)
+    if _to_stdout(output):
+        return given or available[0]
+    implied = EXTENSION_FORMATS.get(Path(output).suffix.lower())
+    if given and implied and given != implied:
+        usage_error(f"--format {given} contradicts the extension of {output} ({implied}); drop one")
+    if implied is not None and implied not in available:
+        usage_error(f"{output} asks for {implied}, but this command writes {', '.join(available)}")
+    return given or implied or available[0]
+
+
+def check_output(output: Path | None, inputs=()) -> None:
+    """Refuse ``-o ''`` and an ``-o`` that names one of ``inputs`` (a run never writes over its input)."""
+    if output is not None and str(output) == "":
+        usage_error("-o/--output needs a file name ('-' for standard output)")
+    if _to_stdout(output):
+        return
+    for item in inputs:
+        if item is not None and str(item) not in ("", "-") and _same_file(Path(item), Path(output)):
+            usage_error(f"refusing to write {output}: it is the input file {item}")
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return a.exists() and b.exists() and os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
+def write_output(text: str, output: Path | None) -> None:
+    """Write ``text`` to ``output``, or to stdout for ``None`` and ``-``.
+
+    A regular file (new or existing) is replaced atomically (temp file + rename) and keeps its
+    mode (a new file gets the umask's). A symbolic link is written through to its target; a
+    character device (``/dev/null``) is written to directly; any other non-regular file is
+    refused.
+    """
+    if _to_stdout(output):
+        if not OUTPUT["quiet"]:
+            sys.stdout.write(text)
+            sys.stdout.flush()
+        return
+    if str(output) == "":
+        usage_error("-o/--output needs a file name ('-' for standard output)")
+    target = Path(os.path.realpath(output))  # through symbolic links to the file they name
+    try:
+        st = os.stat(target)
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        usage_error(f"cannot write {output}: {exc.strerror or exc}")
+    if st is not None and stat.S_ISDIR(st.st_mode):
+        usage_error(f"-o {output}: is a directory; -o needs a file name ('-' for standard output)")
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        if stat.S_ISCHR(st.st_mode):
+            try:
+                with open(target, "w", encoding="utf-8", newline="\n") as fh:
+                    fh.write(text)
+            except OSError as exc:
+                usage_error(f"cannot write {output}: {exc.strerror or exc}")
+            return
+        usage_error(f"refusing to write {output}: it is not a regular file")
+    mode = stat.S_IMODE(st.st_mode) if st is not None else 0o666 & ~_umask()
+    try:
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
     except OSError as exc:
         usage_error(f"cannot write {output}: {exc.strerror or exc}")
     try:
+        os.fchmod(fd, mode)
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
         os.replace(tmp, target)
     except OSError as exc:
         Path(tmp).unlink(missing_ok=True)
         usage_error(f"cannot write {output}: {exc.strerror or exc}")
+    if OUTPUT["verbose"]:
+        typer.echo(f"wrote {output}", err=True)
 
 
-def render_rich(renderable, width: int = 110) -> str:
-    """Render a rich object to plain text (for ``--format table -o FILE``)."""
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+FILE_WIDTH = 110  # columns of a table written with -o
+MAX_WIDTH = 400  # widest a non-terminal table grows so that no cell is cut
+
+
+def _fitting_width(renderable, base: int, unwrapped: bool = False) -> int:
+    """``base`` columns, or more when a cell that may not wrap (a file name, an id) needs them, so
+    nothing is cut; with ``unwrapped``, as wide as the longest line (up to ``MAX_WIDTH``)."""
+    from rich.console import Console
+
+    probe = Console(width=MAX_WIDTH, color_system=None, force_terminal=False, legacy_windows=False)
+    m = probe.measure(renderable)
+    need = m.maximum if unwrapped else m.minimum + 8  # rich's minimum leaves no room for padding
+    return max(base, min(need, MAX_WIDTH))
+
+
+def render_rich(renderable, width: int = FILE_WIDTH) -> str:
+    """Render a rich object to plain text (for ``--format table -o FILE``), at least ``width``
+    columns wide and wide enough that no cell is cut."""
     import io
 
     from rich.console import Console
 
     buf = io.StringIO()
+    width = _fitting_width(renderable, width)
     Console(file=buf, width=width, color_system=None, force_terminal=False, legacy_windows=False).print(renderable)
     return "\n".join(line.rstrip() for line in buf.getvalue().splitlines()) + "\n"
 
 
 def print_rich(renderable) -> None:
+    """Print a rich object on stdout: at the terminal's width; on a pipe or a redirected file at
+    least 80 columns (``COLUMNS``) and as wide as its longest line, so that nothing is cut or
+    broken for ``grep``."""
     from rich.console import Console
 
-    Console().print(renderable)
+    if OUTPUT["quiet"]:
+        return
+    console = Console()
+    if not console.is_terminal:
+        console = Console(width=_fitting_width(renderable, console.width, unwrapped=True))
+    console.print(renderable)
 
 
-def emit(kind: str, result, fmt: Enum, output: Path | None) -> None:
+def emit(kind: str, result, fmt: Enum | str, output: Path | None) -> None:
     """Render ``result`` (a result of ``kind``, see :mod:`asc_sizing.render.registry`) in ``fmt``
     and write it. A ``table`` renderer returns a rich renderable; the others return text."""
-    produced = render(kind, fmt.value, result)
+    produced = render(kind, getattr(fmt, "value", fmt), result)
     if isinstance(produced, str):
         write_output(produced, output)
     elif output is None or str(output) == "-":

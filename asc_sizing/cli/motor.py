@@ -8,7 +8,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, Axle, emit, input_error, usage_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, Axle, emit, input_error, output_format, usage_error
 from asc_sizing.cli.plot import check_plot_path, plot_errors
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
@@ -19,23 +19,28 @@ MotorFormat = format_enum("motor", "MotorFormat")
 @app.command("motor")
 def motor(
     config: Path = typer.Argument(
-        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+        None,
+        help="Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        show_default=False,
     ),
     axle: Axle = typer.Option(Axle.front, "--axle", help="Which actuator's motor."),
     poles: int = typer.Option(
         None, "--poles", help="Magnet poles of the magnet-arc study. Default: the spec motor's 2 x pole_pairs."
     ),
-    fmt: MotorFormat = typer.Option(MotorFormat.table, "--format", "-f", help="Output format."),
+    fmt: MotorFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
     output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
     plot: Path = typer.Option(
         None, "--plot", help="Also draw Figs. 12 and 13 into FILE (.png, .svg or .pdf; needs matplotlib)."
     ),
 ) -> None:
     """Size the N_s = 1.5 P motor candidates, select the smallest core that fits, and study magnet
-    arc against cogging torque (exit 0 a candidate fits, 1 none fits, 2 bad input)."""
-    if poles is not None and (poles < 4 or poles % 2):
-        usage_error(f"--poles must be an even number >= 4, got {poles}")
+    arc against cogging torque (exit 0 a candidate fits, 1 none fits, 2 bad input, 3 internal error)."""
+    from asc_sizing.motor.spec import MAX_POLES
+
+    if poles is not None and (poles < 4 or poles % 2 or poles > MAX_POLES):
+        usage_error(f"--poles must be an even number from 4 to {MAX_POLES}, got {poles}")
     check_plot_path(plot)
+    fmt = output_format("motor", fmt, output, [config, plot])
     from asc_sizing.motor.study import motor_study
     from asc_sizing.sheet.build import torque_requirement
     from asc_sizing.spec.loader import load_config

@@ -11,7 +11,18 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_PASS, Axle, input_error, print_rich, render_rich, usage_error, write_output
+from asc_sizing.cli.common import (
+    EXIT_PASS,
+    OUTPUT,
+    Axle,
+    input_error,
+    output_format,
+    print_rich,
+    quantity_option,
+    render_rich,
+    usage_error,
+    write_output,
+)
 from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.spec.loader import InputError
 
@@ -28,11 +39,29 @@ class SummaryFormat(str, Enum):
 
 
 PROGRESS_MIN_WORK = 400_000  # scenario-steps from which a terminal shows a progress bar
+MAX_STEPS = 2_000_000  # integration steps of one run unless --max-steps says otherwise
+SECONDS_PER_STEP = 10e-6  # rough cost of one step of a small batch, for the refusal's estimate
 
 
-def _positive(name: str, value: float | None) -> None:
-    if value is not None and not (math.isfinite(value) and value > 0):
-        usage_error(f"{name} must be a positive number, got {value:g}")
+def json_document(summary: dict, path: str, raw: bytes) -> dict:
+    """The JSON summary with the ``tool`` and ``config`` blocks every JSON output carries."""
+    import hashlib
+
+    from asc_sizing import __version__
+
+    doc = {"tool": {"name": "asc-sizing", "version": __version__}}
+    doc["config"] = {"path": path, "sha256": hashlib.sha256(raw).hexdigest()}
+    doc.update((k, v) for k, v in summary.items() if k != "config")
+    return doc
+
+
+def _bounded(what: str, steps: int, cap: int) -> None:
+    """Refuse (exit 2) a run of more than ``cap`` integration steps, with the estimate."""
+    if steps > cap:
+        usage_error(
+            f"{what} would take {steps:,} integration steps (about {steps * SECONDS_PER_STEP:,.0f} s of computing), "
+            f"more than the cap of {cap:,}: use a larger --dt or a shorter --duration, or raise --max-steps"
+        )
 
 
 class _Progress:
@@ -96,21 +125,38 @@ def _figure_item(cfg, path: str, raw: bytes, axle: str, kind: str, res):
 @app.command("simulate")
 def simulate(
     scenario: Scenario = typer.Argument(..., help="step: voltage step; sine: torque sine sweep; hold: hold a target."),
-    config: Path = typer.Argument(None, help="Spec YAML. Omitted: the embedded reference vehicle.", show_default=False),
+    config: Path = typer.Argument(
+        None, help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.", show_default=False
+    ),
     axle: Axle = typer.Option(Axle.front, "--axle", help="Actuator to simulate."),
-    voltage: list[float] = typer.Option(
+    voltage_text: list[str] = typer.Option(
         None,
         "--voltage",
         "-V",
-        help="step: step voltage(s) [V], repeat for a sweep (default: test voltage); sine, hold: supply voltage [V].",
+        metavar="VOLTAGE",
+        help="step: step voltage(s), repeat for a sweep (default: test voltage); sine, hold: supply voltage. "
+        "17, 17V or '17 V'.",
     ),
-    frequency: list[float] = typer.Option(None, "--frequency", help="sine: frequency(ies) [Hz] to record."),
-    torque: float = typer.Option(None, "--torque", help="hold: output torque at the target [N*m]."),
-    amplitude: float = typer.Option(None, "--amplitude", help="sine: command amplitude [N*m]."),
-    bandwidth: float = typer.Option(None, "--bandwidth", help="sine, hold: controller pole frequency [Hz]."),
-    dt: float = typer.Option(None, "--dt", help="Integration step in seconds (sine: the largest step)."),
-    duration: float = typer.Option(
-        None, "--duration", help="Simulated time in seconds (sine: periods = duration x lowest frequency, at least 2)."
+    frequency_text: list[str] = typer.Option(
+        None, "--frequency", metavar="FREQUENCY", help="sine: frequency(ies) to record, e.g. 2 or '2 Hz'."
+    ),
+    torque_text: str = typer.Option(
+        None, "--torque", metavar="TORQUE", help="hold: output torque at the target, e.g. 500 or '500 N*m'."
+    ),
+    amplitude_text: str = typer.Option(
+        None, "--amplitude", metavar="TORQUE", help="sine: command amplitude, e.g. 130 or '130 N*m'."
+    ),
+    bandwidth_text: str = typer.Option(
+        None, "--bandwidth", metavar="FREQUENCY", help="sine, hold: controller pole frequency, e.g. '5 Hz'."
+    ),
+    dt_text: str = typer.Option(
+        None, "--dt", metavar="TIME", help="Integration step, e.g. 0.001 or '1 ms' (sine: the largest step)."
+    ),
+    duration_text: str = typer.Option(
+        None,
+        "--duration",
+        metavar="TIME",
+        help="Simulated time, e.g. 2 or '2 s' (sine: periods = duration x lowest frequency, at least 2).",
     ),
     output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE ('-': stdout)."),
     fmt: SummaryFormat = typer.Option(SummaryFormat.table, "--format", "-f", help="Summary format."),
@@ -119,23 +165,25 @@ def simulate(
         "--plot",
         help="Also draw the run (step: Fig. 15, sine: Fig. 16, hold: Fig. 21) into FILE (.png/.svg/.pdf).",
     ),
+    max_steps: int = typer.Option(
+        MAX_STEPS,
+        "--max-steps",
+        min=1,
+        help="Refuse a run of more integration steps than this (estimated before it starts).",
+    ),
 ) -> None:
     """Simulate a bench scenario, print a summary and optionally write the time series (CSV).
 
-    Exit 0 when the run completes, 2 on bad input or usage.
+    Exit 0 when the run completes, 2 on bad input or usage (a run longer than --max-steps steps
+    is refused before it starts).
     """
-    for name, value in (
-        ("--torque", torque),
-        ("--amplitude", amplitude),
-        ("--bandwidth", bandwidth),
-        ("--dt", dt),
-        ("--duration", duration),
-    ):
-        _positive(name, value)
-    for v in voltage or []:
-        _positive("--voltage", v)
-    for f in frequency or []:
-        _positive("--frequency", f)
+    torque = quantity_option("--torque", torque_text, "N*m")
+    amplitude = quantity_option("--amplitude", amplitude_text, "N*m")
+    bandwidth = quantity_option("--bandwidth", bandwidth_text, "Hz")
+    dt = quantity_option("--dt", dt_text, "s")
+    duration = quantity_option("--duration", duration_text, "s")
+    voltage = [quantity_option("--voltage", v, "V") for v in voltage_text or []]
+    frequency = [quantity_option("--frequency", f, "Hz") for f in frequency_text or []]
     if scenario is not Scenario.step and voltage and len(voltage) > 1:
         usage_error(f"{scenario.value}: give at most one --voltage (the supply voltage)")
     if scenario is not Scenario.sine and (frequency or amplitude is not None):
@@ -146,6 +194,7 @@ def simulate(
         usage_error("--bandwidth applies to the sine and hold scenarios only")
 
     check_plot_path(plot)
+    output_format(("csv",), None, output, [config])  # -o takes the time series as CSV
     from asc_sizing.spec.loader import load_config
 
     try:
@@ -159,6 +208,13 @@ def simulate(
     from asc_sizing.render import simulate as report
 
     params = ActuatorParams.from_config(cfg, axle.value)
+    if scenario is not Scenario.step and (torque is None or amplitude is None):
+        from asc_sizing.sheet.build import scenario_torques
+
+        # the spec's values, or the defaults scaled to this actuator's torque requirement
+        hold_default, amplitude_default = scenario_torques(cfg, axle.value)
+        torque = hold_default if torque is None else torque
+        amplitude = amplitude_default if amplitude is None else amplitude
     s = cfg.simulation
     to_stdout = output is not None and str(output) == "-"
     try:
@@ -167,6 +223,7 @@ def simulate(
 
             V = np.array(voltage, dtype=float) if voltage else np.array([params.V_test])
             dur, step = step_run_length(params, V, duration, dt, s)
+            _bounded("the voltage step", round(dur / step), max_steps)
             work = V.size * dur / step
             with _Progress(work >= PROGRESS_MIN_WORK) as bar:
                 res = simulate_step(
@@ -195,6 +252,10 @@ def simulate(
             cycles = sine_cycles_for_duration(duration, grid, frequency or [])
             opts = {"cycles": cycles, "dt": dt, "bandwidth": bandwidth}
             M = s.sine_steps_per_period
+            if dt is not None:  # the least steps per period that keep the step at most dt
+                lowest = min(float(grid.min()), min(frequency) if frequency else math.inf)
+                M = max(16, math.ceil(1.0 / (lowest * dt) - 1e-9))
+            _bounded("the sine sweep", (cycles or s.sine_cycles) * M, max_steps)
             work = grid.size * (cycles or s.sine_cycles) * M
             with _Progress(work >= PROGRESS_MIN_WORK) as bar:
                 sweep = sine_sweep(
@@ -230,6 +291,7 @@ def simulate(
                 params = params.replace(V=voltage[0])
             step = dt if dt is not None else s.hold_dt
             total = hold_run_length(s, duration)
+            _bounded("the hold", round(total / step), max_steps)
             with _Progress(2 * total / step >= PROGRESS_MIN_WORK) as bar:
                 res = simulate_hold(
                     params,
@@ -250,8 +312,10 @@ def simulate(
         save_items([_figure_item(cfg, path, raw, axle.value, *figure)], plot)
     if csv is not None:
         write_output(csv, output)
-    if fmt is SummaryFormat.json:
-        text = json.dumps(summary, indent=2) + "\n"
+    if OUTPUT["quiet"]:
+        pass
+    elif fmt is SummaryFormat.json:
+        text = json.dumps(json_document(summary, path, raw), indent=2) + "\n"
         if to_stdout:
             sys.stderr.write(text)
         else:

@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, input_error
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, emit, input_error, output_format
 from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
@@ -18,10 +18,16 @@ SheetFormat = format_enum("sheet", "SheetFormat")
 @app.command("size")
 def size(
     config: Path = typer.Argument(
-        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+        None,
+        help="Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        show_default=False,
     ),
     fmt: SheetFormat = typer.Option(
-        SheetFormat.table, "--format", "-f", help="Output format (junit: one test case per requirement and check)."
+        None,
+        "--format",
+        "-f",
+        help=FORMAT_HELP + " junit: one test case per requirement and check.",
+        show_default=False,
     ),
     output: Path = typer.Option(
         None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
@@ -37,7 +43,11 @@ def size(
         None, "--plot", help="Also draw Figs. 4, 7, 8 and 10 into FILE (.png, .svg or .pdf; needs matplotlib)."
     ),
 ) -> None:
-    """Size the actuators of a spec and print the requirement sheet (exit 0 pass, 1 fail, 2 bad input)."""
+    """Size the actuators of a spec and print the requirement sheet.
+
+    Exit 0 pass, 1 fail, 2 bad input, 3 internal error.
+    """
+    fmt = output_format("sheet", fmt, output, [config])
     check_plot_path(plot)
     from asc_sizing.sheet.cache import size_sheet
 

@@ -209,6 +209,8 @@ def _drive_markdown(summary):
     from asc_sizing.render import drive
 
     return drive.to_markdown(summary)
+
+
 # ---------------------------------------------------------------- asc usage: UsageResult
 @renderer("usage", "table")
 def _usage_table(result):

@@ -7,6 +7,7 @@ Composes the sizing engine (requirement rows, Eqs. 1-15), the checks of
 from __future__ import annotations
 
 import hashlib
+import math
 
 import numpy as np
 
@@ -14,6 +15,7 @@ from asc_sizing.constants import DEG_PER_RAD, G0, RAD_PER_DEG
 from asc_sizing.engine import rate, stiffness
 from asc_sizing.engine.torques import actuator_torques, roll_curve
 from asc_sizing.requirements import REQUIREMENTS
+from asc_sizing.sheet import plausibility  # noqa: F401 - registers its checks after the others
 from asc_sizing.sheet.checks import AxleContext, axle_checks, override_checks
 from asc_sizing.sheet.types import ActuatorSheet, BetaTable, Condition, Requirement, Sheet
 from asc_sizing.spec.models import AXLES, Config
@@ -71,6 +73,49 @@ def peak_active_torque(cfg: Config, axle: str) -> tuple[float, float, float]:
 def _condition(rid: str, value: float) -> Condition:
     d = REQUIREMENTS[rid]
     return Condition(d.condition, value, d.condition_unit)
+
+
+PAPER_TORQUE_REQUIREMENT = 585.0  # [N*m] Table 2: the front actuator the scenario defaults belong to
+
+
+def scenario_torques(cfg: Config, axle: str) -> tuple[float, float]:
+    """Hold target and sine amplitude [N*m] of one actuator's model scenarios.
+
+    The spec's ``simulation.hold_torque`` / ``sine_amplitude`` when it sets them; otherwise their
+    defaults (500 N*m, Sec. 2.1.4 b; +/-130 N*m, Fig. 16: the paper's front actuator) scaled by
+    the actuator's torque requirement over that actuator's 585 N*m (Table 2), so that a smaller
+    actuator is not asked to hold more than it can give.
+
+    Parameters
+    ----------
+    cfg : Config
+        Validated spec.
+    axle : str
+        ``"front"`` or ``"rear"``.
+
+    Returns
+    -------
+    hold_torque : float
+        Output torque at the hold target [N*m].
+    sine_amplitude : float
+        Amplitude of the sine torque command [N*m].
+    """
+    s = cfg.simulation
+    given = s.model_fields_set
+    if {"hold_torque", "sine_amplitude"} <= given:
+        return s.hold_torque, s.sine_amplitude
+    k = torque_requirement(cfg, axle).value / PAPER_TORQUE_REQUIREMENT
+    hold = s.hold_torque if "hold_torque" in given else s.hold_torque * k
+    sine = s.sine_amplitude if "sine_amplitude" in given else s.sine_amplitude * k
+    return hold, sine
+
+
+def model_batch(cfg: Config):
+    """The transient model's batch of both axles with each actuator's scenario torques."""
+    from asc_sizing.model.batch import config_model_results
+
+    loads = [scenario_torques(cfg, axle) for axle in AXLES]
+    return config_model_results(cfg, [h for h, _ in loads], [a for _, a in loads])
 
 
 def torque_requirement(cfg: Config, axle: str) -> Requirement:
@@ -255,16 +300,42 @@ def build_sheet(cfg: Config, config_path: str, raw: bytes, strict: bool = False,
     Sheet
     """
     if model_results is None:
-        from asc_sizing.model.batch import config_model_results
-
-        model_results = config_model_results(cfg)  # one transient-model batch for both axles
+        model_results = model_batch(cfg)  # one transient-model batch for both axles
     from asc_sizing.design.sheet_hook import annotate
 
     batches: dict = {}  # further shared computations of the checks, run at most once per sheet
+    sheets = tuple(actuator_sheet(cfg, axle, model_results, batches) for axle in AXLES)
+    findings = meaningless_requirements(sheets)
+    if findings:
+        from asc_sizing.spec.loader import spec_error
+
+        raise spec_error(findings, raw, config_path)
     sheet = Sheet(
         config_path=config_path,
         config_sha256=hashlib.sha256(raw).hexdigest(),
-        actuators=tuple(actuator_sheet(cfg, axle, model_results, batches) for axle in AXLES),
+        actuators=sheets,
         strict=strict,
     )
     return annotate(cfg, sheet)  # operating-temperature corners, hints on failing or marginal checks
+
+
+def meaningless_requirements(sheets) -> list[tuple[str, str]]:
+    """``(field path, message)`` for every requirement that comes out zero, negative or not
+    finite: such a sheet would pass any bench, so the spec is refused (exit 2). The field is the
+    first input the requirement row names."""
+    out = []
+    for a in sheets:
+        for r in a.requirements:
+            for what, x in (("computed", r.computed), ("effective", r.value)):
+                if x is not None and not (math.isfinite(x) and x > 0.0):
+                    inputs = r.basis.get("inputs") or [f"actuators.{a.axle}"]
+                    field = next((f for f in inputs if "." in f), f"actuators.{a.axle}")
+                    out.append(
+                        (
+                            field,
+                            f"the {what} {r.label.lower()} requirement of the {a.axle} actuator comes out "
+                            f"{x:.4g} {r.unit}; a requirement must be positive, or any bench would pass it",
+                        )
+                    )
+                    break
+    return out

@@ -38,7 +38,11 @@ def _code_fingerprint() -> str:
     root = Path(__file__).resolve().parents[1]
     parts = [f"{__version__}|{FORMAT}|{sys.version}"]
     for path in sorted(root.rglob("*.py")):
-        st = path.stat()
+        try:
+            st = path.stat()
+        except OSError:  # removed while listed (the package is being updated): a distinct key
+            parts.append(f"{path.relative_to(root)}|gone")
+            continue
         parts.append(f"{path.relative_to(root)}|{st.st_size}|{st.st_mtime_ns}")
     for dep in ("numpy", "pydantic", "pydantic_core"):
         spec = importlib.util.find_spec(dep)
@@ -187,8 +191,9 @@ def size_sheet(config: str | Path | None, strict: bool = False, use_cache: bool 
     """The requirement sheet of the spec at ``config`` (None: the embedded reference vehicle), from
     the cache when an entry for its bytes exists; raises :class:`~asc_sizing.spec.loader.InputError`
     on bad input."""
-    from asc_sizing.spec.loader import load_config, read_bytes
+    from asc_sizing.spec.loader import display_name, load_config, load_config_bytes, read_bytes
 
+    raw = None
     if use_cache:
         if config is None:
             from importlib import resources
@@ -196,10 +201,11 @@ def size_sheet(config: str | Path | None, strict: bool = False, use_cache: bool 
             raw = resources.files("asc_sizing.data").joinpath("reference.yaml").read_bytes()
             display = "embedded:reference.yaml"
         else:
-            raw, display = read_bytes(config), str(config)
+            raw, display = read_bytes(config), display_name(config)
         key = cache_key(raw)
         hit = load(key, display, strict)
         if hit is not None:
             return hit
-    cfg, path, raw = load_config(config)
+    # the bytes already read are validated (standard input cannot be read twice)
+    cfg, path, raw = load_config(config) if raw is None else load_config_bytes(raw, display)
     return cached_build(cfg, path, raw, strict, use_cache)

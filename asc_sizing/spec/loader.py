@@ -3,6 +3,9 @@ plain messages that name file, line, field path and what was expected."""
 
 from __future__ import annotations
 
+import os
+import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -11,6 +14,7 @@ import yaml
 
 MAX_NODES = 100_000  # expanded size limit: an alias bomb fails fast instead of eating memory
 MAX_BYTES = 5_000_000
+MAX_DEPTH = 50  # nesting levels; a spec needs five
 
 
 @dataclass(frozen=True)
@@ -44,46 +48,71 @@ class InputError(Exception):
 Positions = dict[tuple, tuple[int, int]]  # field path -> (line, column), 1-based
 
 
-def _build(node: yaml.Node, path: tuple, pos: Positions, budget: list[int], file: str) -> Any:
+def _at(node: yaml.Node, file: str, path: tuple, message: str) -> InputError:
+    """An :class:`InputError` at ``node``'s position."""
+    mark = node.start_mark
+    return InputError([Problem(file, mark.line + 1, mark.column + 1, ".".join(map(str, path)), message)])
+
+
+_NUMBER_TAGS = {"tag:yaml.org,2002:int", "tag:yaml.org,2002:float"}
+# plain scalars YAML 1.1 reads as numbers most readers would not expect: sexagesimal ``1:20``
+# (= 80) and a leading-zero octal ``0200`` (= 128)
+_YAML11_NUMBER = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?|0[0-7_]*[1-7][0-7_]*)$")
+_KIND = {yaml.SequenceNode: "a list", yaml.MappingNode: "a mapping", yaml.ScalarNode: "a value"}
+
+
+def _scalar(node: yaml.ScalarNode, file: str, path: tuple) -> Any:
+    """The Python value of a scalar; an explicit tag that does not fit (``!!float 1762 kg``,
+    ``!!int 2.5``) or a number too long to read is an :class:`InputError` at the node."""
+    if not node.style and node.tag in _NUMBER_TAGS and _YAML11_NUMBER.match(node.value):
+        raise _at(
+            node,
+            file,
+            path,
+            f"{node.value!r} is a base-60 or octal number in YAML 1.1 (it would read as "
+            f"{_SCALARS.construct_object(node)}); quote it or write a plain decimal number",
+        )
+    try:
+        return _SCALARS.construct_object(node)
+    except (ValueError, OverflowError, TypeError, yaml.constructor.ConstructorError):
+        tag = node.tag.removeprefix(_YAML_TAG)
+        digits = node.value.lstrip("+-").replace("_", "")
+        if tag == "int" and digits.isascii() and digits.isdigit():  # beyond Python's 4300-digit limit
+            raise _at(node, file, path, f"a number of {len(digits)} digits is too large") from None
+        value = node.value if len(node.value) <= 60 else f"{node.value[:40]}...({len(node.value)} characters)"
+        raise _at(node, file, path, f"cannot read {value!r} as {tag}") from None
+
+
+def _build(
+    node: yaml.Node, path: tuple, pos: Positions, budget: list[int], file: str, open_nodes: frozenset = frozenset()
+) -> Any:
     budget[0] -= 1
     if budget[0] < 0:
-        mark = node.start_mark
-        raise InputError(
-            [
-                Problem(
-                    file,
-                    mark.line + 1,
-                    mark.column + 1,
-                    "",
-                    f"document expands to more than {MAX_NODES} nodes (alias bomb?)",
-                )
-            ]
-        )
+        raise _at(node, file, (), f"document expands to more than {MAX_NODES} nodes (alias bomb?)")
+    if id(node) in open_nodes:
+        raise _at(node, file, path, "recursive alias: the node contains itself")
+    if len(path) > MAX_DEPTH:
+        raise _at(node, file, (), f"nested deeper than {MAX_DEPTH} levels")
     pos.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
     if node.tag not in _PLAIN_TAGS.get(type(node), ()):
         # a tag such as !!python/object/apply on a list or mapping must not pass as plain data
-        mark = node.start_mark
-        raise InputError(
-            [
-                Problem(
-                    file,
-                    mark.line + 1,
-                    mark.column + 1,
-                    ".".join(map(str, path)),
-                    f"YAML tag {node.tag!r} is not allowed; a spec holds plain numbers, strings, lists and mappings",
-                )
-            ]
+        raise _at(
+            node,
+            file,
+            path,
+            f"YAML tag {node.tag!r} is not allowed; a spec holds plain numbers, strings, lists and mappings",
         )
     if isinstance(node, yaml.ScalarNode):
-        return _SCALARS.construct_object(node)
+        return _scalar(node, file, path)
+    inner = open_nodes | {id(node)}
     if isinstance(node, yaml.SequenceNode):
-        return [_build(child, (*path, i), pos, budget, file) for i, child in enumerate(node.value)]
+        return [_build(child, (*path, i), pos, budget, file, inner) for i, child in enumerate(node.value)]
     if isinstance(node, yaml.MappingNode):
         out: dict[Any, Any] = {}
         from_merge: set = set()  # keys a merge (<<) supplied; an explicit key may override them once
         for key_node, value_node in node.value:
             if key_node.tag == "tag:yaml.org,2002:merge":
-                merged = _build(value_node, path, pos, budget, file)
+                merged = _build(value_node, path, pos, budget, file, inner)
                 for m in merged if isinstance(merged, list) else [merged]:
                     if isinstance(m, dict):
                         for k, v in m.items():
@@ -91,16 +120,15 @@ def _build(node: yaml.Node, path: tuple, pos: Positions, budget: list[int], file
                                 out[k] = v
                                 from_merge.add(k)
                 continue
-            key = _SCALARS.construct_object(key_node) if isinstance(key_node, yaml.ScalarNode) else str(key_node)
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise _at(key_node, file, path, f"a key must be a plain name, got {_KIND[type(key_node)]}")
+            key = _scalar(key_node, file, path)
             if key in from_merge:
                 from_merge.discard(key)
             elif key in out:
-                mark = key_node.start_mark
-                raise InputError(
-                    [Problem(file, mark.line + 1, mark.column + 1, ".".join(map(str, (*path, key))), "duplicate key")]
-                )
+                raise _at(key_node, file, (*path, key), "duplicate key")
             pos[(*path, key)] = (key_node.start_mark.line + 1, key_node.start_mark.column + 1)
-            out[key] = _build(value_node, (*path, key), pos, budget, file)
+            out[key] = _build(value_node, (*path, key), pos, budget, file, inner)
         return out
     raise InputError([Problem(file, None, None, "", "unsupported YAML node")])
 
@@ -121,6 +149,12 @@ _PLAIN_TAGS = {
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
+def line_column(text: str, index: int) -> tuple[int, int]:
+    """1-based line and column of character ``index`` of ``text``."""
+    line_start = text.rfind("\n", 0, index) + 1
+    return text.count("\n", 0, index) + 1, index - line_start + 1
+
+
 def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
     """Parse YAML text into plain Python data plus the position of every field path.
 
@@ -137,8 +171,16 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
         line = mark.line + 1 if mark else None
         col = mark.column + 1 if mark else None
         raise InputError([Problem(file, line, col, "", msg)]) from None
+    except yaml.reader.ReaderError as exc:  # a control character: it has a position, not a mark
+        line, col = line_column(text, exc.position)
+        code = ord(exc.character) if isinstance(exc.character, str) else int(exc.character)
+        raise InputError(
+            [Problem(file, line, col, "", f"invalid YAML: character U+{code:04X} is not allowed")]
+        ) from None
     except yaml.YAMLError as exc:
         raise InputError([Problem(file, None, None, "", f"invalid YAML: {exc}")]) from None
+    except RecursionError:
+        raise InputError([Problem(file, None, None, "", "invalid YAML: nested too deeply")]) from None
     if node is None:
         raise InputError(
             [Problem(file, 1, 1, "", "the file is empty; expected a mapping with vehicle, targets, actuators")]
@@ -151,26 +193,54 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
         raise InputError(
             [Problem(file, mark.line + 1 if mark else None, mark.column + 1 if mark else None, "", f"{exc.problem}")]
         ) from None
+    except RecursionError:  # merge chains do not deepen the field path; the node budget ends most first
+        raise InputError([Problem(file, None, None, "", "aliases and merges nested too deeply")]) from None
     return data, pos
 
 
+STDIN = "-"  # the file name that reads standard input
+STDIN_DISPLAY = "<stdin>"
+
+
 def read_bytes(path: str | Path, what: str = "file", limit: int = MAX_BYTES) -> bytes:
-    """Read an input file of at most ``limit`` bytes; any failure becomes an :class:`InputError`."""
+    """Read an input file of at most ``limit`` bytes; any failure becomes an :class:`InputError`.
+
+    ``-`` reads standard input. Anything else must be a regular file: a FIFO or a device would
+    block or never end, so it is refused before it is opened.
+    """
+    if str(path) == STDIN:
+        import sys
+
+        raw = sys.stdin.buffer.read(limit + 1)
+        if len(raw) > limit:
+            raise InputError([Problem(STDIN_DISPLAY, None, None, "", f"input is larger than {limit} bytes")])
+        return raw
     p = Path(path)
     try:
-        if p.is_dir():
+        st = os.stat(p)
+        if stat.S_ISDIR(st.st_mode):
             raise InputError([Problem(str(path), None, None, "", f"is a directory, expected a {what}")])
+        if not stat.S_ISREG(st.st_mode):
+            raise InputError(
+                [Problem(str(path), None, None, "", f"is not a regular file (a FIFO or device?), expected a {what}")]
+            )
         with p.open("rb") as fh:
             raw = fh.read(limit + 1)
     except InputError:
         raise
     except FileNotFoundError:
         raise InputError([Problem(str(path), None, None, "", "no such file")]) from None
-    except OSError as exc:
-        raise InputError([Problem(str(path), None, None, "", f"cannot read: {exc.strerror or exc}")]) from None
+    except (OSError, ValueError) as exc:
+        why = getattr(exc, "strerror", None) or exc
+        raise InputError([Problem(str(path), None, None, "", f"cannot read: {why}")]) from None
     if len(raw) > limit:
         raise InputError([Problem(str(path), None, None, "", f"file is larger than {limit} bytes")])
     return raw
+
+
+def display_name(path: str | Path) -> str:
+    """How an input is named in messages and reports (``<stdin>`` for ``-``)."""
+    return STDIN_DISPLAY if str(path) == STDIN else str(path)
 
 
 def decode_utf8(raw: bytes, file: str) -> str:
@@ -190,7 +260,7 @@ def decode_utf8(raw: bytes, file: str) -> str:
 def read_text(path: str | Path) -> tuple[str, bytes]:
     """Read a UTF-8 input file: ``(text, raw bytes)``; any failure becomes an :class:`InputError`."""
     raw = read_bytes(path)
-    return decode_utf8(raw, str(path)), raw
+    return decode_utf8(raw, display_name(path)), raw
 
 
 def _field_suggestion(loc: tuple) -> str | None:
@@ -236,8 +306,22 @@ def _describe_error(err: dict) -> str:
         msg = msg[len("Value error, ") :]
     got = err.get("input")
     if kind not in ("model_type", "dict_type") and not isinstance(got, (dict, list)) and repr(got) not in msg:
-        msg += f" (got {got!r})"
+        long_int = isinstance(got, int) and got.bit_length() > 200  # not echoed digit by digit
+        shown = "" if long_int else repr(got)
+        if len(shown) > 80:
+            shown = shown[:60] + f"... ({len(shown)} characters)"
+        if shown:
+            msg += f" (got {shown})"
     return msg
+
+
+def locate(pos: Positions, loc: tuple) -> tuple[int | None, int | None]:
+    """Line and column of field path ``loc``, or of its nearest written parent (a default or a
+    missing field has none of its own)."""
+    probe = loc
+    while probe and probe not in pos:
+        probe = probe[:-1]
+    return pos.get(probe, (None, None))
 
 
 def validation_problems(exc, data: Any, pos: Positions, file: str) -> list[Problem]:
@@ -245,10 +329,7 @@ def validation_problems(exc, data: Any, pos: Positions, file: str) -> list[Probl
     problems = []
     for err in exc.errors(include_url=False):
         loc = tuple(err["loc"])
-        probe = loc
-        while probe and probe not in pos:
-            probe = probe[:-1]
-        line, col = pos.get(probe, (None, None))
+        line, col = locate(pos, loc)
         field = ".".join(str(p) for p in loc)
         problems.append(Problem(file, line, col, field, _describe_error(err)))
     # one message per problem, in file order
@@ -267,7 +348,7 @@ def load_config(path: str | Path | None = None):
         raw = resources.files("asc_sizing.data").joinpath("reference.yaml").read_bytes()
         return load_config_bytes(raw, "embedded:reference.yaml")
     text, raw = read_text(path)
-    return _validate(text, raw, str(path))
+    return _validate(text, raw, display_name(path))
 
 
 def load_config_bytes(raw: bytes, display: str):
@@ -288,4 +369,22 @@ def _validate(text: str, raw: bytes, file: str):
         cfg = Config.model_validate(data)
     except ValidationError as exc:
         raise InputError(validation_problems(exc, data, pos, file)) from None
+    from asc_sizing.spec.consistency import refusals
+
+    refused = refusals(cfg)
+    if refused:
+        raise _located(refused, pos, file)
     return cfg, file, raw
+
+
+def _located(findings: list[tuple[str, str]], pos: Positions, file: str) -> InputError:
+    problems = [Problem(file, *locate(pos, tuple(f.split("."))), f, msg) for f, msg in findings]
+    problems.sort(key=lambda p: (p.line or 0, p.column or 0, p.field))
+    return InputError(problems)
+
+
+def spec_error(findings: list[tuple[str, str]], raw: bytes, file: str) -> InputError:
+    """An :class:`InputError` for ``(field path, message)`` findings about a validated spec, each
+    at the line of its field in ``raw`` (parsed again: this is the error path only)."""
+    _, pos = parse_yaml(decode_utf8(raw, file), file)
+    return _located(findings, pos, file)

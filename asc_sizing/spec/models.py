@@ -18,8 +18,14 @@ from asc_sizing.spec.bench_profile import BenchProfileSpec
 from asc_sizing.spec.quantity import Q
 
 
+def _axle_name(name: str) -> str:
+    if name not in ("front", "rear"):
+        raise ValueError(f"unknown axle {name!r}; expected front or rear")
+    return name
+
+
 class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 def _empty_list() -> list:
@@ -83,7 +89,8 @@ class VehicleSpec(_Model):
         return self.front.roll_stiffness / (self.front.roll_stiffness + self.rear.roll_stiffness)
 
     def axle(self, name: str) -> AxleSpec:
-        return self.front if name == "front" else self.rear
+        """The ``"front"`` or ``"rear"`` axle; any other name is a ``ValueError`` (a bug)."""
+        return getattr(self, _axle_name(name))
 
 
 # ---------------------------------------------------------------- targets (Sec. 2.1.2, 2.1.4)
@@ -114,6 +121,7 @@ class TargetSpec(_Model):
     )
     beta_table: list[float] = Field(
         default_factory=_empty_list,
+        min_length=1,
         description="beta values to tabulate torque against lateral acceleration (Fig. 8) [-]",
     )
     normal_use_lateral_acceleration: Q(
@@ -179,7 +187,7 @@ class MotorSpec(_Model):
     inertia: Q("kg*m^2", "J: rotor moment of inertia", gt=0)
     torque_constant: Q("N*m/A", "K_t: torque constant", gt=0)
     emf_constant: Q("V*s/rad", "K_e: back-EMF constant; default K_t (equal in SI)", gt=0) | None = None
-    pole_pairs: int = Field(gt=0, description="p: number of pole pairs [-]")
+    pole_pairs: int = Field(gt=0, le=100, description="p: number of pole pairs, at most 100 [-]")
     cogging_torque: Q("N*m", "peak cogging torque", ge=0) = 0.0
     inductance: Q("H", "L: winding self-inductance; not given by the paper, the default is an assumed value", gt=0) = (
         1.0e-4
@@ -362,7 +370,7 @@ class Config(_Model):
     )
 
     def actuator(self, axle: str) -> ActuatorSpec:
-        return self.actuators.front if axle == "front" else self.actuators.rear
+        return getattr(self.actuators, _axle_name(axle))
 
 
 AXLES = ("front", "rear")
