@@ -151,7 +151,7 @@ def test_problem_count_is_the_real_one(tmp_path):
     assert problems[-1].message.endswith("(10 of 1,502 shown)")
 
 
-@pytest.mark.parametrize(("value", "words"), [("-40 A", "must be positive"), ("1e999 A", "not a finite")])
+@pytest.mark.parametrize(("value", "words"), [("-40 A", "must be positive"), ("1e999 A", "too large")])
 def test_bench_condition_must_be_finite_and_positive(tmp_path, run_cli, value, words):
     p = _write(tmp_path, f"# test: current_limit\n# current_limit: {value}\ntime [s],torque [N*m]\n0,0\n1,1\n")
     res = run_cli(["check", p, "--no-model"])

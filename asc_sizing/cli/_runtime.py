@@ -37,6 +37,7 @@ except ImportError:
 # ASCII spellings of the non-ASCII symbols the tool prints
 ASCII_FALLBACK = {
     "±": "+/-",
+    "×": "x",
     "≥": ">=",
     "≤": "<=",
     "→": "->",
