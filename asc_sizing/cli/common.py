@@ -205,9 +205,14 @@ def print_rich(renderable) -> None:
     if OUTPUT["quiet"]:
         return
     console = Console()
-    if not console.is_terminal:
-        console = Console(width=_fitting_width(renderable, console.width, unwrapped=True))
-    console.print(renderable)
+    if console.is_terminal:
+        console.print(renderable)
+        return
+    # a pipe or a file: wide enough for the longest line, without rich's padding to that width
+    console = Console(width=_fitting_width(renderable, console.width, unwrapped=True))
+    with console.capture() as captured:
+        console.print(renderable)
+    sys.stdout.write("".join(line.rstrip() + "\n" for line in captured.get().splitlines()))
 
 
 def emit(kind: str, result, fmt: Enum | str, output: Path | None) -> None:
