@@ -222,7 +222,7 @@ def _field(act, name: str) -> float:
 def evaluate(
     cfg, variations: dict[str, object] | None = None, n: int | None = None, settings=None, invalid: str = "raise"
 ) -> BatchResult:
-    """Every required check of both axles of ``cfg`` for each variant.
+    """Every required check of the actuators of ``cfg`` (front, rear or both) for each variant.
 
     Parameters
     ----------
@@ -248,6 +248,10 @@ def evaluate(
     from asc_sizing.model.params import ActuatorParams
 
     arrays, size = _as_batch(variations or {}, n)
+    for path in arrays:
+        axle = split_path(path)[0]
+        if axle is not None and axle not in cfg.axles:
+            raise PathError(f"{path}: actuators.{axle} is not set in the spec")
     settings = settings if settings is not None else cfg.simulation
     structural = sorted(p for p in arrays if split_path(p)[0] is None or split_path(p)[1] not in ARRAY_FIELDS)
     if structural:
@@ -271,7 +275,7 @@ def evaluate(
         bad = None
 
     per_axle = {}
-    for axle in AXLES:
+    for axle in cfg.axles:
         local = {split_path(p)[1]: a for p, a in arrays.items() if split_path(p)[0] == axle and p not in structural}
         varies = bool(local) or bool(structural)
         m = size if varies else 1
@@ -339,10 +343,10 @@ def evaluate(
         per_axle[axle] = (m, params, checks, r_torque, r_rate)
 
     # the transient model: one batch of voltage-step rows for every variant of both axles
-    rate, torque = model_figures(ActuatorParams.stack([per_axle[a][1] for a in AXLES]), settings)
+    rate, torque = model_figures(ActuatorParams.stack([per_axle[a][1] for a in cfg.axles]), settings)
     out = []
     start = 0
-    for axle in AXLES:
+    for axle in cfg.axles:
         m, params, checks, r_torque, r_rate = per_axle[axle]
         sl = slice(start, start + m)
         start += m

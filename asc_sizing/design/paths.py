@@ -190,8 +190,10 @@ def apply(cfg, changes: dict[str, float]):
         check_value(ref, float(x))
         node = data
         parts = path.split(".")
-        for part in parts[:-1]:
+        for k, part in enumerate(parts[:-1]):
             node = node[part]
+            if node is None:
+                raise PathError(f"{path}: {'.'.join(parts[: k + 1])} is not set in the spec")
         node[parts[-1]] = int(round(x)) if ref.integer else float(x)
     try:
         return type(cfg).model_validate(data)

@@ -22,7 +22,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from asc_sizing.design.batch import REQUIRED, BatchResult, evaluate
-from asc_sizing.spec.models import AXLES
 
 
 def resistance_at(R, T, T_ref, alpha_R):
@@ -81,7 +80,7 @@ def corner_values(cfg, T: float) -> dict[str, float]:
     t = cfg.temperature
     T_min = cfg.operating_temperature[0]
     out = {}
-    for axle in AXLES:
+    for axle in cfg.axles:
         act = cfg.actuator(axle)
         p = f"actuators.{axle}"
         out[f"{p}.motor.resistance"] = resistance_at(act.motor.resistance, T, t.reference, t.resistance_coefficient)

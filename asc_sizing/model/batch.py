@@ -153,12 +153,11 @@ def model_results(
 
 
 def config_model_results(cfg, hold_torque=None, sine_amplitude=None) -> ModelResults:
-    """Model results of both axles of ``cfg`` in one batch (what the sheet's model checks judge).
+    """Model results of the actuators of ``cfg`` (front, rear or both) in one batch (what the sheet's model checks judge).
 
     The sheet builder calls this once per config and hands the result to each axle's checks.
     """
-    from asc_sizing.spec.models import AXLES
-
     settings = getattr(cfg, "simulation", None) or SimulationSpec()
-    params = ActuatorParams.stack([ActuatorParams.from_config(cfg, a) for a in AXLES])
-    return model_results(params, AXLES, settings, hold_torque, sine_amplitude)
+    axles = cfg.axles
+    params = ActuatorParams.stack([ActuatorParams.from_config(cfg, a) for a in axles])
+    return model_results(params, axles, settings, hold_torque, sine_amplitude)

@@ -18,7 +18,7 @@ from asc_sizing.requirements import REQUIREMENTS
 from asc_sizing.sheet import plausibility  # noqa: F401 - registers its checks after the others
 from asc_sizing.sheet.checks import AxleContext, axle_checks, override_checks
 from asc_sizing.sheet.types import ActuatorSheet, BetaTable, Condition, Requirement, Sheet
-from asc_sizing.spec.models import AXLES, Config
+from asc_sizing.spec.models import Config
 
 MU_STEP = 0.01  # lateral-acceleration grid of the peak search [m/s^2]
 BETA_STEPS = 21  # beta grid points across beta_range (the torques are linear in beta)
@@ -111,10 +111,10 @@ def scenario_torques(cfg: Config, axle: str) -> tuple[float, float]:
 
 
 def model_batch(cfg: Config):
-    """The transient model's batch of both axles with each actuator's scenario torques."""
+    """The transient model's batch of the spec's actuators with each actuator's scenario torques."""
     from asc_sizing.model.batch import config_model_results
 
-    loads = [scenario_torques(cfg, axle) for axle in AXLES]
+    loads = [scenario_torques(cfg, axle) for axle in cfg.axles]
     return config_model_results(cfg, [h for h, _ in loads], [a for _, a in loads])
 
 
@@ -304,7 +304,7 @@ def build_sheet(cfg: Config, config_path: str, raw: bytes, strict: bool = False,
     from asc_sizing.design.sheet_hook import annotate
 
     batches: dict = {}  # further shared computations of the checks, run at most once per sheet
-    sheets = tuple(actuator_sheet(cfg, axle, model_results, batches) for axle in AXLES)
+    sheets = tuple(actuator_sheet(cfg, axle, model_results, batches) for axle in cfg.axles)
     findings = meaningless_requirements(sheets)
     if findings:
         from asc_sizing.spec.loader import spec_error

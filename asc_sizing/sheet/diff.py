@@ -24,6 +24,7 @@ from asc_sizing.sheet.types import Requirement, Sheet
 from asc_sizing.sheet.verdict import RequirementCheck, check_requirement, sheet_condition
 from asc_sizing.sheet.wording import requirement_line
 from asc_sizing.spec.loader import InputError, Problem
+from asc_sizing.spec.models import AXLES
 
 REL_EPS = 1e-9  # relative change below which two requirement values are the same
 GIT_TIMEOUT = 30.0  # [s]
@@ -324,21 +325,30 @@ def _gate_failure(ch: RequirementChange, strict: bool) -> str:
     return ""
 
 
+def _actuator_pairs(base: Sheet, new: Sheet) -> list[tuple[str, object, object]]:
+    """``(axle, old, new)`` for every axle with an actuator on either side (``None`` where absent):
+    an actuator on one side only is added or removed with all its requirements and checks."""
+    old_by_axle = {a.axle: a for a in base.actuators}
+    new_by_axle = {a.axle: a for a in new.actuators}
+    axles = [a for a in AXLES if a in old_by_axle or a in new_by_axle]
+    return [(a, old_by_axle.get(a), new_by_axle.get(a)) for a in axles]
+
+
 def compare(base: Sheet, new: Sheet, measurements=None, bench_files=(), strict: bool = False) -> DiffReport:
     """Compare two sheets; with ``measurements`` judge the evidence against both."""
     changes: list[RequirementChange] = []
-    for a_new in new.actuators:
-        axle = a_new.axle
-        old_by_id = {r.id: r for r in base.actuator(axle).requirements}
-        new_by_id = {r.id: r for r in a_new.requirements}
+    pairs = _actuator_pairs(base, new)
+    for axle, a_old, a_new in pairs:
+        old_by_id = {r.id: r for r in a_old.requirements} if a_old is not None else {}
+        new_by_id = {r.id: r for r in a_new.requirements} if a_new is not None else {}
         for rid in dict.fromkeys([*new_by_id, *old_by_id]):
             o, n = old_by_id.get(rid), new_by_id.get(rid)
             oc = sheet_condition(o) if o is not None else None
             nc = sheet_condition(n) if n is not None else None
             if o is None:
-                d, what = "added", ("requirement",)
+                d, what = "added", ("actuator",) if a_old is None else ("requirement",)
             elif n is None:
-                d, what = "removed", ("requirement",)
+                d, what = "removed", ("actuator",) if a_new is None else ("requirement",)
             else:
                 d, what = direction(o, n, oc, nc)
             ch = RequirementChange(axle, rid, o, n, d, what)
@@ -352,15 +362,15 @@ def compare(base: Sheet, new: Sheet, measurements=None, bench_files=(), strict: 
             changes.append(replace(ch, gate_failure=_gate_failure(ch, strict)))
 
     check_changes: list[CheckChange] = []
-    for a_new in new.actuators:
-        olds = {c.id: c for c in base.actuator(a_new.axle).checks}
-        news = {c.id: c for c in a_new.checks}
+    for axle, a_old, a_new in pairs:
+        olds = {c.id: c for c in a_old.checks} if a_old is not None else {}
+        news = {c.id: c for c in a_new.checks} if a_new is not None else {}
         for cid in dict.fromkeys([*news, *olds]):
             os_ = _check_state(olds[cid], strict) if cid in olds else "absent"
             ns = _check_state(news[cid], strict) if cid in news else "absent"
             if os_ != ns:
                 detail = (news.get(cid) or olds[cid]).detail
-                check_changes.append(CheckChange(a_new.axle, cid, os_, ns, detail))
+                check_changes.append(CheckChange(axle, cid, os_, ns, detail))
     failing = tuple(FailingCheck(a.axle, c.id, c.detail) for a in new.actuators for c in a.checks if c.fails(strict))
     return DiffReport(
         base_path=base.config_path,

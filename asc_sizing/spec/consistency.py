@@ -110,7 +110,7 @@ def refusals(cfg: Config) -> list[tuple[str, str]]:
             )
         )
 
-    for axle in AXLES:
+    for axle in cfg.axles:
         act = cfg.actuator(axle)
         p = f"actuators.{axle}"
         if act.circuit.test_voltage > act.circuit.supply_voltage:

@@ -18,6 +18,14 @@ from asc_sizing.spec.bench_profile import BenchProfileSpec
 from asc_sizing.spec.quantity import Q
 
 
+class AbsentActuatorError(ValueError):
+    """The spec has no actuator on the named axle (a single-axle system)."""
+
+    def __init__(self, axle: str):
+        super().__init__(f"the spec has no {axle} actuator (actuators.{axle} is not given)")
+        self.axle = axle
+
+
 def _axle_name(name: str) -> str:
     if name not in ("front", "rear"):
         raise ValueError(f"unknown axle {name!r}; expected front or rear")
@@ -266,8 +274,20 @@ class ActuatorSpec(_Model):
 
 
 class ActuatorsSpec(_Model):
-    front: ActuatorSpec
-    rear: ActuatorSpec
+    """The active stabilizer actuators: front, rear or both (a single-axle system omits the other)."""
+
+    front: ActuatorSpec | None = Field(
+        default=None, description="the front axle's actuator (omit for a rear-only system)"
+    )
+    rear: ActuatorSpec | None = Field(
+        default=None, description="the rear axle's actuator (omit for a front-only system)"
+    )
+
+    @model_validator(mode="after")
+    def _one_axle(self) -> "ActuatorsSpec":
+        if self.front is None and self.rear is None:
+            raise ValueError("give at least one actuator: front, rear or both")
+        return self
 
 
 class TemperatureSpec(_Model):
@@ -322,7 +342,7 @@ def _tolerance_path(path: str) -> str:
 
 
 class Config(_Model):
-    """A complete spec: vehicle, targets and the two actuators."""
+    """A complete spec: vehicle, targets and the actuators (front, rear or both)."""
 
     vehicle: VehicleSpec
     targets: TargetSpec
@@ -369,8 +389,16 @@ class Config(_Model):
         None, description="channel map of the rig's bench exports (docs/bench-data.md); --profile overrides it"
     )
 
+    @property
+    def axles(self) -> tuple[str, ...]:
+        """The axles that carry an active stabilizer, front before rear."""
+        return tuple(a for a in AXLES if getattr(self.actuators, a) is not None)
+
     def actuator(self, axle: str) -> ActuatorSpec:
-        return getattr(self.actuators, _axle_name(axle))
+        act = getattr(self.actuators, _axle_name(axle))
+        if act is None:
+            raise AbsentActuatorError(axle)
+        return act
 
 
 AXLES = ("front", "rear")
