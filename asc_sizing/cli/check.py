@@ -119,7 +119,7 @@ def check(
         from asc_sizing.figures._backend import Stamp
         from asc_sizing.figures.collect import bench_figures
 
-        items = bench_figures(report, data, cfg, Stamp.of(path, raw, "front + rear"))
+        items = bench_figures(report, data, cfg, Stamp.of(path, raw, " + ".join(cfg.axles)))
         if not items:
             usage_error("--plot: the bench files hold no recorded trace to draw (summaries only)")
         save_items(items, plot)

@@ -27,6 +27,20 @@ class Axle(str, Enum):
     rear = "rear"
 
 
+def spec_axle(cfg, axle: Axle | None, path: str, raw: bytes) -> str:
+    """The axle an ``--axle`` option names: as given, else the spec's first actuator (front
+    before rear). An axle without an actuator in the spec is exit 2 at the ``actuators`` line."""
+    name = axle.value if axle is not None else cfg.axles[0]
+    if name not in cfg.axles:
+        from asc_sizing.spec.loader import spec_error
+
+        has = " and ".join(cfg.axles)
+        input_error(
+            spec_error([("actuators", f"--axle {name}: the spec has no {name} actuator (only {has})")], raw, path)
+        )
+    return name
+
+
 def input_error(err: InputError) -> NoReturn:
     """Print every problem on stderr, one per line, and exit 2."""
     n = len(err.problems)

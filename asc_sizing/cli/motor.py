@@ -8,7 +8,17 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, Axle, emit, input_error, output_format, usage_error
+from asc_sizing.cli.common import (
+    EXIT_FAIL,
+    EXIT_PASS,
+    FORMAT_HELP,
+    Axle,
+    emit,
+    input_error,
+    output_format,
+    spec_axle,
+    usage_error,
+)
 from asc_sizing.cli.plot import check_plot_path, plot_errors
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
@@ -23,7 +33,9 @@ def motor(
         help="Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
         show_default=False,
     ),
-    axle: Axle = typer.Option(Axle.front, "--axle", help="Which actuator's motor."),
+    axle: Axle = typer.Option(
+        None, "--axle", help="Which actuator's motor. Default: front, or the spec's only actuator.", show_default=False
+    ),
     poles: int = typer.Option(
         None, "--poles", help="Magnet poles of the magnet-arc study. Default: the spec motor's 2 x pole_pairs."
     ),
@@ -49,6 +61,7 @@ def motor(
         cfg, path, raw = load_config(config)
     except InputError as err:
         input_error(err)
+    axle = Axle(spec_axle(cfg, axle, path, raw))
     T_a = torque_requirement(cfg, axle.value).value  # the engine's torque row: no transient model
     study = motor_study(
         cfg, axle.value, T_a, config_path=path, config_sha256=hashlib.sha256(raw).hexdigest(), study_poles=poles

@@ -20,6 +20,7 @@ from asc_sizing.cli.common import (
     print_rich,
     quantity_option,
     render_rich,
+    spec_axle,
     usage_error,
     write_output,
 )
@@ -128,7 +129,9 @@ def simulate(
     config: Path = typer.Argument(
         None, help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.", show_default=False
     ),
-    axle: Axle = typer.Option(Axle.front, "--axle", help="Actuator to simulate."),
+    axle: Axle = typer.Option(
+        None, "--axle", help="Actuator to simulate. Default: front, or the spec's only actuator.", show_default=False
+    ),
     voltage_text: list[str] = typer.Option(
         None,
         "--voltage",
@@ -201,6 +204,7 @@ def simulate(
         cfg, path, raw = load_config(config)
     except InputError as err:
         input_error(err)
+    axle = Axle(spec_axle(cfg, axle, path, raw))
 
     import numpy as np
 

@@ -68,6 +68,6 @@ def size(
         from asc_sizing.spec.loader import load_config
 
         cfg, path, raw = load_config(config)  # valid: the sheet was built from it
-        save_items(sizing_figures(cfg, sheet, Stamp.of(path, raw, "front + rear")), plot)
+        save_items(sizing_figures(cfg, sheet, Stamp.of(path, raw, " + ".join(cfg.axles))), plot)
     emit("sheet", sheet, fmt, output)
     raise typer.Exit(EXIT_PASS if sheet.passed else EXIT_FAIL)

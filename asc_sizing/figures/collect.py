@@ -62,13 +62,11 @@ def model_runs(cfg, axle: str) -> ModelRuns:
 
 
 def sizing_figures(cfg, sheet, stamp: Stamp) -> list[FigureItem]:
-    """Figs. 4, 7, 8 and 10 (both actuators where the figure is per actuator)."""
+    """Figs. 4, 7, 8 and 10 (each actuator of the spec where the figure is per actuator)."""
     from asc_sizing.engine.curves import jerk_curve, roll_curves, torque_curves
     from asc_sizing.figures import sizing
-    from asc_sizing.spec.models import AXLES
-
-    both = stamp.for_axle("front + rear")
-    axles = tuple(torque_curves(cfg, sheet, a) for a in AXLES)
+    both = stamp.for_axle(" + ".join(cfg.axles))
+    axles = tuple(torque_curves(cfg, sheet, a) for a in cfg.axles)
     return [
         FigureItem(
             "fig04-target-roll",
@@ -280,10 +278,8 @@ def figure_groups(cfg, sheet, path: str, raw: bytes, check_report=None, bench=No
     """The figures of a spec as independent ``(function, args)`` groups, each function returning
     a list of :class:`FigureItem`: the sizing figures, each actuator's motor study and model runs,
     the bench overlays. Groups share nothing, so they can be drawn in parallel."""
-    from asc_sizing.spec.models import AXLES
-
-    stamp = Stamp.of(path, raw, "front + rear")
-    axles = AXLES if axles is None else axles
+    stamp = Stamp.of(path, raw, " + ".join(cfg.axles))
+    axles = cfg.axles if axles is None else axles
     # the longest first (the magnet-arc studies, then the model runs), so that two workers
     # finish together; the output is sorted into paper order afterwards
     groups: list[tuple] = [(_motor_group, (cfg, sheet, path, raw, a, stamp)) for a in axles]
