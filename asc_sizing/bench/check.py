@@ -37,6 +37,25 @@ class BenchData:
     reports: tuple[TraceReport, ...]
 
 
+def require_actuators(bench: BenchData, axles, absent: str = "the spec has no") -> None:
+    """Every record of ``bench`` names an actuator in ``axles``: a record of an actuator the spec
+    does not have (a front-only or rear-only system) is an :class:`InputError` at its file and line."""
+    problems = []
+    seen = set()
+    for src, actuator in [(m.source, m.actuator) for m in bench.measurements] + [
+        (t.file, t.actuator) for t in bench.traces
+    ]:
+        if actuator in axles or (src, actuator) in seen:
+            continue
+        seen.add((src, actuator))
+        file, _, line = src.rpartition(":")
+        at = (file, int(line)) if file and line.isdigit() else (src, None)
+        has = " and ".join(axles)
+        problems.append(Problem(*at, None, "actuator", f"{actuator}: {absent} {actuator} actuator (only {has})"))
+    if problems:
+        raise InputError(problems)
+
+
 def expand_paths(paths) -> list[Path]:
     """Bench arguments as files: a directory stands for its bench files (``*.csv``, ``*.tsv``,
     ``*.txt``, ``*.mf4``, ``*.mdf``, ``*.parquet``), a pattern with

@@ -65,6 +65,7 @@ def sizing_figures(cfg, sheet, stamp: Stamp) -> list[FigureItem]:
     """Figs. 4, 7, 8 and 10 (each actuator of the spec where the figure is per actuator)."""
     from asc_sizing.engine.curves import jerk_curve, roll_curves, torque_curves
     from asc_sizing.figures import sizing
+
     both = stamp.for_axle(" + ".join(cfg.axles))
     axles = tuple(torque_curves(cfg, sheet, a) for a in cfg.axles)
     return [

@@ -153,7 +153,8 @@ def model_results(
 
 
 def config_model_results(cfg, hold_torque=None, sine_amplitude=None) -> ModelResults:
-    """Model results of the actuators of ``cfg`` (front, rear or both) in one batch (what the sheet's model checks judge).
+    """Model results of the actuators of ``cfg`` (front, rear or both) in one batch (what the
+    sheet's model checks judge).
 
     The sheet builder calls this once per config and hands the result to each axle's checks.
     """

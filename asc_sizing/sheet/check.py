@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from asc_sizing.bench.check import BenchData, response_summaries
+from asc_sizing.bench.check import BenchData, require_actuators, response_summaries
 from asc_sizing.sheet.cache import cached_build
 from asc_sizing.sheet.verdict import CheckReport, evaluate
 
@@ -25,6 +25,7 @@ def run_check(
     the gear (and motor) constants and compare the transient model with the records
     (:mod:`asc_sizing.bench.model_check`)."""
 
+    require_actuators(bench, cfg.axles)
     sheet = cached_build(cfg, config_path, raw, strict, use_cache)
     rows = evaluate(sheet, list(bench.measurements))
     identification = None

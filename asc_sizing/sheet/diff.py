@@ -418,6 +418,10 @@ def run_diff(
     (bcfg, bpath, braw), (ncfg, npath, nraw) = loaded
     base = cached_build(bcfg, bpath, braw, strict, use_cache)
     new = cached_build(ncfg, npath, nraw, strict, use_cache)
+    if bench is not None:
+        from asc_sizing.bench.check import require_actuators
+
+        require_actuators(bench, tuple(a for a in AXLES if a in bcfg.axles or a in ncfg.axles), "neither spec has a")
     measurements = list(bench.measurements) if bench is not None else None
     files = bench.files if bench is not None else ()
     return compare(base, new, measurements, files, strict)
