@@ -62,6 +62,11 @@ def drive(
         cfg, _path, _raw = load_config(config)
     except InputError as err:
         input_error(err)
+    if len(cfg.axles) < 2:
+        from asc_sizing.spec.loader import spec_error
+
+        why = f"asc drive needs both actuators (the vehicle-in-the-loop model); the spec has only {cfg.axles[0]}"
+        input_error(spec_error([("actuators", why)], _raw, _path))
 
     from asc_sizing.drive import manoeuvres, roads, simulate, summary
 

@@ -385,6 +385,18 @@ class Config(_Model):
         return self
 
     drive: DriveSpec | None = None
+
+    @field_validator("drive")
+    @classmethod
+    def _drive_axles(cls, drive, info):
+        acts = info.data.get("actuators")  # absent when the actuators section itself is invalid
+        if drive is not None and acts is not None and (acts.front is None or acts.rear is None):
+            raise ValueError(
+                "the vehicle-in-the-loop model drives a front and a rear actuator: a single-axle system "
+                "takes no drive section"
+            )
+        return drive
+
     bench_profile: BenchProfileSpec | None = Field(
         None, description="channel map of the rig's bench exports (docs/bench-data.md); --profile overrides it"
     )
