@@ -255,7 +255,10 @@ def resolve_tolerances(cfg) -> tuple[Toleranced, ...]:
             raise PathError(f"tolerances: {exc}") from None
         if ref.integer:
             raise PathError(f"tolerances.{path}: an integer field cannot carry a tolerance")
-        x0 = get_value(cfg, path)
+        try:
+            x0 = get_value(cfg, path)
+        except PathError as exc:
+            raise PathError(f"tolerances.{exc}") from None
         raw = tol.sd if tol.distribution == "normal" else tol.plus_minus
         scale = _spread(raw, ref, x0)
         if not scale > 0:

@@ -359,6 +359,16 @@ class Config(_Model):
         description="production spread of spec values, keyed by dotted path (e.g. actuators.front.gear.eta_p)",
     )
 
+    @field_validator("tolerances")
+    @classmethod
+    def _tolerance_axles(cls, tolerances, info):
+        acts = info.data.get("actuators")  # absent when the actuators section itself is invalid
+        for path in tolerances if acts is not None else ():
+            parts = path.split(".")
+            if parts[0] == "actuators" and len(parts) > 1 and getattr(acts, parts[1], None) is None:
+                raise ValueError(f"{path}: actuators.{parts[1]} is not set in the spec")
+        return tolerances
+
     @model_validator(mode="after")
     def _tolerances(self) -> "Config":
         if self.tolerances:
