@@ -273,15 +273,17 @@ class ActuatorSpec(_Model):
     motor_design: MotorDesignSpec = MotorDesignSpec()
 
 
+_ACTUATOR_SECTION = (
+    "the actuator of this axle; at least one of front and rear is required, a front-only or rear-only "
+    "system omits the other (its axle keeps its passive stabilizer in the vehicle section)"
+)
+
+
 class ActuatorsSpec(_Model):
     """The active stabilizer actuators: front, rear or both (a single-axle system omits the other)."""
 
-    front: ActuatorSpec | None = Field(
-        default=None, description="the front axle's actuator (omit for a rear-only system)"
-    )
-    rear: ActuatorSpec | None = Field(
-        default=None, description="the rear axle's actuator (omit for a front-only system)"
-    )
+    front: ActuatorSpec | None = Field(default=None, description=_ACTUATOR_SECTION)
+    rear: ActuatorSpec | None = Field(default=None, description=_ACTUATOR_SECTION)
 
     @model_validator(mode="after")
     def _one_axle(self) -> "ActuatorsSpec":

@@ -80,6 +80,8 @@ def rows(model: type[BaseModel], prefix: str = "") -> list[tuple[str, str, str, 
         path = f"{prefix}{name}"
         sub = _model_of(field.annotation)
         if sub is not None:
+            if not field.is_required() and field.default is None and field.description:
+                out.append((path, "section", "optional", " ".join(field.description.split())))
             out += rows(sub, path + ".")
             continue
         item = _item_model(field.annotation)
@@ -101,11 +103,11 @@ def config_reference_markdown() -> str:
     lines = ["| Field | Unit / type | Default | Meaning |", "|---|---|---|---|"]
     for path, kind, default, desc in rows(Config):
         path = (
-            path.replace("front.", "{front,rear}.", 1)
-            if path.startswith(("vehicle.front.", "actuators.front."))
+            path.replace("front", "{front,rear}", 1)
+            if path.startswith(("vehicle.front.", "actuators.front.")) or path == "actuators.front"
             else path
         )
-        if path.startswith(("vehicle.rear.", "actuators.rear.")):
+        if path.startswith(("vehicle.rear.", "actuators.rear.")) or path == "actuators.rear":
             continue
         lines.append(f"| `{path}` | {kind} | {default} | {desc.replace('|', '/')} |")
     return "\n".join(lines) + "\n"
