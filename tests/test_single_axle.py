@@ -162,3 +162,14 @@ def test_drive_refuses_a_single_axle_spec(run_cli, single):
     res = run_cli(["drive", "--manoeuvre", "iso4138", "--config", single("rear")])
     assert res.exit_code == 2
     assert "asc drive needs both actuators" in res.stderr
+
+
+def test_passive_axle_vehicle_values_are_still_judged(run_cli, tmp_path):
+    text = without_actuator(REFERENCE_YAML.read_text(encoding="utf-8"), "rear")
+    assert text.count("track: 1.546 m") == 1  # the rear track of the vehicle section
+    path = tmp_path / "single.yaml"
+    path.write_text(text.replace("track: 1.546 m", "track: 2.8 m"), encoding="utf-8")
+    doc = size_json(run_cli, path)
+    (c,) = [c for c in section(doc, "front")["checks"] if c["id"] == "plausible_rear_track"]
+    assert (c["passed"], c["value"], c["limit"], c["level"]) == (False, 2.8, 2.6, "warning")
+    assert not [c for c in section(doc, "front")["checks"] if c["id"] == "plausible_track"]  # the front's 1.536 m

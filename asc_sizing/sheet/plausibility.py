@@ -18,6 +18,7 @@ from asc_sizing import gear
 from asc_sizing.constants import DEG_PER_RAD
 from asc_sizing.sheet.checks import AxleContext, axle_check, make_check
 from asc_sizing.sheet.types import Check, Term
+from asc_sizing.spec.models import AXLES
 
 ROLL_STIFFNESS_SPLIT = 0.10  # Eq. (2) parts and K_phi further apart than this fraction: warn
 
@@ -34,9 +35,9 @@ class Range:
     scale: float = 1.0
     why: str = ""
 
-    def value(self, ctx: AxleContext) -> float:
-        obj = ctx.cfg
-        for part in self.field.format(axle=ctx.axle).split("."):
+    def value(self, cfg, axle: str) -> float:
+        obj = cfg
+        for part in self.field.format(axle=axle).split("."):
             obj = getattr(obj, part)
         return float(obj) * self.scale
 
@@ -54,8 +55,10 @@ RANGES = (
 )
 
 
-def _outside(ctx: AxleContext, r: Range) -> Check | None:
-    x = r.value(ctx)
+def _outside(ctx: AxleContext, r: Range, axle: str | None = None, name: str | None = None) -> Check | None:
+    """The warning when ``r``'s value (of ``axle``, default the actuator's) leaves its range."""
+    axle = ctx.axle if axle is None else axle
+    x = r.value(ctx.cfg, axle)
     if r.lo is not None and x < r.lo:
         bound, op = r.lo, ">="
     elif r.hi is not None and x > r.hi:
@@ -67,11 +70,11 @@ def _outside(ctx: AxleContext, r: Range) -> Check | None:
     usual = f"{lo} to {hi}" if lo and hi else (f"at most {hi}" if hi else f"at least {lo}")
     unit = "" if r.unit == "-" else f" {r.unit}"
     note = (
-        f"{r.field.format(axle=ctx.axle)} = {x:.4g}{unit} lies outside the usual {usual}{unit}"
+        f"{r.field.format(axle=axle)} = {x:.4g}{unit} lies outside the usual {usual}{unit}"
         + (f" ({r.why})" if r.why else "")
         + "; check the value and its unit"
     )
-    return _warn(r.name, x, bound, r.unit, op, note)
+    return _warn(name or r.name, x, bound, r.unit, op, note)
 
 
 def _warn(name: str, value: float, limit: float, unit: str, op: str, note: str, terms=()) -> Check:
@@ -79,22 +82,37 @@ def _warn(name: str, value: float, limit: float, unit: str, op: str, note: str, 
     return replace(make_check(f"plausible_{name}", False, value, limit, unit, terms=terms, notes=(note,)), op=op)
 
 
+def _roll_stiffness_split(cfg, axle: str, name: str) -> Check | None:
+    """The warning when Eq. (2)'s parts and ``vehicle.<axle>.roll_stiffness`` differ by more than 10 %."""
+    v = cfg.vehicle.axle(axle)
+    K_parts = 2.0 * v.coil_roll_rate + 2.0 * v.torsion_roll_rate
+    dev = K_parts / v.roll_stiffness - 1.0
+    if abs(dev) <= ROLL_STIFFNESS_SPLIT:
+        return None
+    note = (
+        f"Eq. (2): 2 k_c_phi + 2 k_t_phi = {K_parts:.6g} N*m/rad differs from vehicle.{axle}.roll_stiffness "
+        f"= {v.roll_stiffness:.6g} N*m/rad by {dev * 100:+.1f} % (more than {ROLL_STIFFNESS_SPLIT:.0%})"
+    )
+    return _warn(name, abs(dev) * 100.0, ROLL_STIFFNESS_SPLIT * 100.0, "%", "<=", note)
+
+
 @axle_check
 def plausibility(ctx: AxleContext) -> list[Check]:
     """Warnings for values far outside the usual ranges and for unusual combinations."""
     out = [c for c in (_outside(ctx, r) for r in RANGES) if c is not None]
     cfg, axle = ctx.cfg, ctx.axle
-    v, t = cfg.vehicle.axle(axle), cfg.targets
+    t = cfg.targets
     act = cfg.actuator(axle)
-
-    K_parts = 2.0 * v.coil_roll_rate + 2.0 * v.torsion_roll_rate
-    dev = K_parts / v.roll_stiffness - 1.0
-    if abs(dev) > ROLL_STIFFNESS_SPLIT:
-        note = (
-            f"Eq. (2): 2 k_c_phi + 2 k_t_phi = {K_parts:.6g} N*m/rad differs from vehicle.{axle}.roll_stiffness "
-            f"= {v.roll_stiffness:.6g} N*m/rad by {dev * 100:+.1f} % (more than {ROLL_STIFFNESS_SPLIT:.0%})"
-        )
-        out.append(_warn("roll_stiffness_split", abs(dev) * 100.0, ROLL_STIFFNESS_SPLIT * 100.0, "%", "<=", note))
+    split = _roll_stiffness_split(cfg, axle, "roll_stiffness_split")
+    out += [split] if split is not None else []
+    # the vehicle values of an axle without actuator (a single-axle system) are judged on the
+    # sheet of the one actuator, as plausible_<axle>_<name>
+    for other in (a for a in AXLES if a not in cfg.axles):
+        for r in RANGES:
+            c = _outside(ctx, r, other, f"{other}_{r.name}") if r.field.startswith("vehicle.{axle}.") else None
+            out += [c] if c is not None else []
+        split = _roll_stiffness_split(cfg, other, f"{other}_roll_stiffness_split")
+        out += [split] if split is not None else []
 
     if t.normal_use_lateral_acceleration > t.control_range_end:
         note = (
