@@ -173,3 +173,26 @@ def test_passive_axle_vehicle_values_are_still_judged(run_cli, tmp_path):
     (c,) = [c for c in section(doc, "front")["checks"] if c["id"] == "plausible_rear_track"]
     assert (c["passed"], c["value"], c["limit"], c["level"]) == (False, 2.8, 2.6, "warning")
     assert not [c for c in section(doc, "front")["checks"] if c["id"] == "plausible_track"]  # the front's 1.536 m
+
+
+def test_tolerance_path_under_an_absent_actuator_is_exit_2(run_cli, tmp_path):
+    text = without_actuator(REFERENCE_YAML.read_text(encoding="utf-8"), "rear")
+    text += "tolerances:\n  actuators.rear.gear.eta_p: {distribution: normal, sd: 2 %}\n"
+    path = tmp_path / "single.yaml"
+    path.write_text(text, encoding="utf-8")
+    line = text.splitlines().index("tolerances:") + 1
+    res = run_cli(["tolerance", path])
+    assert res.exit_code == 2
+    assert res.error_lines() == [
+        f"error: {path}:{line}:1: tolerances: actuators.rear.gear.eta_p: actuators.rear is not set in the spec"
+    ]
+
+
+def test_figures_of_a_front_only_spec(run_cli, single, tmp_path):
+    pytest.importorskip("matplotlib")
+    from conftest import REPORT_FIGURES
+
+    out = tmp_path / "figs"
+    res = run_cli(["figures", single("rear"), "-o", out])
+    assert res.exit_code == 0, res.output
+    assert sorted(p.stem for p in out.iterdir()) == sorted(f for f in REPORT_FIGURES if not f.endswith("-rear"))

@@ -9,7 +9,6 @@ descriptions name the paper's symbol; README's config reference is generated fro
 from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator, model_validator
-from pydantic.json_schema import SkipJsonSchema
 
 from asc_sizing.constants import G0
 from asc_sizing.drive.spec import DriveSpec
@@ -283,9 +282,11 @@ _ACTUATOR_SECTION = (
 class ActuatorsSpec(_Model):
     """The active stabilizer actuators: front, rear or both (a single-axle system omits the other)."""
 
-    # SkipJsonSchema: the exported schema asks for the section or its absence, not for null
-    front: ActuatorSpec | SkipJsonSchema[None] = Field(default=None, description=_ACTUATOR_SECTION)
-    rear: ActuatorSpec | SkipJsonSchema[None] = Field(default=None, description=_ACTUATOR_SECTION)
+    # An omitted section is None (the default is not validated); a written one must be an
+    # ActuatorSpec. No ``| None`` in the type: a union would report every error inside a written
+    # section twice (once per branch), and the exported schema asks for the section or nothing.
+    front: ActuatorSpec = Field(default=None, description=_ACTUATOR_SECTION)
+    rear: ActuatorSpec = Field(default=None, description=_ACTUATOR_SECTION)
 
     @model_validator(mode="after")
     def _one_axle(self) -> "ActuatorsSpec":
