@@ -196,3 +196,16 @@ def test_figures_of_a_front_only_spec(run_cli, single, tmp_path):
     res = run_cli(["figures", single("rear"), "-o", out])
     assert res.exit_code == 0, res.output
     assert sorted(p.stem for p in out.iterdir()) == sorted(f for f in REPORT_FIGURES if not f.endswith("-rear"))
+
+
+def test_record_without_actuator_is_the_only_actuators(run_cli, single, tmp_path):
+    text = TABLE4.read_text(encoding="utf-8")
+    assert "# actuator: front\n" in text
+    unstated = tmp_path / "table4.csv"
+    unstated.write_text(text.replace("# actuator: front\n", ""), encoding="utf-8")
+    res = run_cli(["check", unstated, "--config", single("front"), "--format", "json", "--no-model"])
+    assert res.exit_code in (0, 1), res.output
+    rows = json.loads(res.stdout)["requirements"]
+    assert rows and {r["actuator"] for r in rows} == {"rear"}
+    (torque,) = [r for r in rows if r["id"] == "torque"]
+    assert torque["measured"] == 665.0 and torque["status"] == "pass"  # Table 4's row, the rear's sheet

@@ -81,10 +81,16 @@ def expand_paths(paths) -> list[Path]:
     return out
 
 
-def load_bench(paths, defaults: dict[str, str] | None = None, profile=None, decimal: str | None = None) -> BenchData:
+def load_bench(
+    paths, defaults: dict[str, str] | None = None, profile=None, decimal: str | None = None, axles=None
+) -> BenchData:
     """Read summaries and traces (see :func:`expand_paths`); problems of all files are reported
-    together. ``profile`` is a channel map, ``decimal`` the decimal mark of CSV files."""
-    from asc_sizing.bench.readers import read_bench
+    together. ``profile`` is a channel map, ``decimal`` the decimal mark of CSV files; ``axles``
+    the spec's actuators (a record that states no actuator is the only one of a single-axle spec)."""
+    from asc_sizing.bench.readers import UNSTATED_ACTUATOR, read_bench
+
+    if axles is not None and len(axles) == 1:
+        defaults = {**(defaults or {}), UNSTATED_ACTUATOR: axles[0]}
 
     paths = expand_paths(paths)
     problems = []

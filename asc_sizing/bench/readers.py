@@ -71,6 +71,11 @@ TRACE_META = frozenset({"test", "actuator", *CONDITIONS})
 _HEADER = re.compile(r"^\s*([^\[\]()]*?)\s*(?:\[([^\]]*)\]|\(([^)]*)\))\s*$")
 
 
+# key of ``defaults``: the actuator of a record that states none (``--actuator`` and the
+# ``# actuator:`` line first); the spec's only actuator for a single-axle system, else front
+UNSTATED_ACTUATOR = "unstated_actuator"
+
+
 def _norm(name: str) -> str:
     key = re.sub(r"[\s\-]+", "_", name.strip().lower())
     return _ALIASES.get(key, key)
@@ -200,7 +205,7 @@ def _file_actuator(table: Table, defaults: dict[str, str]) -> str:
         return stated
     if "actuator" in defaults:
         return _actuator(defaults["actuator"], "command line", None, None, "--actuator")
-    return "front"
+    return defaults.get(UNSTATED_ACTUATOR, "front")
 
 
 def _cli_problem(key: str, message: str) -> InputError:
@@ -687,4 +692,4 @@ def _meta_actuator(meta: dict[str, Cell], defaults: dict[str, str], file: str) -
         return _actuator(m.text, file, m.line, m.column, "actuator")
     if "actuator" in defaults:
         return _actuator(defaults["actuator"], "command line", None, None, "--actuator")
-    return "front"
+    return defaults.get(UNSTATED_ACTUATOR, "front")

@@ -111,7 +111,7 @@ def check(
             channel_map = load_profile(profile)
         else:
             channel_map = cfg.bench_profile
-        data = load_bench(bench, defaults, channel_map, decimal.value if decimal else None)
+        data = load_bench(bench, defaults, channel_map, decimal.value if decimal else None, cfg.axles)
     except InputError as err:
         input_error(err)
     report = run_check(cfg, path, raw, data, strict=strict, model=model, use_cache=not no_cache)

@@ -61,7 +61,7 @@ def load_inputs(config: Path | None, bench_paths, model: bool = True) -> ReportI
         from asc_sizing.bench.check import load_bench
         from asc_sizing.sheet.check import run_check
 
-        data = load_bench(bench_paths)
+        data = load_bench(bench_paths, axles=cfg.axles)
         check = run_check(cfg, path, raw, data, model=model)
         sheet = _sheet_of(check, cfg, path, raw)
     else:
