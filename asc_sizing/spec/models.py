@@ -228,7 +228,25 @@ class StiffnessSpec(_Model):
     """Total torsional stiffness seen at the actuator with both bar ends fixed (Table 2)."""
 
     total: Q("N*m/rad", "specified total stiffness", gt=0)
-    tolerance: Q("N*m/rad", "allowed deviation either side of the total", ge=0)
+    tolerance: Q(
+        "N*m/rad", "allowed deviation either side of the total; a percentage ('10 %') is a share of the total", ge=0
+    )
+
+    @field_validator("tolerance", mode="before")
+    @classmethod
+    def _percent_tolerance(cls, value, info):
+        """``tolerance: 10 %`` is 10 % of ``total`` (validated first, so already in SI)."""
+        if not (isinstance(value, str) and value.strip().endswith("%")):
+            return value
+        from asc_sizing.units import UnitError, to_si
+
+        try:
+            share = to_si(value, "%")
+        except UnitError as exc:
+            raise ValueError(str(exc)) from None
+        if "total" not in info.data:
+            raise ValueError("a percentage tolerance needs a valid total")
+        return share * info.data["total"]
 
 
 class _Override(_Model):
