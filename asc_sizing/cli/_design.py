@@ -5,24 +5,19 @@ from __future__ import annotations
 import hashlib
 from pathlib import Path
 
-from asc_sizing.cli.common import input_error, usage_error
-from asc_sizing.spec.loader import InputError
+from asc_sizing.cli import common
+from asc_sizing.cli.common import usage_error
+from asc_sizing.cli.plot import check_plot_path
 
 
 def check_plot_name(plot: Path | None) -> None:
     """``--plot`` must name a .png or .svg file (exit 2 otherwise)."""
-    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
-        usage_error(f"--plot takes a .png or .svg file name, got {str(plot)!r}")
+    check_plot_path(plot, (".png", ".svg"))
 
 
 def load_spec(config: Path | None):
     """``(cfg, display path, sha256 of the bytes)``; bad input exits 2."""
-    from asc_sizing.spec.loader import load_config
-
-    try:
-        cfg, path, raw = load_config(config)
-    except InputError as err:
-        input_error(err)
+    cfg, path, raw = common.load_spec(config)
     return cfg, path, hashlib.sha256(raw).hexdigest()
 
 

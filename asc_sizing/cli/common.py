@@ -51,6 +51,17 @@ def input_error(err: InputError) -> NoReturn:
     raise typer.Exit(EXIT_INPUT)
 
 
+def load_spec(config: str | Path | None):
+    """``(cfg, display path, raw bytes)`` of the spec at ``config`` (None: the embedded reference);
+    bad input exits 2."""
+    from asc_sizing.spec.loader import load_config
+
+    try:
+        return load_config(config)
+    except InputError as err:
+        input_error(err)
+
+
 def usage_error(message: str) -> NoReturn:
     typer.echo(f"error: {message}", err=True)
     raise typer.Exit(EXIT_INPUT)

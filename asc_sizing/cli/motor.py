@@ -14,14 +14,13 @@ from asc_sizing.cli.common import (
     FORMAT_HELP,
     Axle,
     emit,
-    input_error,
+    load_spec,
     output_format,
     spec_axle,
     usage_error,
 )
 from asc_sizing.cli.plot import check_plot_path, plot_errors
 from asc_sizing.render.registry import format_enum
-from asc_sizing.spec.loader import InputError
 
 MotorFormat = format_enum("motor", "MotorFormat")
 
@@ -55,12 +54,8 @@ def motor(
     fmt = output_format("motor", fmt, output, [config, plot])
     from asc_sizing.motor.study import motor_study
     from asc_sizing.sheet.build import torque_requirement
-    from asc_sizing.spec.loader import load_config
 
-    try:
-        cfg, path, raw = load_config(config)
-    except InputError as err:
-        input_error(err)
+    cfg, path, raw = load_spec(config)
     axle = Axle(spec_axle(cfg, axle, path, raw))
     T_a = torque_requirement(cfg, axle.value).value  # the engine's torque row: no transient model
     study = motor_study(

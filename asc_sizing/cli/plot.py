@@ -10,10 +10,11 @@ from asc_sizing.cli.common import usage_error
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
 
 
-def check_plot_path(plot: Path | None) -> None:
-    """Refuse an unknown figure format before any work is done."""
-    if plot is not None and plot.suffix.lower() not in PLOT_SUFFIXES:
-        usage_error(f"--plot takes a .png, .svg or .pdf file name, got {str(plot)!r}")
+def check_plot_path(plot: Path | None, suffixes: tuple[str, ...] = PLOT_SUFFIXES) -> None:
+    """Refuse a figure format outside ``suffixes`` before any work is done."""
+    if plot is not None and plot.suffix.lower() not in suffixes:
+        names = f"{', '.join(suffixes[:-1])} or {suffixes[-1]}"
+        usage_error(f"--plot takes a {names} file name, got {str(plot)!r}")
 
 
 @contextmanager

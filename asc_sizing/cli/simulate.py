@@ -15,7 +15,7 @@ from asc_sizing.cli.common import (
     EXIT_PASS,
     OUTPUT,
     Axle,
-    input_error,
+    load_spec,
     output_format,
     print_rich,
     quantity_option,
@@ -25,7 +25,6 @@ from asc_sizing.cli.common import (
     write_output,
 )
 from asc_sizing.cli.plot import check_plot_path, save_items
-from asc_sizing.spec.loader import InputError
 
 
 class Scenario(str, Enum):
@@ -198,12 +197,8 @@ def simulate(
 
     check_plot_path(plot)
     output_format(("csv",), None, output, [config])  # -o takes the time series as CSV
-    from asc_sizing.spec.loader import load_config
 
-    try:
-        cfg, path, raw = load_config(config)
-    except InputError as err:
-        input_error(err)
+    cfg, path, raw = load_spec(config)
     axle = Axle(spec_axle(cfg, axle, path, raw))
 
     import numpy as np

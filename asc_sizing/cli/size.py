@@ -10,7 +10,7 @@ from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, emit, input_error, output_format
 from asc_sizing.cli.plot import check_plot_path, save_items
 from asc_sizing.render.registry import format_enum
-from asc_sizing.spec.loader import InputError
+from asc_sizing.spec.loader import InputError, load_config
 
 SheetFormat = format_enum("sheet", "SheetFormat")
 
@@ -49,14 +49,16 @@ def size(
     """
     fmt = output_format("sheet", fmt, output, [config])
     check_plot_path(plot)
-    from asc_sizing.sheet.cache import size_sheet
+    from asc_sizing.sheet.cache import cached_build, size_sheet
 
     try:
         if targets is not None:
-            from asc_sizing.sheet.cache import cached_build
             from asc_sizing.spec.overlay import load_config_with_targets
 
             cfg, path, raw = load_config_with_targets(config, targets)
+            sheet = cached_build(cfg, path, raw, strict, use_cache=not no_cache)
+        elif plot is not None:  # the figures need the spec itself: read and validate it once
+            cfg, path, raw = load_config(config)
             sheet = cached_build(cfg, path, raw, strict, use_cache=not no_cache)
         else:
             sheet = size_sheet(config, strict=strict, use_cache=not no_cache)
@@ -65,9 +67,9 @@ def size(
     if plot is not None:
         from asc_sizing.figures._backend import Stamp
         from asc_sizing.figures.collect import sizing_figures
-        from asc_sizing.spec.loader import load_config
 
-        cfg, path, raw = load_config(config)  # valid: the sheet was built from it
+        if targets is not None:  # the figures are drawn from the spec without the fragment
+            cfg, path, raw = load_config(config)
         save_items(sizing_figures(cfg, sheet, Stamp.of(path, raw, " + ".join(cfg.axles))), plot)
     emit("sheet", sheet, fmt, output)
     raise typer.Exit(EXIT_PASS if sheet.passed else EXIT_FAIL)

@@ -9,7 +9,7 @@ import typer
 from typer.core import TyperGroup
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_PASS, emit, input_error, usage_error, write_output
+from asc_sizing.cli.common import EXIT_PASS, emit, input_error, load_spec, usage_error, write_output
 from asc_sizing.render.registry import format_enum
 from asc_sizing.spec.loader import InputError
 
@@ -154,7 +154,6 @@ def synth(
     parameters in DIR/_synth.json."""
     import sys
 
-    from asc_sizing.spec.loader import load_config
     from asc_sizing.usage.synth import Sensors, VehicleModel, plan_fleet, write_fleet
 
     if vehicles < 1 or hours <= 0 or rate <= 0:
@@ -165,10 +164,7 @@ def synth(
         usage_error("writing Parquet needs pyarrow: pip install 'asc-sizing[fleet]'")
     if output.exists() and any(output.iterdir()):
         usage_error(f"{output} exists and is not empty; choose a new directory")
-    try:
-        cfg, _, _ = load_config(config)
-    except InputError as err:
-        input_error(err)
+    cfg, _, _ = load_spec(config)
     plan = plan_fleet(vehicles, hours, seed, VehicleModel.from_spec(cfg), Sensors(rate=rate))
     write_fleet(output, plan)
     n = sum(int(p.duration * rate) for p in plan.trips)

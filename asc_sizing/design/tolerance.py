@@ -189,13 +189,13 @@ def run(
         margins_B.append(rel[sl["B"]])
         margins_AB.append(rel[sl["AB"]].reshape(d, n_sob))
     sob = _sobol(params, np.array(margins_A), np.array(margins_B), np.stack(margins_AB, axis=1), n_sob)
+    mc = sl["mc"]
     for c, s in zip(res.checks, sob):
-        mc = sl["mc"]
-        passed = np.asarray(c.passed[mc], bool)
-        k = int(passed.sum())
+        k = int(np.asarray(c.passed[mc], bool).sum())
         value = np.asarray(c.value[mc], float)
+        limit = np.asarray(c.limit[mc], float)
         values[(c.axle, c.id)] = value
-        limits[(c.axle, c.id)] = np.asarray(c.limit[mc], float)
+        limits[(c.axle, c.id)] = limit
         margin = np.asarray(c.margin[mc], float)
         entry = {
             "id": c.id,
@@ -206,7 +206,7 @@ def run(
             "ci95": list(clopper_pearson(k, samples)),
             "percentiles": _percentiles(value),
             "margin_percentiles": _percentiles(margin),
-            "limit_percentiles": _percentiles(np.asarray(c.limit[mc], float)),
+            "limit_percentiles": _percentiles(limit),
             "sobol": s,
             "tornado": [
                 {
@@ -229,7 +229,7 @@ def run(
                 "corner": {p.path: float(corners[w, i]) for i, p in enumerate(params)},
             }
         checks.append(entry)
-    all_pass = np.asarray(res.passed[sl["mc"]], bool)
+    all_pass = np.asarray(res.passed[mc], bool)
     k_all = int(all_pass.sum())
     worst_ok = None if corners is None else bool(np.all(res.passed[sl["corners"]]))
     return ToleranceResult(

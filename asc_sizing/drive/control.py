@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from asc_sizing.drive.vehicle import steady_lateral_acceleration, understeer_gradient
+from asc_sizing.drive.vehicle import spec_understeer_gradient, steady_lateral_acceleration
 from asc_sizing.engine.torques import actuator_torques
 
 
@@ -121,12 +121,9 @@ def steering_lateral_acceleration(cfg, drive, speed, steering_wheel_angle):
     ndarray
         Lateral acceleration [m/s^2]
     """
-    v = cfg.vehicle
-    K_us = understeer_gradient(
-        drive.vehicle_mass, v.l_f, v.l_r, drive.cornering_stiffness_front, drive.cornering_stiffness_rear
-    )
+    K_us = spec_understeer_gradient(cfg, drive)
     return steady_lateral_acceleration(
-        speed, np.asarray(steering_wheel_angle) / drive.steering_ratio, v.wheelbase, K_us
+        speed, np.asarray(steering_wheel_angle) / drive.steering_ratio, cfg.vehicle.wheelbase, K_us
     )
 
 

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from asc_sizing.drive.inputs import DriveInputs
-from asc_sizing.drive.vehicle import single_track_matrices, steer_for_curvature, understeer_gradient
+from asc_sizing.drive.vehicle import single_track_matrices, spec_understeer_gradient, steer_for_curvature
 from asc_sizing.model._integrator import expm
 
 # ISO 3888-1 course: section lengths [m] (entry lane, lane change, side lane, lane change, exit)
@@ -23,11 +23,7 @@ RUN_OUT = 40.0  # straight driving after the exit lane [m]
 
 
 def _vehicle(cfg, drive):
-    v = cfg.vehicle
-    K_us = understeer_gradient(
-        drive.vehicle_mass, v.l_f, v.l_r, drive.cornering_stiffness_front, drive.cornering_stiffness_rear
-    )
-    return v, K_us
+    return cfg.vehicle, spec_understeer_gradient(cfg, drive)
 
 
 def _zoh(v, cfg, drive, dt):

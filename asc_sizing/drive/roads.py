@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from asc_sizing.drive.inputs import DriveInputs
-from asc_sizing.drive.vehicle import steer_for_curvature, understeer_gradient
+from asc_sizing.drive.vehicle import spec_understeer_gradient, steer_for_curvature
 
 DS = 1.0  # distance grid [m]
 
@@ -81,9 +81,7 @@ def road_mix(cfg, drive) -> DriveInputs:
     v_t = np.interp(s_t, s, v)
     k_t = np.interp(s_t, s, kappa)
     veh = cfg.vehicle
-    K_us = understeer_gradient(
-        drive.vehicle_mass, veh.l_f, veh.l_r, drive.cornering_stiffness_front, drive.cornering_stiffness_rear
-    )
+    K_us = spec_understeer_gradient(cfg, drive)
     k_ahead = np.interp(s_t + v_t * drive.lateral_lag, s, kappa)
     steer = drive.steering_ratio * steer_for_curvature(v_t, k_ahead, veh.wheelbase, K_us)
     seg = cls[np.minimum((s_t / DS).astype(np.int64), cls.size - 1)]

@@ -17,15 +17,13 @@ class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
-class RoadClass(BaseModel):
+class RoadClass(_Model):
     """One road class of the road mix: a seeded stochastic generator of speed and curvature.
 
     Curvature and wished speed are first-order (Ornstein-Uhlenbeck) processes over distance; the
     speed is then limited by the curvature (``v**2*|kappa| <= max_lateral_acceleration``) and by
     the longitudinal acceleration and braking limits.
     """
-
-    model_config = ConfigDict(extra="forbid", frozen=True)
 
     name: str = Field(min_length=1, description="road class name (urban, rural, ...)")
     share: float = Field(gt=0, le=1, description="share of the total distance driven on this class [-]")

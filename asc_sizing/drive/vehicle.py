@@ -185,6 +185,28 @@ def understeer_gradient(m, l_f, l_r, C_f, C_r):
     return m / (l_f + l_r) * (l_r / C_f - l_f / C_r)
 
 
+def spec_understeer_gradient(cfg, drive) -> float:
+    """:func:`understeer_gradient` of a spec: mass and cornering stiffnesses from its ``drive``
+    section, axle distances from its vehicle.
+
+    Parameters
+    ----------
+    cfg : validated spec
+        Source of ``vehicle.l_f`` and ``vehicle.l_r`` [m]
+    drive : DriveSpec
+        Source of ``vehicle_mass`` [kg] and the cornering stiffnesses [N/rad]
+
+    Returns
+    -------
+    float
+        Understeer gradient K_us [rad/(m/s^2)]
+    """
+    v = cfg.vehicle
+    return understeer_gradient(
+        drive.vehicle_mass, v.l_f, v.l_r, drive.cornering_stiffness_front, drive.cornering_stiffness_rear
+    )
+
+
 def steer_for_curvature(v, kappa, l, K_us):
     """Steady-state road-wheel angle of the single-track model: ``delta = (l + K_us*v**2)*kappa`` [rad].
 

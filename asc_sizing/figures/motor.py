@@ -22,27 +22,10 @@ def fig12_13_motor(s: MotorStudy, stamp: Stamp, parent=None):
     ax1.axhline(limit, color="tab:red", ls="--", label=f"packaging − housing = {limit:.4g} mm")
     sel = s.selection
     if sel is not None:
-        ax1.plot(
-            [sel.slots],
-            [sel.core_outer_diameter * 1e3],
-            "s",
-            ms=11,
-            mfc="none",
-            color="tab:green",
-            label=f"selected {sel.label}",
-        )
+        _ring(ax1, sel, "s", 11, "tab:green", f"selected {sel.label}")
     spec = s.candidate(2 * s.spec_pole_pairs)
     if spec is not None and spec.feasible:
-        ax1.plot(
-            [spec.slots],
-            [spec.core_outer_diameter * 1e3],
-            "D",
-            ms=7,
-            mfc="none",
-            color="tab:purple",
-            label=f"spec motor {spec.label}",
-            gid="spec-choice",
-        )
+        _ring(ax1, spec, "D", 7, "tab:purple", f"spec motor {spec.label}", gid="spec-choice")
     ax1.set_xticks([c.slots for c in s.candidates])
     ax1.set_xlabel("number of slots N_s (poles = N_s / 1.5)")
     ax1.set_ylabel("stator core outer diameter [mm]")
@@ -72,3 +55,8 @@ def fig12_13_motor(s: MotorStudy, stamp: Stamp, parent=None):
         ax2.text(0.5, 0.5, s.arc_study_note, ha="center", va="center", wrap=True, transform=ax2.transAxes)
         ax2.set_axis_off()
     return fig
+
+
+def _ring(ax, c, marker: str, size: float, color: str, label: str, **kw) -> None:
+    """Fig. 12: an open marker around candidate ``c``'s point (slots, core outer diameter in mm)."""
+    ax.plot([c.slots], [c.core_outer_diameter * 1e3], marker, ms=size, mfc="none", color=color, label=label, **kw)

@@ -29,20 +29,27 @@ def fig04_target_roll(c: RollCurves, stamp: Stamp, parent=None):
         ax.axvspan(c.blend_start, c.control_range_end, color="tab:orange", alpha=0.18, label=f"blend ({c.blend})")
     ax.axvline(c.control_range_end, color="tab:red", ls=":", label=f"control range end {c.control_range_end:g} m/s²")
     ax.plot(*c.target_point, "o", color="tab:blue", mfc="white")
-    ax.annotate(
-        f"{c.target_point[1]:g}° at {c.target_point[0]:g} m/s²",
-        c.target_point,
-        textcoords="offset points",
-        xytext=(-10, 12),
-        ha="right",
+    _finish_curve(
+        ax,
+        (f"{c.target_point[1]:g}° at {c.target_point[0]:g} m/s²", c.target_point, (-10, 12)),
+        ("lateral acceleration a_y [m/s²]", "roll angle φ [deg]", "Target roll angle (Fig. 4)"),
+        c.mu[-1],
     )
-    ax.set_xlabel("lateral acceleration a_y [m/s²]")
-    ax.set_ylabel("roll angle φ [deg]")
-    ax.set_title("Target roll angle (Fig. 4)")
-    ax.set_xlim(0, c.mu[-1])
+    return fig
+
+
+def _finish_curve(ax, note, labels, x_max) -> None:
+    """Figs. 4 and 10: ``note`` (text, point, offset in points) to the left of its point, axis
+    labels and title from ``labels``, both axes from 0 (x up to ``x_max``), legend top left."""
+    text, point, offset = note
+    ax.annotate(text, point, textcoords="offset points", xytext=offset, ha="right")
+    xlabel, ylabel, title = labels
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.set_xlim(0, x_max)
     ax.set_ylim(bottom=0)
     ax.legend(loc="upper left")
-    return fig
 
 
 def _beta_colors(n: int):
@@ -119,17 +126,10 @@ def fig10_jerk(c: JerkCurve, stamp: Stamp, parent=None):
     ax.plot(c.steering_rate, c.jerk, "-", color="tab:blue", label="jerk relation (line through the origin)", gid="jerk")
     ax.plot(*c.reference, "s", color="tab:gray", mfc="none", ms=8, label="reference point")
     ax.plot(*c.design, "o", color="tab:red", ms=7, label="design point", gid="design")
-    ax.annotate(
-        f"{c.design[0]:g} deg/s → {c.design[1]:.3g} g0/s",
-        c.design,
-        textcoords="offset points",
-        xytext=(-8, 10),
-        ha="right",
+    _finish_curve(
+        ax,
+        (f"{c.design[0]:g} deg/s → {c.design[1]:.3g} g0/s", c.design, (-8, 10)),
+        ("steering angular velocity [deg/s]", "lateral jerk [g0/s]", "Jerk of lateral acceleration (Fig. 10)"),
+        c.steering_rate[-1],
     )
-    ax.set_xlabel("steering angular velocity [deg/s]")
-    ax.set_ylabel("lateral jerk [g0/s]")
-    ax.set_title("Jerk of lateral acceleration (Fig. 10)")
-    ax.set_xlim(0, c.steering_rate[-1])
-    ax.set_ylim(bottom=0)
-    ax.legend(loc="upper left")
     return fig

@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from asc_sizing.model.scenarios import HoldResult, Series, SineResult, StepResult, SweepResult
+from asc_sizing.render.numbers import rounded
 
 UNITS = {
     "voltage": "V",
@@ -34,11 +35,7 @@ UNITS = {
 def num(x) -> float | None:
     """A float rounded to 10 significant digits; None for NaN and infinities."""
     x = float(x)
-    if not math.isfinite(x):
-        return None
-    if x == 0.0:
-        return 0.0
-    return float(f"{x:.10g}")
+    return rounded(x) + 0.0 if math.isfinite(x) else None  # + 0.0: no "-0"
 
 
 def _per_case(values, n: int):

@@ -272,9 +272,7 @@ def actuator_sheet(cfg: Config, axle: str, model_results=None, batches: dict | N
     ``batches`` holds the shared computations of the sheet's checks (filled on first use).
     """
     reqs = axle_requirements(cfg, axle)
-    ctx = AxleContext(
-        cfg, axle, {r.id: r for r in reqs}, model_results, search_grids(cfg)[1], {} if batches is None else batches
-    )
+    ctx = AxleContext.of(cfg, axle, {r.id: r for r in reqs}, model_results, batches)
     checks = axle_checks(ctx) + override_checks(reqs)
     return ActuatorSheet(axle=axle, requirements=tuple(reqs), checks=tuple(checks), beta_table=beta_table(cfg, axle))
 

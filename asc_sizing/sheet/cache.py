@@ -174,15 +174,21 @@ def store(key: str, sheet: Sheet) -> None:
 
 def cached_build(cfg, config_path: str, raw: bytes, strict: bool = False, use_cache: bool = True) -> Sheet:
     """:func:`~asc_sizing.sheet.build.build_sheet` of a validated spec, through the cache."""
+    key = None
     if use_cache:
         key = cache_key(raw)
         hit = load(key, config_path, strict)
         if hit is not None:
             return hit
+    return _build_and_store(cfg, config_path, raw, strict, key)
+
+
+def _build_and_store(cfg, config_path: str, raw: bytes, strict: bool, key: str | None) -> Sheet:
+    """Build the sheet and, when ``key`` is given (a cache miss), store it under that key."""
     from asc_sizing.sheet.build import build_sheet
 
     sheet = build_sheet(cfg, config_path, raw, strict=strict)
-    if use_cache:
+    if key is not None:
         store(key, sheet)
     return sheet
 
@@ -193,19 +199,20 @@ def size_sheet(config: str | Path | None, strict: bool = False, use_cache: bool 
     on bad input."""
     from asc_sizing.spec.loader import display_name, load_config, load_config_bytes, read_bytes
 
-    raw = None
-    if use_cache:
-        if config is None:
-            from importlib import resources
+    if not use_cache:
+        cfg, path, raw = load_config(config)
+        return _build_and_store(cfg, path, raw, strict, None)
+    if config is None:
+        from importlib import resources
 
-            raw = resources.files("asc_sizing.data").joinpath("reference.yaml").read_bytes()
-            display = "embedded:reference.yaml"
-        else:
-            raw, display = read_bytes(config), display_name(config)
-        key = cache_key(raw)
-        hit = load(key, display, strict)
-        if hit is not None:
-            return hit
+        raw = resources.files("asc_sizing.data").joinpath("reference.yaml").read_bytes()
+        display = "embedded:reference.yaml"
+    else:
+        raw, display = read_bytes(config), display_name(config)
+    key = cache_key(raw)
+    hit = load(key, display, strict)
+    if hit is not None:
+        return hit
     # the bytes already read are validated (standard input cannot be read twice)
-    cfg, path, raw = load_config(config) if raw is None else load_config_bytes(raw, display)
-    return cached_build(cfg, path, raw, strict, use_cache)
+    cfg, path, raw = load_config_bytes(raw, display)
+    return _build_and_store(cfg, path, raw, strict, key)

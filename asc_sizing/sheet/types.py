@@ -180,10 +180,7 @@ class Check:
 
     def term(self, name: str) -> float | None:
         """Value of the term ``name``; KeyError when the check has none."""
-        for t in self.terms:
-            if t.name == name:
-                return t.value
-        raise KeyError(name)
+        return self.term_of(name).value
 
     def term_of(self, name: str) -> Term:
         for t in self.terms:

@@ -7,15 +7,14 @@ import json
 import math
 
 from asc_sizing.constants import G0
+from asc_sizing.render.numbers import rounded
 from asc_sizing.usage.params import quantile_key
 from asc_sizing.usage.stats import Distribution, UsageResult
 
 
 def _num(x: float, digits: int = 10):
     """A float rounded to ``digits`` significant digits (None for NaN) so JSON stays stable."""
-    if x is None or not math.isfinite(x):
-        return None
-    return float(f"{x:.{digits}g}")
+    return None if x is None or not math.isfinite(x) else rounded(x, digits)
 
 
 def _pair(p):

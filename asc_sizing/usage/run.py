@@ -145,14 +145,6 @@ def _map_partitions(client, sources, params, mapping, progress, per_worker) -> l
     return out
 
 
-def dask_available() -> bool:
-    try:
-        import distributed  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
 def run(
     sources, params, mapping=None, workers=None, scheduler=None, show_progress=None, threads=None
 ) -> list[TripSummary]:
