@@ -25,7 +25,7 @@ def test_actuator_agreeing_with_the_file_is_fine(run_cli):
     "args, message",
     [
         (["--actuator", "middle"], "middle"),
-        (["--test", "banana"], "--test must be one of voltage_step, current_limit, stiffness, sine"),
+        (["--test", "banana"], "'banana' is not one of"),  # a choice: the help lists the test kinds
         (["--step-voltage", "banana"], "--step-voltage: expected a number"),
         (["--step-voltage", "17 A"], "--step-voltage: '17 A' has dimension A, expected"),
         (["--current-limit", "-40 A"], "command line: --current-limit: must be positive"),
@@ -126,3 +126,10 @@ def test_help_metavars_are_readable(run_cli, command):
     assert res.exit_code == 0
     for unreadable in ("<bool>", "<path>", "<list[", "{bench}", "<str>"):
         assert unreadable not in res.stdout, unreadable
+
+
+def test_the_test_choices_are_the_readers_test_kinds():
+    from asc_sizing.bench.channels import TESTS
+    from asc_sizing.cli.check import TestKind
+
+    assert tuple(t.value for t in TestKind) == tuple(TESTS)

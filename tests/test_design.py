@@ -12,7 +12,7 @@ import pytest
 from asc_sizing.checks.batch import REQUIRED, evaluate
 from asc_sizing.design.gate import with_hints
 from asc_sizing.schema.loader import load_config
-from asc_sizing.schema.paths import PathError, apply, field_ref, get_value, parse_value
+from asc_sizing.schema.paths import PathError, apply, field_ref, get_value, parse_value, resolve_tolerances
 from asc_sizing.sheet.build import build_sheet
 
 FRONT = "actuators.front"
@@ -246,8 +246,12 @@ def test_uniform_tolerance_on_a_linear_check(cfg):
 def test_tolerance_spec_errors(cfg, run_cli, write_config):
     with pytest.raises(ValueError, match="needs sd"):
         _with_tolerances(cfg, {f"{FRONT}.gear.eta_p": {"distribution": "normal", "plus_minus": 0.01}})
-    with pytest.raises(ValueError, match="outside the field's limits"):
-        _with_tolerances(cfg, {f"{FRONT}.gear.loss_constant": {"distribution": "uniform", "plus_minus": "0.01 N*m"}})
+    with pytest.raises(ValueError, match="outside the field's limits"):  # judged where the loader locates it
+        resolve_tolerances(
+            _with_tolerances(
+                cfg, {f"{FRONT}.gear.loss_constant": {"distribution": "uniform", "plus_minus": "0.01 N*m"}}
+            )
+        )
     with pytest.raises(ValueError, match="no field"):
         _with_tolerances(cfg, {"actuators.front.gear.ratioo": {"distribution": "uniform", "plus_minus": 1}})
     res = run_cli(["tolerance", "--samples", "16"])

@@ -14,6 +14,7 @@ pytest.importorskip("matplotlib")
 
 from conftest import REFERENCE_YAML, REPORT_FIGURES, ROOT, line_of  # noqa: E402
 
+from asc_sizing.output.escape import slug  # noqa: E402  (element ids are slugs)
 from asc_sizing.schema.loader import load_config  # noqa: E402
 from asc_sizing.sheet.build import build_sheet  # noqa: E402
 
@@ -48,7 +49,7 @@ def test_header_names_spec_hash_version_and_command(page):
 def test_sheet_rows_with_computed_effective_and_override(page, sheet):
     for a in sheet.actuators:
         for q in a.requirements:
-            row = re.search(rf"<tr id='req-{a.axle}-{q.id}'>(.*?)</tr>", page, flags=re.S).group(1)
+            row = re.search(rf"<tr id='{slug('req-' + a.axle + '-' + q.id)}'>(.*?)</tr>", page, flags=re.S).group(1)
             assert escape(q.source) in row
             if q.override_reason:
                 assert escape(q.override_reason, quote=True) in row
@@ -60,7 +61,7 @@ def test_sheet_rows_with_computed_effective_and_override(page, sheet):
 def test_every_check_shows_its_structured_terms(page, sheet):
     for a in sheet.actuators:
         for c in a.checks:
-            row = re.search(rf"<tr id='check-{a.axle}-{c.id}'>(.*?)</tr>", page, flags=re.S)
+            row = re.search(rf"<tr id='{slug('check-' + a.axle + '-' + c.id)}'>(.*?)</tr>", page, flags=re.S)
             assert row, (a.axle, c.id)
             row = row.group(1)
             if c.eq:
@@ -69,20 +70,20 @@ def test_every_check_shows_its_structured_terms(page, sheet):
                 assert escape(c.expression) in row
             for t in c.terms:
                 assert f"<code>{escape(t.sym)}</code> = " in row, (c.id, t.sym)
-    hold = re.search(r"<tr id='check-front-holding_torque'>(.*?)</tr>", page, flags=re.S).group(1)
+    hold = re.search(r"<tr id='check-front-holding-torque'>(.*?)</tr>", page, flags=re.S).group(1)
     # Eq. (19) by hand: 0.73 * 0.51 * 1223 N*m = 455 N*m against the 585 N*m requirement
     assert "585 N·m ≥ 455.2 N·m" in hold and "129.8 (+28.5 %)" in hold
 
 
 def test_inputs_with_spec_lines_assumptions_and_defaults(page, reference_text):
     n = line_of(reference_text, "sprung_mass: 1762 kg")
-    row = re.search(r"<tr id='in-vehicle.sprung_mass' class=''>(.*?)</tr>", page, flags=re.S).group(1)
+    row = re.search(r"<tr id='in-vehicle-sprung-mass' class=''>(.*?)</tr>", page, flags=re.S).group(1)
     assert f">{n}<" in row and "1762 kg" in row and "W_s (Table 1)" in row
-    assumed = re.search(r"<tr id='in-vehicle.rear.coil_roll_rate' class='([^']*)'>", page).group(1)
+    assumed = re.search(r"<tr id='in-vehicle-rear-coil-roll-rate' class='([^']*)'>", page).group(1)
     assert assumed == "assumed"
-    rear_gear = re.search(r"<tr id='in-actuators.rear.gear.ratio' class='([^']*)'>", page).group(1)
+    rear_gear = re.search(r"<tr id='in-actuators-rear-gear-ratio' class='([^']*)'>", page).group(1)
     assert rear_gear == "assumed"  # the section comment "ASSUMED: the paper specifies the front actuator only"
-    default = re.search(r"<tr id='in-simulation.step_duration' class='([^']*)'>(.*?)</tr>", page, flags=re.S)
+    default = re.search(r"<tr id='in-simulation-step-duration' class='([^']*)'>(.*?)</tr>", page, flags=re.S)
     assert default.group(1) == "default" and "not set (derived)" in default.group(2)
     # every requirement input links to its row
     for target in re.findall(r"<a href=\"#(in-[^\"]+)\">", page):
@@ -97,7 +98,8 @@ def test_every_figure_embedded_stamped_and_captioned(page):
         assert body.startswith("<svg") and f"sha256 {sha8}" in body, name
         assert re.search(r"<figcaption><b>Figure \d+ \(Figs?\. [\d-]+\)\.</b>", body), name
     bench = [n for n in figs if n.startswith("bench-")]
-    assert {"bench-front-step-17V", "bench-front-stall-40A", "bench-front-sine", "bench-front-stiffness"} <= set(bench)
+    # one slug per record, [a-z0-9-] (front-step-17V.csv -> bench-front-step-17v)
+    assert {"bench-front-step-17v", "bench-front-stall-40a", "bench-front-sine", "bench-front-stiffness"} <= set(bench)
     ids = re.findall(r' id="([^"]+)"', page)
     assert len(ids) == len(set(ids)), "element ids repeat between inline figures"
 
@@ -122,7 +124,7 @@ def test_second_spec_reads_on_its_own(run_cli, tmp_path):
     assert r.exit_code == 1, r.output  # the example's rear torque rate falls short
     page = out.read_text(encoding="utf-8")
     assert "Sheet verdict: FAIL" in page and "not the reference vehicle" in page
-    row = re.search(r"<tr id='check-rear-torque_rate_model'>(.*?)</tr>", page, flags=re.S).group(1)
+    row = re.search(r"<tr id='check-rear-torque-rate-model'>(.*?)</tr>", page, flags=re.S).group(1)
     assert 'class="fail"' in row
     assert {f"{n}" for n in FIGURES} <= set(_figures(page))
     assert "blend (smooth)" in _figures(page)["fig04-target-roll"]
@@ -153,3 +155,32 @@ def test_paper_reproduction_ships_with_the_package():
 
     assert reproduction_markdown() == (ROOT / "docs" / "paper-reproduction.md").read_text(encoding="utf-8")
     assert Path(ROOT / "asc_sizing" / "data" / "paper-reproduction.md").resolve().name == "paper-reproduction.md"
+
+
+HOSTILE_NAMES = [
+    'x"><img src=x onerror=alert(1)><a href=https:evil.example>CLICK<',
+    'x"><meta http-equiv=refresh content="0;url=pwned.html">',
+    "a&b 'quoted' \n<new line>/../..",
+]
+
+
+@pytest.mark.parametrize("name", HOSTILE_NAMES)
+def test_a_hostile_figure_name_puts_no_markup_into_the_page(name):
+    # the name reaches the page as the figure's id, its data attribute and the prefix of every id
+    # inside its SVG: the prefix used to be pasted in as it came
+    from asc_sizing.output.figures import EncodedFigure
+    from asc_sizing.output.html.report import figures_section
+
+    svg = b'<?xml version="1.0"?>\n<svg xmlns="http://www.w3.org/2000/svg"><g id="p1"><use href="#p1"/></g></svg>'
+    html = figures_section([EncodedFigure(f"bench-{name}", "Table 4", f"Bench record {name}.csv", svg)])
+    assert "<img" not in html and "<meta" not in html and "<a " not in html
+    ids = re.findall(r"""\bid=['"]([^'"]*)['"]""", html)
+    assert ids and all(re.fullmatch(r"[a-z0-9-]+", i) for i in ids), ids
+    assert escape(f"Bench record {name}.csv") in html
+
+
+def test_a_hostile_bench_file_name_gives_a_slug_figure_name(tmp_path):
+    from asc_sizing.output.escape import unique_slugs
+
+    names = unique_slugs([f"{tmp_path}/{n}.csv" for n in HOSTILE_NAMES])
+    assert all(re.fullmatch(r"[a-z0-9-]+", n) for n in names) and len(set(names)) == len(names)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 
 import pytest
@@ -58,7 +59,7 @@ def test_a_corrupt_entry_is_ignored_and_replaced(run_cli, cache_dir, write_confi
     (entry,) = cache_dir.glob("*.json")
     entry.write_text("{not json", encoding="utf-8")
     assert run_cli(["size", spec, "-f", "json"]).stdout == expected
-    assert json.loads(entry.read_text(encoding="utf-8"))["actuators"]
+    assert json.loads(entry.read_text(encoding="utf-8"))["sheet"]["actuators"]
 
 
 def test_an_unwritable_cache_directory_is_ignored(run_cli, tmp_path, monkeypatch, write_config):
@@ -87,3 +88,82 @@ def test_check_and_diff_read_the_cache_and_print_the_same(run_cli, cache_dir):
         assert fresh.exit_code == first.exit_code == hit.exit_code
         assert fresh.stdout == first.stdout == hit.stdout
     assert len(list(cache_dir.glob("*.json"))) == 1  # configs/reference.yaml has the embedded bytes: one entry
+
+
+def _entry(cache_dir):
+    (entry,) = cache_dir.glob("*.json")
+    return entry
+
+
+def _torque_row(doc):
+    return next(r for r in doc["actuators"][0]["requirements"] if r["id"] == "torque")
+
+
+def test_an_edited_entry_is_never_trusted(run_cli, cache_dir, write_config):
+    spec = write_config().path
+    expected = run_cli(["size", spec, "-f", "json", "--no-cache"]).stdout
+    assert _torque_row(json.loads(expected))["value"] == 585
+    run_cli(["size", spec, "-f", "json"])
+    entry = _entry(cache_dir)
+    doc = json.loads(entry.read_text(encoding="utf-8"))
+    # a 1 N*m torque requirement, written where the sheet keeps it (this layout or the one before)
+    rows = doc.get("sheet", doc)["actuators"][0]["requirements"]
+    next(r for r in rows if r["id"] == "torque")["value"] = 1.0
+    entry.write_text(json.dumps(doc), encoding="utf-8")
+    res = run_cli(["size", spec, "-f", "json"])
+    assert res.exit_code == 0 and res.stdout == expected  # printed 1 N*m before
+    assert json.loads(entry.read_text(encoding="utf-8"))["digest"] == doc.get("digest")  # rewritten
+
+
+def test_a_flipped_verdict_with_a_matching_digest_is_a_miss(run_cli, cache_dir, write_config):
+    spec = write_config().path
+    expected = run_cli(["size", spec, "-f", "json", "--no-cache"]).stdout
+    run_cli(["size", spec, "-f", "json"])
+    entry = _entry(cache_dir)
+    doc = json.loads(entry.read_text(encoding="utf-8"))
+    sheet = doc.get("sheet", doc)
+    check = sheet["actuators"][0]["checks"][0]
+    check["passed"] = not check["passed"]
+    if "digest" in doc:
+        doc["digest"] = cache._digest(sheet)  # re-signed, as a careful editor would
+    entry.write_text(json.dumps(doc), encoding="utf-8")
+    assert run_cli(["size", spec, "-f", "json"]).stdout == expected
+
+
+def _requirements_x(doc):
+    sheet = doc.get("sheet", doc)  # the sheet's data, in this layout or the one before
+    sheet["actuators"][0]["requirements"] = ["x"]
+    return json.dumps(doc)
+
+
+def _deep(doc):
+    sheet = doc.get("sheet", doc)
+    sheet["actuators"][0]["extra_nesting"] = "@@"
+    return json.dumps(doc).replace('"@@"', "[" * 100_000 + "]" * 100_000)
+
+
+@pytest.mark.parametrize(
+    "edit",
+    [_requirements_x, _deep, lambda doc: '["x"]', lambda doc: "", lambda doc: "\x00\xff"],
+    ids=["requirements-x", "deep", "list", "empty", "binary"],
+)
+def test_a_malformed_entry_is_a_miss_not_exit_3(run_cli, cache_dir, write_config, edit):
+    spec = write_config().path
+    expected = run_cli(["size", spec, "-f", "json", "--no-cache"]).stdout
+    run_cli(["size", spec, "-f", "json"])
+    entry = _entry(cache_dir)
+    entry.write_bytes(edit(json.loads(entry.read_text(encoding="utf-8"))).encode("utf-8", "surrogateescape"))
+    res = run_cli(["size", spec, "-f", "json"])
+    assert res.exit_code == 0, res.output  # requirements ["x"] and the deep entry were exit 3
+    assert res.stdout == expected
+
+
+def test_an_entry_of_another_spec_under_this_key_is_a_miss(run_cli, cache_dir, write_config):
+    a = write_config({"sprung_mass: 1762 kg": "sprung_mass: 1700 kg"}, name="a.yaml").path
+    b = write_config({"sprung_mass: 1762 kg": "sprung_mass: 1800 kg"}, name="b.yaml").path
+    run_cli(["size", a, "-f", "json"])
+    expected_b = run_cli(["size", b, "-f", "json"]).stdout  # computed (and stored), as --no-cache would
+    entries = {json.loads(p.read_text())["spec_sha256"]: p for p in cache_dir.glob("*.json")}
+    pa, pb = (entries[hashlib.sha256(p.read_bytes()).hexdigest()] for p in (a, b))
+    pb.write_bytes(pa.read_bytes())  # a's entry, intact, under b's key
+    assert run_cli(["size", b, "-f", "json"]).stdout == expected_b

@@ -244,7 +244,9 @@ def test_bad_logs(tmp_path, run_cli):
     assert r.exit_code == 0, r.output
     d = json.loads(r.stdout)
     assert d["trips"] == 2 and d["trips_skipped"] == 1
-    assert any("back.csv skipped: time does not increase" in n for n in d["notes"])
+    # the note names the file and the sample: back[600] = 12 s - 3 s after back[599] = 11.98 s
+    back_note = next(n for n in d["notes"] if n.startswith("trip back.csv ("))
+    assert back_note.endswith("back.csv) skipped: time goes back at sample 601 of the trip (t = 9 s after 11.98 s)")
     assert "trip nan.csv: 40 samples with a missing channel left out" in d["notes"]
     assert d["samples_used"] == 2000 - 40 and d["gaps"] == 1
     assert "Traceback" not in r.output

@@ -24,10 +24,11 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from asc_sizing.io.inputs import RECORD_BYTES
 from asc_sizing.schema import loader
 from asc_sizing.schema.loader import InputError, Problem
 
-MAX_BYTES = 2_000_000_000  # ten million rows of a fast-sampled trace fit well below this
+MAX_BYTES = RECORD_BYTES  # ten million rows of a fast-sampled trace fit well below this
 MAX_PROBLEMS = 10  # report at most this many bad cells of one file (and say how many there were)
 CHUNK_BYTES = 1 << 20  # a file that fails the one-pass read is read again in blocks of this size
 HEAD_LINES = 400  # the header is looked for among the first lines of the file

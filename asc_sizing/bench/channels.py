@@ -117,12 +117,12 @@ def _condition(key: str, meta: dict[str, Cell], file: str, defaults: dict[str, s
     if key in meta:
         m = meta[key]
         try:
-            value = _finite_condition(key, to_si(m.text, unit), m.text)
+            value = finite_condition(key, to_si(m.text, unit), m.text)
         except UnitError as exc:
             raise InputError([Problem(file, m.line, m.column, key, str(exc))]) from None
     if key in defaults:
         try:
-            cli = _finite_condition(key, to_si(defaults[key], unit), defaults[key])
+            cli = finite_condition(key, to_si(defaults[key], unit), defaults[key])
         except UnitError as exc:
             raise _cli_problem(key, str(exc)) from None
         if value is not None and abs(cli - value) > 1e-9 * max(abs(value), 1.0):
@@ -142,7 +142,7 @@ def _condition(key: str, meta: dict[str, Cell], file: str, defaults: dict[str, s
     return value
 
 
-def _finite_condition(key: str, value: float, text: str) -> float:
+def finite_condition(key: str, value: float, text: str) -> float:
     """A test condition must be a finite, positive quantity (a step of -40 A or 1e999 A is no test)."""
     import math
 

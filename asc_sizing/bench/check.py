@@ -60,12 +60,15 @@ def expand_paths(paths) -> list[Path]:
     """Bench arguments as files: a directory stands for its bench files (``*.csv``, ``*.tsv``,
     ``*.txt``, ``*.mf4``, ``*.mdf``, ``*.parquet``), a pattern with
     ``*``, ``?`` or ``[`` that names no file for its matches (sorted)."""
+    from asc_sizing.io.inputs import files_in
+
     out: list[Path] = []
     problems = []
     for arg in paths:
         p = Path(arg)
         if p.is_dir():
-            found = sorted(f for f in p.iterdir() if f.suffix.lower() in BENCH_SUFFIXES and f.is_file())
+            # a FIFO or device among the bench files is refused, not waited on
+            found = files_in(p, lambda name: Path(name).suffix.lower() in BENCH_SUFFIXES)
             if not found:
                 problems.append(Problem(str(arg), None, None, "", "directory holds no bench file (*.csv, *.mf4, ...)"))
             out += found

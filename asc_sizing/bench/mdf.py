@@ -29,10 +29,9 @@ def binary_record(path, what: str, extra: str, module: str):
     either failing is an :class:`InputError` that names the fix."""
     import importlib
 
-    file = str(path)
-    p = Path(path)
-    if not p.is_file():
-        raise InputError([Problem(file, None, None, "", "no such file" if not p.exists() else "not a regular file")])
+    from asc_sizing.io.inputs import regular_file
+
+    file = regular_file(path, what.removesuffix("s"))  # a FIFO or device is refused before any reader opens it
     try:
         return file, importlib.import_module(module)
     except ImportError:

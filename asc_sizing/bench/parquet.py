@@ -21,9 +21,16 @@ def read_parquet(path: str | Path, defaults: dict[str, str], profile=None) -> Tr
     """Read a Parquet record into a :class:`~asc_sizing.bench.types.Trace` (SI channels)."""
     import numpy as np
 
+    from asc_sizing.io.inputs import open_binary
+
     file, pq = binary_record(path, "Parquet files", "parquet", "pyarrow.parquet")
+    with open_binary(path, "Parquet file") as fh:
+        return _read(pq, fh, file, defaults, profile, np)
+
+
+def _read(pq, fh, file: str, defaults, profile, np) -> Trace:
     try:
-        pf = pq.ParquetFile(file)
+        pf = pq.ParquetFile(fh)
         schema = pf.schema_arrow
     except Exception as exc:  # pyarrow raises several kinds on a damaged file
         raise InputError([Problem(file, None, None, "", f"not a readable Parquet file: {exc}"[:300])]) from None

@@ -26,6 +26,7 @@ from asc_sizing.bench.channels import (
     build_trace,
     channel_key,
     channel_name,
+    finite_condition,
     map_columns,
     profile_channel,
     test_kind,
@@ -216,7 +217,8 @@ def _summary(table: Table, defaults: dict[str, str]) -> list[Measurement]:
                     raise UnitError(f"the condition needs its unit, e.g. '{cond_text} {unit}'")
                 if got.dim != parse_unit(unit).dim:
                     raise UnitError(f"expected a {what} in {unit} (the sheet states {rid} at a {what})")
-                condition = number * got.factor
+                # a test at -40 A or 1e999 V is no test (the same rule as a trace's conditions)
+                condition = finite_condition(what, number * got.factor, cond_text)
             except UnitError as exc:
                 problems.append(table.problem(i, cols["condition"], f"{rid} condition {cond_text!r}: {exc}"))
                 continue

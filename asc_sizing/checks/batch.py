@@ -50,6 +50,12 @@ ORDER = (
 """The checks of one actuator, in sheet order."""
 
 REQUIRED = tuple(cid for cid in ORDER if check_def(cid).level == "required")
+
+POINT_BYTES = 2500.0
+"""Memory of one design point of a batch of :func:`evaluate`, both actuators with their model
+runs [bytes] (measured on the reference spec: 1.7 kB in a tolerance batch, 2.3 kB in a grid)."""
+POINT_SECONDS = 2.5e-4
+"""Rough computing time of one design point of a batch [s]."""
 """The checks of each actuator that decide the verdict (level ``required``)."""
 
 # actuator fields carried as arrays (the part of the path after ``actuators.<axle>.``)

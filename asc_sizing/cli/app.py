@@ -13,13 +13,24 @@ os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
 import typer  # noqa: E402
 
 from asc_sizing import __version__
-from asc_sizing.cli._runtime import AscGroup
+from asc_sizing.cli._runtime import AscCommand, AscGroup
+from asc_sizing.cli.params import max_memory_option
 
 EXIT_CODES_HELP = (
     "Exit codes: 0 pass, 1 fail (a failing verdict), 2 bad input or usage, 3 internal error (a bug; please report)."
 )
 
-app = typer.Typer(
+
+class AscTyper(typer.Typer):
+    """A Typer application whose commands are :class:`~asc_sizing.cli._runtime.AscCommand`: a
+    command added with ``@app.command`` gets the checks of its files and the readable help
+    without asking for them."""
+
+    def command(self, *args, cls=None, **kwargs):
+        return super().command(*args, cls=cls or AscCommand, **kwargs)
+
+
+app = AscTyper(
     name="asc",
     cls=AscGroup,
     help="Size electric active stabilizer actuators, check bench data against the sheet, gate spec changes.\n\n"
@@ -49,13 +60,16 @@ def _root(
         False, "--quiet", "-q", help="No report on stdout (only the exit code; -o files are still written)."
     ),
     verbose: bool = typer.Option(False, "--verbose", "-v", help="Also say on stderr which files were written."),
+    max_memory: int = max_memory_option(),
 ) -> None:
     """Electric active stabilizer actuator sizing (exit 0 pass, 1 fail, 2 bad input or usage, 3 internal error)."""
     from asc_sizing.cli.common import OUTPUT
+    from asc_sizing.io.work import set_memory_cap
 
     if quiet and verbose:
         raise typer.BadParameter("--quiet and --verbose exclude each other")
     OUTPUT.update(quiet=quiet, verbose=verbose)
+    set_memory_cap(max_memory)
 
 
 # command modules, in help order; each defines its command with ``@app.command``

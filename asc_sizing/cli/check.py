@@ -16,10 +16,10 @@ from asc_sizing.cli.common import (
     emit,
     input_error,
     output_format,
-    quantity_option,
     usage_error,
 )
-from asc_sizing.cli.plot import check_plot_path, save_items
+from asc_sizing.cli.params import input_argument, input_option, output_option, quantity
+from asc_sizing.cli.plot import PLOT_SUFFIXES, check_plot_path, save_items
 from asc_sizing.output import format_enum
 from asc_sizing.schema.loader import InputError
 
@@ -45,30 +45,77 @@ def trace_defaults(test, actuator, step_voltage, current_limit, frequency, ampli
     return {k: v for k, v in given.items() if v is not None}
 
 
-TEST_HELP = "Test kind of traces that do not state it: voltage_step, current_limit, stiffness, sine."
+TEST_HELP = "Test kind of traces that do not state it."
+
+
+class TestKind(str, Enum):
+    """The ``--test`` choices: the test kinds of bench traces (:data:`asc_sizing.bench.channels.TESTS`)."""
+
+    voltage_step = "voltage_step"
+    current_limit = "current_limit"
+    stiffness = "stiffness"
+    sine = "sine"
 
 
 @app.command("check")
 def check(
-    bench: list[Path] = typer.Argument(
-        ..., metavar="BENCH", help="Bench files: Table 4 style summaries and/or recorded traces (CSV)."
+    bench: list[Path] = input_argument(
+        "bench",
+        "Bench files or directories: Table 4 style summaries and/or recorded traces (CSV, MDF4, Parquet).",
+        required=True,
+        directories=True,
     ),
-    config: Path = typer.Option(
-        None, "--config", "-c", help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle."
+    config: Path = input_option(
+        "spec",
+        "--config",
+        "-c",
+        help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.",
+        stdin=True,
     ),
     fmt: CheckFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
-    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
+    output: Path = output_option("-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(False, "--strict", help="A requirement without bench evidence fails."),
-    test: str = typer.Option(None, "--test", help=TEST_HELP),
+    test: TestKind = typer.Option(None, "--test", help=TEST_HELP),
     actuator: Axle = typer.Option(
         None, "--actuator", help="Actuator of files that do not state it (a file that states another is an error)."
     ),
-    step_voltage: str = typer.Option(None, "--step-voltage", help="Step voltage of voltage_step traces, e.g. '17 V'."),
-    current_limit: str = typer.Option(None, "--current-limit", help="Current limit of current_limit traces, '40 A'."),
-    frequency: str = typer.Option(None, "--frequency", help="Frequency of single-frequency sine traces, '2 Hz'."),
-    amplitude: str = typer.Option(None, "--amplitude", help="Commanded amplitude of sine traces, '130 N*m'."),
-    profile: Path = typer.Option(
-        None, "--profile", "-p", help="Channel map (YAML) of a rig export whose names are not the documented ones."
+    step_voltage: str = quantity(
+        None,
+        "--step-voltage",
+        unit="V",
+        help="Step voltage of voltage_step traces, e.g. '17 V'",
+        metavar="VOLTAGE",
+        text=True,
+    ),
+    current_limit: str = quantity(
+        None,
+        "--current-limit",
+        unit="A",
+        help="Current limit of current_limit traces, e.g. '40 A'",
+        metavar="CURRENT",
+        text=True,
+    ),
+    frequency: str = quantity(
+        None,
+        "--frequency",
+        unit="Hz",
+        help="Frequency of single-frequency sine traces, e.g. '2 Hz'",
+        metavar="FREQUENCY",
+        text=True,
+    ),
+    amplitude: str = quantity(
+        None,
+        "--amplitude",
+        unit="N*m",
+        help="Commanded amplitude of sine traces, e.g. '130 N*m'",
+        metavar="TORQUE",
+        text=True,
+    ),
+    profile: Path = input_option(
+        "profile",
+        "--profile",
+        "-p",
+        help="Channel map (YAML) of a rig export whose names are not the documented ones.",
     ),
     decimal: DecimalMark = typer.Option(None, "--decimal", help="Decimal mark of CSV numbers (default: detected)."),
     model: bool = typer.Option(
@@ -77,8 +124,11 @@ def check(
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
     ),
-    plot: Path = typer.Option(
-        None, "--plot", help="Also draw each recorded trace beside the model into FILE (.png, .svg or .pdf)."
+    plot: Path = output_option(
+        "--plot",
+        help="Also draw each recorded trace beside the model into FILE (.png, .svg or .pdf).",
+        kind="plot",
+        suffixes=PLOT_SUFFIXES,
     ),
 ) -> None:
     """Compare bench data with the effective requirements of the sheet.
@@ -92,15 +142,9 @@ def check(
     from asc_sizing.sheet.check import run_check
 
     check_plot_path(plot)
-    if test is not None and test.strip().lower() not in TESTS:
+    test = None if test is None else test.value
+    if test is not None and test not in TESTS:  # the choices follow the readers' test kinds
         usage_error(f"--test must be one of {', '.join(TESTS)}, got {test!r}")
-    for name, text, unit in (
-        ("--step-voltage", step_voltage, "V"),
-        ("--current-limit", current_limit, "A"),
-        ("--frequency", frequency, "Hz"),
-        ("--amplitude", amplitude, "N*m"),
-    ):
-        quantity_option(name, text, unit)  # checked here; the readers take the text
     axle = actuator.value if actuator is not None else None
     defaults = trace_defaults(test, axle, step_voltage, current_limit, frequency, amplitude)
     try:

@@ -51,6 +51,25 @@ class GateError(Exception):
     """The gate cannot run as configured (exit 2): a missing base revision, no ``asc`` command."""
 
 
+def _own(module: str):
+    """A standard-library module of this tool's own tree (``io/outputs``, ``output/escape``), loaded
+    by its path: the gate runs from the action's checkout, where the package need not be
+    importable, and writes and escapes through the same code as every ``asc`` command."""
+    import importlib.util
+
+    key = "_asc_gate_" + module.replace("/", "_")
+    if key not in sys.modules:
+        spec = importlib.util.spec_from_file_location(key, Path(__file__).resolve().parents[1] / f"{module}.py")
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[key] = mod
+        spec.loader.exec_module(mod)
+    return sys.modules[key]
+
+
+def _code(text: str, table: bool = False) -> str:
+    return _own("output/escape").code(text, table)
+
+
 # ---------------------------------------------------------------- settings
 @dataclass(frozen=True)
 class Settings:
@@ -397,10 +416,11 @@ def step_args(s: Settings, p: SpecPlan, step: str, base: str | None) -> list[str
     return ["diff", f"{base}:{p.old}", p.spec, *bench, *strict]
 
 
-def run_step(s: Settings, p: SpecPlan, step: str, base: str | None, scratch: Path) -> StepResult:
-    """One ``asc`` step on one spec: the JUnit file, then (unless the input is bad) the Markdown."""
+def run_step(s: Settings, p: SpecPlan, step: str, base: str | None, scratch: Path, name: str = "") -> StepResult:
+    """One ``asc`` step on one spec: the JUnit file, then (unless the input is bad) the Markdown.
+    ``name`` is the spec's file-name part (``configs-x.yaml``)."""
     args = step_args(s, p, step, base)
-    name = p.spec.replace("/", "-")
+    name = name or _own("output/escape").file_name(p.spec.replace("/", "-"))
     junit = s.reports / f"{name}.{step}.xml"
     first = run_asc(s.asc, [*args, "--format", "junit", "-o", str(junit)])
     log(f"asc {shlex.join(args)} --format junit -o {junit}: exit {first.code}")
@@ -471,25 +491,28 @@ def summary_markdown(plan: Plan, results: list[SpecResult], version: str, code: 
     base = f"`{plan.base.commit[:12]}`, the " if plan.base.commit else ""
     out += [f"Base: {base}{plan.base.how}. Tool: {version}.", ""]
     if plan.pin_changed:
-        out += [f"The tool pin changed ({', '.join(f'`{p}`' for p in plan.pin_changed)}): every spec is gated.", ""]
+        out += [f"The tool pin changed ({', '.join(_code(p) for p in plan.pin_changed)}): every spec is gated.", ""]
     gated = [r for r in results if r.plan.gated]
     if gated:
         out += ["| Spec | Change | " + " | ".join(STEP_TITLE.values()) + " |", "|---|---|---|---|---|"]
         for r in gated:
             by_step = {x.step: x for x in r.steps}
             cells = " | ".join(_cell(r.plan, by_step, step) for step in STEP_TITLE)
-            out.append(f"| `{r.plan.spec}` | {r.plan.change} | {cells} |")
+            out.append(
+                f"| {_code(r.plan.spec, table=True)} | {_own('output/escape').markdown(r.plan.change)} | {cells} |"
+            )
         out.append("")
     else:
         out += ["No spec changed: nothing to gate.", ""]
     unchanged = [r.plan.spec for r in results if not r.plan.gated]
     if unchanged:
-        out += ["Unchanged, not re-run: " + ", ".join(f"`{p}`" for p in unchanged) + ".", ""]
+        out += ["Unchanged, not re-run: " + ", ".join(_code(p) for p in unchanged) + ".", ""]
     if plan.removed:
-        out += ["Removed: " + ", ".join(f"`{p}`" for p in plan.removed) + ".", ""]
+        out += ["Removed: " + ", ".join(_code(p) for p in plan.removed) + ".", ""]
     for r in gated:
         for x in r.steps:
-            title = f"`{r.plan.spec}`: asc {x.step} — {x.cell}"
+            # inside an HTML block Markdown is not read: the name goes through the HTML escaper
+            title = f"<code>{_own('output/escape').html(r.plan.spec)}</code>: asc {x.step} — {x.cell}"
             if x.code == EXIT_INPUT:
                 body = _fence(x.stderr or "(no message)")
             elif x.code == EXIT_INTERNAL:
@@ -514,19 +537,34 @@ def tool_version(asc: Sequence[str]) -> str:
 
 def _append(path: Path | None, text: str) -> None:
     if path is not None:
-        with path.open("a", encoding="utf-8") as fh:
-            fh.write(text)
+        _own("io/outputs").append(path, text)
+
+
+def _unique(names) -> list[str]:
+    """``names`` with a number added to each repeat (two specs whose paths differ only in
+    characters a file name does not keep)."""
+    out: list[str] = []
+    for n in names:
+        k, name = 1, n
+        while name.casefold() in {o.casefold() for o in out}:
+            k += 1
+            name = f"{n}-{k}"
+        out.append(name)
+    return out
 
 
 def run_gate(s: Settings, plan: Plan) -> int:
     version = tool_version(s.asc) if any(p.gated for p in plan.specs) else "not needed"
-    s.reports.mkdir(parents=True, exist_ok=True)
+    outputs, escape = _own("io/outputs"), _own("output/escape")
+    reports = outputs.OutputDir(s.reports, "--reports")
+    reports.create()
+    names = dict(zip(plan.specs, _unique(escape.file_name(p.spec.replace("/", "-")) for p in plan.specs)))
     results = []
     with tempfile.TemporaryDirectory(prefix="asc-gate-") as scratch:
         for p in plan.specs:
             r = SpecResult(p)
             for step in p.steps:
-                x = run_step(s, p, step, plan.base.commit, Path(scratch))
+                x = run_step(s, p, step, plan.base.commit, Path(scratch), names[p])
                 report_step(s, p, x)
                 r.steps.append(x)
             results.append(r)
@@ -535,7 +573,7 @@ def run_gate(s: Settings, plan: Plan) -> int:
     if s.summary is None:
         sys.stdout.write(text)
     _append(s.summary, text)
-    (s.reports / "summary.md").write_text(text, encoding="utf-8")
+    reports.write("summary.md", text)
     _append(s.outputs, f"verdict={['pass', 'fail', 'error', 'error'][code]}\nexit-code={code}\nreports={s.reports}\n")
     return code
 
@@ -556,6 +594,9 @@ def main(argv: Sequence[str] | None = None, env: Mapping[str, str] | None = None
     except GateError as err:
         annotate(s, "error", "spec gate misconfigured", str(err))
         _append(s.summary, f"## Spec gate: ERROR\n\n{err}\n")
+        return EXIT_INPUT
+    except _own("io/outputs").OutputError as err:  # a report that cannot be written
+        annotate(s, "error", "spec gate cannot write its reports", str(err))
         return EXIT_INPUT
 
 

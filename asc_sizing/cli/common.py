@@ -3,10 +3,7 @@ exit code 2 with a readable message."""
 
 from __future__ import annotations
 
-import os
-import stat
 import sys
-import tempfile
 from enum import Enum
 from pathlib import Path
 from typing import NoReturn
@@ -69,19 +66,39 @@ def usage_error(message: str) -> NoReturn:
 
 def quantity_option(name: str, text: str | None, unit: str) -> float | None:
     """A positive, finite quantity given on the command line, in SI ``unit``: ``17``, ``17V`` and
-    ``'17 V'`` alike (the spec's quantity syntax; a bare number is read in ``unit``). ``None``
-    stays ``None``; anything else is exit 2 with ``command line: <option>: <why>``."""
+    ``'17 V'`` alike (the spec's quantity syntax, :class:`asc_sizing.cli.params.Quantity`; a bare
+    number is read in ``unit``). ``None`` stays ``None``; anything else is exit 2 with
+    ``command line: <option>: <why>``."""
     if text is None:
         return None
-    from asc_sizing.schema.loader import Problem
-    from asc_sizing.units import UnitError, to_si
+    from asc_sizing.cli.params import Quantity
 
+    parse = Quantity(unit)
+    parse.option = name
     try:
-        value = to_si(text, unit)
-    except UnitError as exc:
-        input_error(InputError([Problem("command line", None, None, name, str(exc))]))
-    if not value > 0:
-        input_error(InputError([Problem("command line", None, None, name, f"must be positive, got {text!r}")]))
+        return parse(text)
+    except InputError as err:
+        input_error(err)
+
+
+LAST_EPOCH = 253_402_300_799  # 9999-12-31 23:59:59 UTC, the last second a date can show
+
+
+def source_date_epoch() -> int | None:
+    """``SOURCE_DATE_EPOCH`` (reproducible builds): the seconds since 1970-01-01 UTC it holds, or
+    None when it is unset or empty. Anything but a whole number of seconds up to the year 9999 is
+    a usage error (exit 2), as the reproducible-builds convention asks."""
+    import os
+
+    text = os.environ.get("SOURCE_DATE_EPOCH")
+    if text is None or not text.strip():
+        return None
+    digits = text.strip()
+    if not (digits.isascii() and digits.isdigit()):
+        usage_error(f"SOURCE_DATE_EPOCH must be a whole number of seconds since 1970-01-01 UTC, got {text[:40]!r}")
+    value = int(digits[:20])
+    if len(digits) > 20 or value > LAST_EPOCH:
+        usage_error(f"SOURCE_DATE_EPOCH {digits[:20]} is after the year 9999")
     return value
 
 
@@ -120,77 +137,43 @@ def output_format(kind: str | tuple[str, ...], fmt, output: Path | None, inputs=
 
 
 def check_output(output: Path | None, inputs=()) -> None:
-    """Refuse ``-o ''`` and an ``-o`` that names one of ``inputs`` (a run never writes over its input)."""
-    if output is not None and str(output) == "":
-        usage_error("-o/--output needs a file name ('-' for standard output)")
-    if _to_stdout(output):
-        return
+    """Refuse, before any work, an ``-o`` that cannot be written: ``-o ''``, one of ``inputs`` (a
+    run never writes over its own input), a directory, a file in a missing directory
+    (:func:`asc_sizing.io.outputs.check`)."""
+    from asc_sizing.io.outputs import OutputError, check, protect
+
     for item in inputs:
-        if item is not None and str(item) not in ("", "-") and _same_file(Path(item), Path(output)):
-            usage_error(f"refusing to write {output}: it is the input file {item}")
-
-
-def _same_file(a: Path, b: Path) -> bool:
+        if item is not None:
+            protect(item)
+    if output is None:
+        return
     try:
-        return a.exists() and b.exists() and os.path.samefile(a, b)
-    except OSError:
-        return False
+        check(output, "-o")
+    except OutputError as exc:
+        usage_error(str(exc))
 
 
-def write_output(text: str, output: Path | None) -> None:
-    """Write ``text`` to ``output``, or to stdout for ``None`` and ``-``.
+def write_output(text: str | bytes, output: Path | None, what: str = "-o") -> None:
+    """Write ``text`` to ``output`` through the output gate (:func:`asc_sizing.io.outputs.write`:
+    atomic, mode kept, links written through, never over an input), or to stdout for ``None`` and
+    ``-``. A refusal exits 2."""
+    from asc_sizing.io.outputs import OutputError, write
 
-    A regular file (new or existing) is replaced atomically (temp file + rename) and keeps its
-    mode (a new file gets the umask's). A symbolic link is written through to its target; a
-    character device (``/dev/null``) is written to directly; any other non-regular file is
-    refused.
-    """
     if _to_stdout(output):
         if not OUTPUT["quiet"]:
-            sys.stdout.write(text)
+            if isinstance(text, bytes):
+                sys.stdout.flush()
+                sys.stdout.buffer.write(text)
+            else:
+                sys.stdout.write(text)
             sys.stdout.flush()
         return
-    if str(output) == "":
-        usage_error("-o/--output needs a file name ('-' for standard output)")
-    target = Path(os.path.realpath(output))  # through symbolic links to the file they name
     try:
-        st = os.stat(target)
-    except FileNotFoundError:
-        st = None
-    except OSError as exc:
-        usage_error(f"cannot write {output}: {exc.strerror or exc}")
-    if st is not None and stat.S_ISDIR(st.st_mode):
-        usage_error(f"-o {output}: is a directory; -o needs a file name ('-' for standard output)")
-    if st is not None and not stat.S_ISREG(st.st_mode):
-        if stat.S_ISCHR(st.st_mode):
-            try:
-                with open(target, "w", encoding="utf-8", newline="\n") as fh:
-                    fh.write(text)
-            except OSError as exc:
-                usage_error(f"cannot write {output}: {exc.strerror or exc}")
-            return
-        usage_error(f"refusing to write {output}: it is not a regular file")
-    mode = stat.S_IMODE(st.st_mode) if st is not None else 0o666 & ~_umask()
-    try:
-        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    except OSError as exc:
-        usage_error(f"cannot write {output}: {exc.strerror or exc}")
-    try:
-        os.fchmod(fd, mode)
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.replace(tmp, target)
-    except OSError as exc:
-        Path(tmp).unlink(missing_ok=True)
-        usage_error(f"cannot write {output}: {exc.strerror or exc}")
+        write(output, text, what)
+    except OutputError as exc:
+        usage_error(str(exc))
     if OUTPUT["verbose"]:
         typer.echo(f"wrote {output}", err=True)
-
-
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
 
 
 FILE_WIDTH = 110  # columns of a table written with -o

@@ -8,6 +8,7 @@ import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, emit, input_error, output_format
+from asc_sizing.cli.params import input_argument, input_option, output_option
 from asc_sizing.output import format_enum
 from asc_sizing.schema.loader import InputError
 
@@ -16,23 +17,36 @@ DiffFormat = format_enum("diff", "DiffFormat")
 
 @app.command("diff")
 def diff(
-    base: str = typer.Argument(
-        ..., help="Old spec: a YAML file or REV:path read through git (origin/main:configs/x.yaml)."
+    base: str = input_argument(
+        "spec",
+        "Old spec: a YAML file or REV:path read through git (origin/main:configs/x.yaml).",
+        required=True,
+        revisions=True,
     ),
-    new: str = typer.Argument(..., help="New spec: a YAML file or REV:path."),
-    bench: list[Path] = typer.Option(
-        None, "--bench", "-b", help="Bench file whose evidence must still cover the spec."
+    new: str = input_argument("spec", "New spec: a YAML file or REV:path.", required=True, revisions=True),
+    bench: list[Path] = input_option(
+        "bench",
+        "--bench",
+        "-b",
+        help="Bench file or directory whose evidence must still cover the spec.",
+        directories=True,
     ),
     fmt: DiffFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
-    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
+    output: Path = output_option("-o", "--output", help="Write to FILE instead of stdout."),
     strict: bool = typer.Option(
         False, "--strict", help="Warnings fail the new spec; a tightened requirement needs evidence."
     ),
-    base_targets: str = typer.Option(
-        None, "--base-targets", help="Targets fragment (file or REV:path) laid over the old spec."
+    base_targets: str = input_option(
+        "fragment",
+        "--base-targets",
+        help="Targets fragment (file or REV:path) laid over the old spec.",
+        revisions=True,
     ),
-    new_targets: str = typer.Option(
-        None, "--new-targets", help="Targets fragment (file or REV:path) laid over the new spec."
+    new_targets: str = input_option(
+        "fragment",
+        "--new-targets",
+        help="Targets fragment (file or REV:path) laid over the new spec.",
+        revisions=True,
     ),
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from enum import Enum
 from pathlib import Path
 
@@ -10,10 +9,14 @@ import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_PASS, emit, input_error, usage_error, write_output
+from asc_sizing.cli.params import input_argument, input_option, max_steps_option, output_option, quantity
 from asc_sizing.output import format_enum
 from asc_sizing.schema.loader import InputError
 
 DriveFormat = format_enum("drive", "DriveFormat")
+MAX_SPEED = 400 / 3.6  # [m/s] the fastest --speed taken (400 km/h)
+MAX_STEPS = 10_000_000  # control steps of one drive (2.8 h at 1 kHz) unless --max-steps says otherwise
+SECONDS_PER_STEP = {True: 1e-6, False: 150e-6}  # rough cost of a step, compiled and Python kernel [s]
 
 
 class Manoeuvre(str, Enum):
@@ -25,22 +28,36 @@ class Manoeuvre(str, Enum):
 
 @app.command("drive")
 def drive(
-    log: Path = typer.Argument(
-        None,
-        help="Drive log CSV: 'time [s]', 'lateral_acceleration [m/s^2]', optional 'speed [km/h]', "
-        "'steering_angle [deg]'.",
-        show_default=False,
+    log: Path = input_argument(
+        "log",
+        "Drive log CSV: 'time [s]', 'lateral_acceleration [m/s^2]', optional 'speed [km/h]', 'steering_angle [deg]'.",
     ),
-    config: Path = typer.Option(None, "--config", "-c", help="Spec YAML. Omitted: the embedded reference vehicle."),
+    config: Path = input_option(
+        "spec",
+        "--config",
+        "-c",
+        help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.",
+        stdin=True,
+    ),
     manoeuvre: Manoeuvre = typer.Option(None, "--manoeuvre", "-m", help="Built-in manoeuvre (instead of a log)."),
-    speed: float = typer.Option(None, "--speed", help="iso3888-1 / iso7401: speed [km/h]."),
+    speed: float = quantity(
+        None,
+        "--speed",
+        unit="km/h",
+        help="iso3888-1 / iso7401: speed, e.g. 60 or '60 km/h' (at most 400 km/h)",
+        high=MAX_SPEED,
+        metavar="SPEED",
+    ),
     passive: bool = typer.Option(False, "--passive", help="Actuators held: normal stabilizers."),
     no_reduction: bool = typer.Option(False, "--no-reduction", help="Holding-current reduction off."),
     fmt: DriveFormat = typer.Option(DriveFormat.table, "--format", "-f", help="Summary format."),
-    output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE."),
+    output: Path = output_option(
+        "-o", "--output", help="Write the time series as CSV to FILE.", kind="csv", suffixes=(".csv",)
+    ),
     python: bool = typer.Option(
         False, "--python", help="Run the Python reference kernel even where numba is installed."
     ),
+    max_steps: int = max_steps_option(MAX_STEPS, "control steps"),
 ) -> None:
     """Drive the vehicle with both actuators in the loop; print the roll and energy summary.
 
@@ -49,8 +66,6 @@ def drive(
     if (log is None) == (manoeuvre is None):
         usage_error("give either a drive LOG or --manoeuvre (iso3888-1, iso4138, iso7401, roads)")
     if speed is not None:
-        if not (math.isfinite(speed) and speed > 0):
-            usage_error(f"--speed must be a positive number, got {speed:g}")
         if manoeuvre not in (Manoeuvre.iso3888_1, Manoeuvre.iso7401):
             usage_error("--speed applies to --manoeuvre iso3888-1 and iso7401 only")
     if output is not None and str(output) == "-":
@@ -68,26 +83,34 @@ def drive(
         why = f"asc drive needs both actuators (the vehicle-in-the-loop model); the spec has only {cfg.axles[0]}"
         input_error(spec_error([("actuators", why)], _raw, _path))
 
-    from asc_sizing.drive import manoeuvres, roads, simulate, summary
+    from asc_sizing.drive import kernel, manoeuvres, roads, simulate, summary
+    from asc_sizing.io.work import Estimate, bound
 
     spec = simulate.drive_spec(cfg)
+    compiled = False if python else kernel.numba_available()
+    what = f"the drive of {log}" if log is not None else f"the {manoeuvre.value} drive"
+
+    def limit(steps: int, bytes_per_step: float, unit: str) -> None:
+        per_step = SECONDS_PER_STEP[bool(compiled)] if unit == "control steps" else None
+        est = Estimate(what, steps, unit, steps * bytes_per_step, None if per_step is None else steps * per_step)
+        fix = "shorten the log" if log is not None else "shorten the manoeuvre in the spec's drive section"
+        bound(est, max_steps, fix=fix)
+
     try:
         if log is not None:
             from asc_sizing.drive.inputs import read_log
 
-            inputs = read_log(log, spec.control_dt)
+            inputs = read_log(log, spec.control_dt, limit)
         elif manoeuvre is Manoeuvre.roads:
-            inputs = roads.road_mix(cfg, spec)
+            inputs = roads.road_mix(cfg, spec, limit)
         elif manoeuvre is Manoeuvre.iso3888_1:
-            inputs = manoeuvres.iso3888(cfg, spec, None if speed is None else speed / 3.6)
+            inputs = manoeuvres.iso3888(cfg, spec, speed, limit)
         elif manoeuvre is Manoeuvre.iso7401:
             if speed is not None:
-                spec = spec.model_copy(
-                    update={"manoeuvres": spec.manoeuvres.model_copy(update={"step_speed": speed / 3.6})}
-                )
-            inputs = manoeuvres.iso7401(cfg, spec)
+                spec = spec.model_copy(update={"manoeuvres": spec.manoeuvres.model_copy(update={"step_speed": speed})})
+            inputs = manoeuvres.iso7401(cfg, spec, limit)
         else:
-            inputs = manoeuvres.iso4138(cfg, spec)
+            inputs = manoeuvres.iso4138(cfg, spec, limit)
     except InputError as err:
         input_error(err)
     try:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from enum import Enum
 from pathlib import Path
 
 import typer
@@ -9,15 +10,26 @@ import typer
 from asc_sizing.cli._design import check_plot_name, draw, load_spec
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, usage_error
+from asc_sizing.cli.params import input_argument, max_steps_option, output_option
 from asc_sizing.output import format_enum
 
 ExploreFormat = format_enum("explore", "ExploreFormat")
+MAX_POINTS = 500_000  # design points of one exploration unless --max-steps says otherwise
+
+
+class Sample(str, Enum):
+    """The ``--sample`` choices: a full grid, or a scrambled Sobol sample."""
+
+    grid = "grid"
+    sobol = "sobol"
 
 
 @app.command("explore")
 def explore(
-    config: Path = typer.Argument(
-        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+    config: Path = input_argument(
+        "spec",
+        "Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        stdin=True,
     ),
     vary: list[str] = typer.Option(
         ...,
@@ -26,13 +38,19 @@ def explore(
         "actuators.front.gear.ratio=120:300. Once or twice.",
     ),
     points: int = typer.Option(41, "--points", help="Grid points per path (sobol: points^paths samples)."),
-    sample: str = typer.Option("grid", "--sample", help="grid, or sobol (quasi-random; needs scipy)."),
+    sample: Sample = typer.Option(
+        Sample.grid, "--sample", help="grid: every point; sobol: quasi-random points (needs scipy)."
+    ),
     seed: int = typer.Option(0, "--seed", help="Seed of the sobol sample."),
     fmt: ExploreFormat = typer.Option(ExploreFormat.table, "--format", "-f", help="Output format."),
-    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
-    plot: Path = typer.Option(
-        None, "--plot", help="Also draw the feasible region into FILE.png or FILE.svg (needs matplotlib)."
+    output: Path = output_option("-o", "--output", help="Write to FILE instead of stdout (only on success)."),
+    plot: Path = output_option(
+        "--plot",
+        help="Also draw the feasible region into FILE.png or FILE.svg (needs matplotlib).",
+        kind="plot",
+        suffixes=(".png", ".svg"),
     ),
+    max_steps: int = max_steps_option(MAX_POINTS, "design points (model evaluations)"),
 ) -> None:
     """Evaluate every required check of both actuators over one or two spec paths and report the
     feasible region (exit 0 some point passes, 1 none does, 2 bad input)."""
@@ -40,17 +58,22 @@ def explore(
     from asc_sizing.schema.paths import PathError
 
     check_plot_name(plot)
-    if sample not in ("grid", "sobol"):
-        usage_error(f"--sample takes grid or sobol, got {sample!r}")
     if not 2 <= points <= 401:
         usage_error(f"--points must lie in 2..401, got {points}")
     cfg, path, sha = load_spec(config)
+    from asc_sizing.checks.batch import POINT_BYTES, POINT_SECONDS
+    from asc_sizing.io.work import Estimate, bound
+
+    if len(vary) > 2:
+        usage_error(f"asc explore takes one or two --vary options, got {len(vary)}")
+    n = points ** len(vary) + 1
+    bound(Estimate(f"the exploration of {path}", n, "design points", n * POINT_BYTES, n * POINT_SECONDS), max_steps)
     try:
         result = run(
             cfg,
             [parse_vary(cfg, v) for v in vary],
             points=points,
-            sample=sample,
+            sample=sample.value,
             seed=seed,
             config_path=path,
             config_sha256=sha,

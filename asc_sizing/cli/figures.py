@@ -9,6 +9,7 @@ import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_PASS, input_error, usage_error
+from asc_sizing.cli.params import input_argument, input_option, output_dir_option
 from asc_sizing.cli.plot import plot_errors
 from asc_sizing.schema.loader import InputError
 
@@ -21,20 +22,33 @@ class FigureFormat(str, Enum):
 
 @app.command("figures")
 def figures(
-    config: Path = typer.Argument(
-        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+    config: Path = input_argument(
+        "spec",
+        "Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        stdin=True,
     ),
-    bench: list[Path] = typer.Option(None, "--bench", "-b", help="Bench files or directories: adds the overlays."),
-    output: Path = typer.Option(..., "-o", "--output", help="Directory to write the figures into (created)."),
+    bench: list[Path] = input_option(
+        "bench", "--bench", "-b", help="Bench files or directories: adds the overlays.", directories=True
+    ),
+    output_dir: Path = output_dir_option(
+        "--output-dir", "-d", help="Directory to write the figures into (created with its parents)."
+    ),
+    output: Path = output_dir_option("-o", "--output", help="Deprecated spelling of --output-dir.", hidden=True),
     fmt: FigureFormat = typer.Option(FigureFormat.svg, "--format", "-f", help="File format of every figure."),
 ) -> None:
     """Write Figs. 4, 7, 8, 10, 12-13, 15, 16, 21 (and the bench overlays) as files named by
     figure, e.g. fig04-target-roll.svg (exit 0 written, 2 bad input)."""
-    from asc_sizing.output.figures import write_bytes
+    from asc_sizing.io.outputs import OutputDir
     from asc_sizing.report.inputs import load_inputs
 
-    if output.exists() and not output.is_dir():
-        usage_error(f"-o {output}: not a directory")
+    if output is not None:
+        if output_dir is not None:
+            usage_error("give the directory once: --output-dir DIR (-o is its deprecated spelling)")
+        typer.echo("note: `asc figures -o DIR` is deprecated; write `asc figures --output-dir DIR` (-d DIR)", err=True)
+        output_dir = output
+    if output_dir is None:
+        usage_error("asc figures needs --output-dir DIR (-d DIR): the directory to write the figures into")
+    target = OutputDir(output_dir, "--output-dir")
     try:
         inputs = load_inputs(config, bench, model=True)
     except InputError as err:
@@ -44,12 +58,9 @@ def figures(
         from asc_sizing.output.figures import encode_figures
 
         encoded = [(f"{e.name}.{fmt.value}", e.data) for e in encode_figures(figure_groups(inputs), fmt.value)]
-        try:
-            output.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            usage_error(f"cannot create {output}: {exc.strerror or exc}")
-        for name, data in encoded:
-            write_bytes(output / name, data)
-    for name, _ in encoded:
-        typer.echo(str(output / name))
+    for path in target.write_all(encoded):
+        typer.echo(str(path))
+    note = target.replaced_note()
+    if note:
+        typer.echo(f"note: {note}", err=True)
     raise typer.Exit(EXIT_PASS)

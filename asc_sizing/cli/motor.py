@@ -19,7 +19,8 @@ from asc_sizing.cli.common import (
     spec_axle,
     usage_error,
 )
-from asc_sizing.cli.plot import check_plot_path, plot_errors
+from asc_sizing.cli.params import input_argument, output_option
+from asc_sizing.cli.plot import PLOT_SUFFIXES, check_plot_path, plot_errors
 from asc_sizing.output import format_enum
 
 MotorFormat = format_enum("motor", "MotorFormat")
@@ -27,10 +28,10 @@ MotorFormat = format_enum("motor", "MotorFormat")
 
 @app.command("motor")
 def motor(
-    config: Path = typer.Argument(
-        None,
-        help="Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
-        show_default=False,
+    config: Path = input_argument(
+        "spec",
+        "Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        stdin=True,
     ),
     axle: Axle = typer.Option(
         None, "--axle", help="Which actuator's motor. Default: front, or the spec's only actuator.", show_default=False
@@ -39,9 +40,12 @@ def motor(
         None, "--poles", help="Magnet poles of the magnet-arc study. Default: the spec motor's 2 x pole_pairs."
     ),
     fmt: MotorFormat = typer.Option(None, "--format", "-f", help=FORMAT_HELP, show_default=False),
-    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
-    plot: Path = typer.Option(
-        None, "--plot", help="Also draw Figs. 12 and 13 into FILE (.png, .svg or .pdf; needs matplotlib)."
+    output: Path = output_option("-o", "--output", help="Write to FILE instead of stdout (only on success)."),
+    plot: Path = output_option(
+        "--plot",
+        help="Also draw Figs. 12 and 13 into FILE (.png, .svg or .pdf; needs matplotlib).",
+        kind="plot",
+        suffixes=PLOT_SUFFIXES,
     ),
 ) -> None:
     """Size the N_s = 1.5 P motor candidates, select the smallest core that fits, and study magnet
@@ -51,7 +55,7 @@ def motor(
     if poles is not None and (poles < 4 or poles % 2 or poles > MAX_POLES):
         usage_error(f"--poles must be an even number from 4 to {MAX_POLES}, got {poles}")
     check_plot_path(plot)
-    fmt = output_format("motor", fmt, output, [config, plot])
+    fmt = output_format("motor", fmt, output, [config])
     from asc_sizing.motor.study import motor_study
     from asc_sizing.sheet.build import torque_requirement
 

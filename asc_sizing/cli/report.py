@@ -8,28 +8,39 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, input_error, usage_error, write_output
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, input_error, source_date_epoch, usage_error, write_output
+from asc_sizing.cli.params import input_argument, input_option, output_option
 from asc_sizing.cli.plot import plot_errors
 from asc_sizing.schema.loader import InputError
 
 
 def report_date() -> str:
-    """UTC now, or ``SOURCE_DATE_EPOCH`` when set (reproducible reports)."""
-    import os
+    """UTC now, or ``SOURCE_DATE_EPOCH`` when set (reproducible reports; a malformed one is exit 2)."""
     from datetime import datetime, timezone
 
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    when = datetime.fromtimestamp(int(epoch), timezone.utc) if epoch else datetime.now(timezone.utc)
+    epoch = source_date_epoch()
+    when = datetime.fromtimestamp(epoch, timezone.utc) if epoch is not None else datetime.now(timezone.utc)
     return when.strftime("%Y-%m-%d %H:%M UTC")
 
 
 @app.command("report")
 def report(
-    config: Path = typer.Argument(
-        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+    config: Path = input_argument(
+        "spec",
+        "Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        stdin=True,
     ),
-    bench: list[Path] = typer.Option(None, "--bench", "-b", help="Bench files or directories (verdict, overlays)."),
-    output: Path = typer.Option(..., "-o", "--output", help="report.html (or report.pdf: the figure pages)."),
+    bench: list[Path] = input_option(
+        "bench", "--bench", "-b", help="Bench files or directories (verdict, overlays).", directories=True
+    ),
+    output: Path = output_option(
+        "-o",
+        "--output",
+        help="report.html (or report.pdf: the figure pages).",
+        kind="report",
+        suffixes=(".html", ".htm", ".pdf"),
+        required=True,
+    ),
     model: bool = typer.Option(
         True, "--model/--no-model", help="With --bench: identify the gear and overlay the model."
     ),
@@ -39,6 +50,7 @@ def report(
     suffix = output.suffix.lower()
     if suffix not in (".html", ".htm", ".pdf"):
         usage_error(f"-o takes a .html or .pdf file name, got {str(output)!r}")
+    date = report_date()  # a malformed SOURCE_DATE_EPOCH is refused before any work
     from asc_sizing.report.inputs import load_inputs
 
     try:
@@ -55,16 +67,15 @@ def report(
     with plot_errors():
         if suffix == ".pdf":
             from asc_sizing.cli._figures import figure_items
-            from asc_sizing.output.figures import write_bytes
             from asc_sizing.output.pdf.report import render as pdf_report
 
-            write_bytes(output, pdf_report(inputs, figure_items(inputs), command, report_date()))
+            write_output(pdf_report(inputs, figure_items(inputs), command, date), output)
         else:
             from asc_sizing.cli._figures import figure_groups
             from asc_sizing.output.figures import encode_figures
             from asc_sizing.output.html.report import render as html_report
 
             figures = encode_figures(figure_groups(inputs), "svg")
-            write_output(html_report(inputs, figures, command, report_date()), output)
+            write_output(html_report(inputs, figures, command, date), output)
     passed = inputs.sheet.passed and (inputs.check is None or inputs.check.passed)
     raise typer.Exit(EXIT_PASS if passed else EXIT_FAIL)

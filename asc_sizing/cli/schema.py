@@ -10,6 +10,7 @@ import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import output_format, write_output
+from asc_sizing.cli.params import output_option
 
 
 class SchemaFormat(str, Enum):
@@ -26,7 +27,7 @@ def schema(
         help="json: JSON Schema; markdown: field table. Default: from the extension of -o, else json.",
         show_default=False,
     ),
-    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
+    output: Path = output_option("-o", "--output", help="Write to FILE instead of stdout."),
 ) -> None:
     """Print the JSON Schema of the spec YAML (point your editor's YAML plugin at it)."""
     fmt = output_format(tuple(f.value for f in SchemaFormat), fmt, output)

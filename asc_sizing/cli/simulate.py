@@ -23,7 +23,8 @@ from asc_sizing.cli.common import (
     usage_error,
     write_output,
 )
-from asc_sizing.cli.plot import check_plot_path, save_items
+from asc_sizing.cli.params import input_argument, output_option, quantity
+from asc_sizing.cli.plot import PLOT_SUFFIXES, check_plot_path, save_items
 from asc_sizing.output import format_enum, render
 
 
@@ -41,13 +42,16 @@ MAX_STEPS = 2_000_000  # integration steps of one run unless --max-steps says ot
 SECONDS_PER_STEP = 10e-6  # rough cost of one step of a small batch, for the refusal's estimate
 
 
+STEP_BYTES = 100.0  # memory of one recorded step of a run (the time series of every channel) [bytes]
+
+
 def _bounded(what: str, steps: int, cap: int) -> None:
-    """Refuse (exit 2) a run of more than ``cap`` integration steps, with the estimate."""
-    if steps > cap:
-        usage_error(
-            f"{what} would take {steps:,} integration steps (about {steps * SECONDS_PER_STEP:,.0f} s of computing), "
-            f"more than the cap of {cap:,}: use a larger --dt or a shorter --duration, or raise --max-steps"
-        )
+    """Refuse (exit 2) a run of more than ``cap`` integration steps, with the estimate
+    (:func:`asc_sizing.io.work.bound`)."""
+    from asc_sizing.io.work import Estimate, bound
+
+    est = Estimate(what, steps, "integration steps", steps * STEP_BYTES, steps * SECONDS_PER_STEP)
+    bound(est, cap, fix="use a larger --dt or a shorter --duration")
 
 
 class _Progress:
@@ -109,47 +113,52 @@ def _figure_item(cfg, path: str, raw: bytes, axle: str, kind: str, res):
 @app.command("simulate")
 def simulate(
     scenario: Scenario = typer.Argument(..., help="step: voltage step; sine: torque sine sweep; hold: hold a target."),
-    config: Path = typer.Argument(
-        None, help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.", show_default=False
+    config: Path = input_argument(
+        "spec", "Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.", stdin=True
     ),
     axle: Axle = typer.Option(
         None, "--axle", help="Actuator to simulate. Default: front, or the spec's only actuator.", show_default=False
     ),
-    voltage_text: list[str] = typer.Option(
+    voltage_text: list[float] = quantity(
         None,
         "--voltage",
         "-V",
+        unit="V",
         metavar="VOLTAGE",
-        help="step: step voltage(s), repeat for a sweep (default: test voltage); sine, hold: supply voltage. "
-        "17, 17V or '17 V'.",
+        help="step: step voltage(s), repeat for a sweep (default: test voltage); sine, hold: supply voltage; "
+        "17, 17V or '17 V'",
     ),
-    frequency_text: list[str] = typer.Option(
-        None, "--frequency", metavar="FREQUENCY", help="sine: frequency(ies) to record, e.g. 2 or '2 Hz'."
+    frequency_text: list[float] = quantity(
+        None, "--frequency", unit="Hz", metavar="FREQUENCY", help="sine: frequency(ies) to record, e.g. 2 or '2 Hz'"
     ),
-    torque_text: str = typer.Option(
-        None, "--torque", metavar="TORQUE", help="hold: output torque at the target, e.g. 500 or '500 N*m'."
+    torque_text: float = quantity(
+        None, "--torque", unit="N*m", metavar="TORQUE", help="hold: output torque at the target, e.g. 500 or '500 N*m'"
     ),
-    amplitude_text: str = typer.Option(
-        None, "--amplitude", metavar="TORQUE", help="sine: command amplitude, e.g. 130 or '130 N*m'."
+    amplitude_text: float = quantity(
+        None, "--amplitude", unit="N*m", metavar="TORQUE", help="sine: command amplitude, e.g. 130 or '130 N*m'"
     ),
-    bandwidth_text: str = typer.Option(
-        None, "--bandwidth", metavar="FREQUENCY", help="sine, hold: controller pole frequency, e.g. '5 Hz'."
+    bandwidth_text: float = quantity(
+        None, "--bandwidth", unit="Hz", metavar="FREQUENCY", help="sine, hold: controller pole frequency, e.g. '5 Hz'"
     ),
-    dt_text: str = typer.Option(
-        None, "--dt", metavar="TIME", help="Integration step, e.g. 0.001 or '1 ms' (sine: the largest step)."
+    dt_text: float = quantity(
+        None, "--dt", unit="s", metavar="TIME", help="Integration step, e.g. 0.001 or '1 ms' (sine: the largest step)"
     ),
-    duration_text: str = typer.Option(
+    duration_text: float = quantity(
         None,
         "--duration",
+        unit="s",
         metavar="TIME",
-        help="Simulated time, e.g. 2 or '2 s' (sine: periods = duration x lowest frequency, at least 2).",
+        help="Simulated time, e.g. 2 or '2 s' (sine: periods = duration x lowest frequency, at least 2)",
     ),
-    output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE ('-': stdout)."),
+    output: Path = output_option(
+        "-o", "--output", help="Write the time series as CSV to FILE ('-': stdout).", kind="csv", suffixes=(".csv",)
+    ),
     fmt: SummaryFormat = typer.Option(SummaryFormat.table, "--format", "-f", help="Summary format."),
-    plot: Path = typer.Option(
-        None,
+    plot: Path = output_option(
         "--plot",
         help="Also draw the run (step: Fig. 15, sine: Fig. 16, hold: Fig. 21) into FILE (.png/.svg/.pdf).",
+        kind="plot",
+        suffixes=PLOT_SUFFIXES,
     ),
     max_steps: int = typer.Option(
         MAX_STEPS,

@@ -8,7 +8,8 @@ import typer
 
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, emit, input_error, output_format
-from asc_sizing.cli.plot import check_plot_path, save_items
+from asc_sizing.cli.params import input_argument, input_option, output_option
+from asc_sizing.cli.plot import PLOT_SUFFIXES, check_plot_path, save_items
 from asc_sizing.output import format_enum
 from asc_sizing.schema.loader import InputError, load_config
 
@@ -17,10 +18,10 @@ SheetFormat = format_enum("sheet", "SheetFormat")
 
 @app.command("size")
 def size(
-    config: Path = typer.Argument(
-        None,
-        help="Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
-        show_default=False,
+    config: Path = input_argument(
+        "spec",
+        "Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        stdin=True,
     ),
     fmt: SheetFormat = typer.Option(
         None,
@@ -29,18 +30,21 @@ def size(
         help=FORMAT_HELP + " junit: one test case per requirement and check.",
         show_default=False,
     ),
-    output: Path = typer.Option(
-        None, "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
+    output: Path = output_option(
+        "-o", "--output", help="Write to FILE instead of stdout (atomically; untouched when the input is bad)."
     ),
     strict: bool = typer.Option(False, "--strict", help="Treat warnings (weaker overrides) as failures."),
-    targets: Path = typer.Option(
-        None, "--targets", help="Targets fragment (from `asc usage --targets-out`) laid over the spec's targets."
+    targets: Path = input_option(
+        "fragment", "--targets", help="Targets fragment (from `asc usage --targets-out`) laid over the spec's targets."
     ),
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
     ),
-    plot: Path = typer.Option(
-        None, "--plot", help="Also draw Figs. 4, 7, 8 and 10 into FILE (.png, .svg or .pdf; needs matplotlib)."
+    plot: Path = output_option(
+        "--plot",
+        help="Also draw Figs. 4, 7, 8 and 10 into FILE (.png, .svg or .pdf; needs matplotlib).",
+        kind="plot",
+        suffixes=PLOT_SUFFIXES,
     ),
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet.

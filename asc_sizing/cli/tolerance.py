@@ -10,17 +10,19 @@ import typer
 from asc_sizing.cli._design import check_plot_name, draw, load_spec
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, usage_error
+from asc_sizing.cli.params import input_argument, max_steps_option, output_option
 from asc_sizing.output import format_enum
 
 ToleranceFormat = format_enum("tolerance", "ToleranceFormat")
+MAX_POINTS = 500_000  # design points of one analysis (about 2 minutes, 1.2 GB) unless --max-steps says otherwise
 
 
 @app.command("tolerance")
 def tolerance(
-    config: Path = typer.Argument(
-        None,
-        help="Spec YAML with a tolerances section. Omitted: the embedded reference (which has none).",
-        show_default=False,
+    config: Path = input_argument(
+        "spec",
+        "Spec YAML with a tolerances section ('-': standard input). Omitted: the embedded reference (which has none).",
+        stdin=True,
     ),
     samples: int = typer.Option(10_000, "--samples", help="Monte Carlo samples (scrambled Sobol points)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the Sobol scrambling (recorded in the output)."),
@@ -37,15 +39,21 @@ def tolerance(
         "default: pass when every worst-case corner passes.",
     ),
     fmt: ToleranceFormat = typer.Option(ToleranceFormat.table, "--format", "-f", help="Output format."),
-    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout (only on success)."),
-    plot: Path = typer.Option(
-        None, "--plot", help="Also draw the tornado and the histograms into FILE.png or FILE.svg (needs matplotlib)."
+    output: Path = output_option("-o", "--output", help="Write to FILE instead of stdout (only on success)."),
+    plot: Path = output_option(
+        "--plot",
+        help="Also draw the tornado and the histograms into FILE.png or FILE.svg (needs matplotlib).",
+        kind="plot",
+        suffixes=(".png", ".svg"),
     ),
+    max_steps: int = max_steps_option(MAX_POINTS, "design points (model evaluations)"),
 ) -> None:
     """Tolerance analysis of every required check of both actuators (exit 0 pass, 1 fail, 2 bad input)."""
     check_plot_name(plot)
-    if not 1 <= samples <= 1_000_000:
-        usage_error(f"--samples must lie in 1..1000000, got {samples}")
+    if samples < 1:
+        usage_error(f"--samples must be at least 1, got {samples}")
+    if sobol_base is not None and not (2 <= sobol_base <= 2**40 and sobol_base & (sobol_base - 1) == 0):
+        usage_error(f"--sobol-base must be a power of two from 2 on, got {sobol_base}")
     if min_probability is not None and not 0 <= min_probability <= 1:
         usage_error(f"--min-probability must lie in [0, 1], got {min_probability}")
     try:
@@ -56,6 +64,12 @@ def tolerance(
     from asc_sizing.schema.paths import PathError
 
     cfg, path, sha = load_spec(config)
+    from asc_sizing.checks.batch import POINT_BYTES, POINT_SECONDS
+    from asc_sizing.io.work import Estimate, bound
+
+    n = tol.batch_points(len(cfg.tolerances), samples, sobol_base)
+    est = Estimate(f"the tolerance analysis of {path}", n, "design points", n * POINT_BYTES, n * POINT_SECONDS)
+    bound(est, max_steps, fix="give fewer --samples or a smaller --sobol-base")
     try:
         result = tol.run(
             cfg,

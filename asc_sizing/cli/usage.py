@@ -6,17 +6,26 @@ from __future__ import annotations
 from pathlib import Path
 
 import typer
-from typer.core import TyperGroup
 
-from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_PASS, emit, input_error, load_spec, usage_error, write_output
+from asc_sizing.cli._runtime import AscGroup
+from asc_sizing.cli.app import AscTyper, app
+from asc_sizing.cli.common import EXIT_PASS, emit, input_error, load_spec, source_date_epoch, usage_error, write_output
+from asc_sizing.cli.params import (
+    input_argument,
+    input_option,
+    max_steps_option,
+    output_dir_option,
+    output_option,
+    quantity,
+)
+from asc_sizing.io.work import Estimate, bound
 from asc_sizing.output import format_enum
 from asc_sizing.schema.loader import InputError
 
 UsageFormat = format_enum("usage", "UsageFormat")
 
 
-class _UsageGroup(TyperGroup):
+class _UsageGroup(AscGroup):
     """``asc usage LOGS...`` runs the statistics; ``asc usage synth ...`` the generator."""
 
     def parse_args(self, ctx, args):
@@ -25,7 +34,7 @@ class _UsageGroup(TyperGroup):
         return super().parse_args(ctx, args)
 
 
-usage_app = typer.Typer(
+usage_app = AscTyper(
     cls=_UsageGroup,
     no_args_is_help=True,
     help="Requirements from real-world driving: statistics of fleet drive logs (Figs. 5, 9, 10). "
@@ -52,63 +61,113 @@ def _data_date(sources) -> str:
     import datetime as dt
     import os
 
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    if epoch and epoch.strip().isdigit():
-        stamp = int(epoch)
-    else:
+    stamp = source_date_epoch()
+    if stamp is None:
         stamp = max(int(os.stat(f).st_mtime) for s in sources for f in s.files)
     return dt.datetime.fromtimestamp(stamp, tz=dt.timezone.utc).strftime("%Y-%m-%d")
 
 
+MAX_WINDOW = 60.0  # [s] the longest --window taken
+MAX_SPEED = 400 / 3.6  # [m/s] the highest --min-speed taken
+WORKERS_PER_CORE = 4  # --workers and --threads take at most this many per core
+BOOTSTRAP_MIN = 10
+MAX_SYNTH_SAMPLES = 200_000_000  # samples of a synthetic fleet unless --max-steps says otherwise
+
+
+def _bounded_count(option: str, value: int | None) -> None:
+    """``--workers``/``--threads``: from 1 to the machine's cores times :data:`WORKERS_PER_CORE`."""
+    import os
+
+    if value is None:
+        return
+    cores = os.cpu_count() or 1
+    cap = cores * WORKERS_PER_CORE
+    if not 1 <= value <= cap:
+        usage_error(f"{option} must lie between 1 and {cap} ({WORKERS_PER_CORE} per core, {cores} cores), got {value}")
+
+
 @usage_app.command("run")
 def run(
-    logs: list[Path] = typer.Argument(..., help="Drive logs: Parquet files or directories (hive partitions), CSV."),
-    min_speed: float = typer.Option(10.0, "--min-speed", help="Leave out samples below this speed [km/h]."),
-    window: float = typer.Option(0.25, "--window", help="Savitzky-Golay window of the derivatives [s]."),
-    workers: int = typer.Option(None, "--workers", help="Run on a local Dask cluster of N worker processes."),
-    scheduler: str = typer.Option(None, "--scheduler", help="Run on an existing Dask cluster (tcp://HOST:PORT)."),
+    logs: list[Path] = input_argument(
+        "fleet", "Drive logs: Parquet files or directories (hive partitions), CSV.", required=True, directories=True
+    ),
+    min_speed: float = quantity(
+        "10 km/h",
+        "--min-speed",
+        unit="km/h",
+        help="Leave out samples below this speed, e.g. 10 or '10 km/h'",
+        closed_low=True,
+        high=MAX_SPEED,
+        metavar="SPEED",
+    ),
+    window: float = quantity(
+        "0.25 s",
+        "--window",
+        unit="s",
+        help="Savitzky-Golay window of the derivatives, e.g. 0.25 or '250 ms' (at most 60 s)",
+        high=MAX_WINDOW,
+        metavar="TIME",
+    ),
+    workers: int = typer.Option(
+        None, "--workers", metavar="N", help="Run on a local Dask cluster of N worker processes."
+    ),
+    scheduler: str = typer.Option(
+        None, "--scheduler", metavar="ADDRESS", help="Run on an existing Dask cluster (tcp://HOST:PORT)."
+    ),
     threads: int = typer.Option(
-        None, "--threads", help="In-process: trips summarised at a time [default: 2 on two cores or more]."
+        None, "--threads", metavar="N", help="In-process: trips summarised at a time (default: 2 on two cores or more)."
     ),
     fmt: UsageFormat = typer.Option(UsageFormat.table, "--format", "-f", help="Output format."),
-    output: Path = typer.Option(None, "-o", "--output", help="Write to FILE instead of stdout."),
-    targets_out: Path = typer.Option(
-        None, "--targets-out", "-t", help="Write the targets fragment (YAML) for `asc size --targets`."
+    output: Path = output_option("-o", "--output", help="Write to FILE instead of stdout."),
+    targets_out: Path = output_option(
+        "--targets-out", "-t", help="Write the targets fragment (YAML) for `asc size --targets`.", kind="fragment"
     ),
     channel: list[str] = typer.Option(
-        None, "--channel", help="Column of a channel: CHANNEL=COLUMN, e.g. 'steering_angle=SWA [deg]'."
+        None,
+        "--channel",
+        metavar="CHANNEL=COLUMN",
+        help="Column of a channel, e.g. 'steering_angle=SWA [deg]' (repeatable).",
     ),
     normal_use_quantile: float = typer.Option(
-        99.9, "--normal-use-quantile", help="Quantile of |a_y| written as normal_use_lateral_acceleration [%]."
+        99.9,
+        "--normal-use-quantile",
+        metavar="PERCENT",
+        help="Quantile of |a_y| written as normal_use_lateral_acceleration [%].",
     ),
     design_quantile: float = typer.Option(
-        97.7, "--design-quantile", help="Quantile of |steering rate| written as design_steering_rate [%]."
+        97.7,
+        "--design-quantile",
+        metavar="PERCENT",
+        help="Quantile of |steering rate| written as design_steering_rate [%].",
     ),
-    bootstrap: int = typer.Option(1000, "--bootstrap", help="Bootstrap resamples over trips."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the bootstrap."),
-    figures: Path = typer.Option(None, "--figures", help="Draw Figs. 5, 9, 10 as PNG into DIR (needs matplotlib)."),
+    bootstrap: int = typer.Option(
+        1000, "--bootstrap", metavar="N", help="Bootstrap resamples over trips (at least 10)."
+    ),
+    seed: int = typer.Option(0, "--seed", metavar="N", help="Seed of the bootstrap."),
+    figures: Path = output_dir_option("--figures", help="Draw Figs. 5, 9, 10 as PNG into DIR (needs matplotlib)."),
 ) -> None:
     """Distance-weighted statistics of lateral acceleration and steering rate, the jerk relation and
     the targets they imply (exit 0 done, 2 bad input)."""
     from asc_sizing import __version__
-    from asc_sizing.usage.params import KMH, UsageParams
+    from asc_sizing.usage.params import UsageParams
+    from asc_sizing.usage.run import check_scheduler
     from asc_sizing.usage.run import run as run_summaries
     from asc_sizing.usage.sources import check_source, discover
-    from asc_sizing.usage.stats import merge
+    from asc_sizing.usage.stats import bootstrap_estimate, merge
 
-    if workers is not None and scheduler:
+    if workers is not None and scheduler is not None:
         usage_error("give --workers or --scheduler, not both")
-    if workers is not None and workers < 1:
-        usage_error("--workers must be at least 1")
-    if threads is not None and threads < 1:
-        usage_error("--threads must be at least 1")
+    _bounded_count("--workers", workers)
+    _bounded_count("--threads", threads)
+    if scheduler is not None:
+        check_scheduler(scheduler)
     for name, q in (("--normal-use-quantile", normal_use_quantile), ("--design-quantile", design_quantile)):
         if not 0 < q < 100:
             usage_error(f"{name} must lie between 0 and 100, got {q}")
-    if min_speed < 0 or window <= 0 or bootstrap < 10:
-        usage_error("need --min-speed >= 0, --window > 0 and --bootstrap >= 10")
+    if bootstrap < BOOTSTRAP_MIN:
+        usage_error(f"--bootstrap must be at least {BOOTSTRAP_MIN}, got {bootstrap}")
     params = UsageParams(
-        min_speed=min_speed * KMH,
+        min_speed=min_speed,
         sg_window=window,
         normal_use_quantile=normal_use_quantile,
         design_quantile=design_quantile,
@@ -118,6 +177,7 @@ def run(
     mapping = _mapping(channel)
     try:
         sources = discover(logs)
+        bound(bootstrap_estimate(len(sources), params), fix="give fewer --bootstrap resamples")
         check_source(sources[0], mapping)
         summaries = run_summaries(sources, params, mapping, workers=workers, scheduler=scheduler, threads=threads)
         result = merge(
@@ -127,6 +187,8 @@ def run(
             tool=f"asc-sizing {__version__}",
             date=_data_date(sources),
         )
+        for note in result.warnings:
+            typer.echo(f"warning: {note}", err=True)
         if figures is not None:
             _write_figures(result, figures)
     except InputError as err:
@@ -134,40 +196,58 @@ def run(
     if targets_out is not None:
         from asc_sizing.output.yaml.usage import targets_yaml
 
-        write_output(targets_yaml(result), targets_out)
+        try:
+            text = targets_yaml(result)
+        except ValueError as exc:
+            usage_error(f"--targets-out {targets_out}: {exc}")
+        write_output(text, targets_out, "--targets-out")
     emit("usage", result, fmt, output)
     raise typer.Exit(EXIT_PASS)
 
 
 def _write_figures(result, directory: Path) -> None:
-    """Figs. 5, 9 and 10 as PNG files into ``directory`` (created); InputError when matplotlib is
-    missing or a file cannot be written."""
-    from asc_sizing.output.figures import PlotError, draw_usage, write_bytes
+    """Figs. 5, 9 and 10 as PNG files into ``directory`` (created) through the output gate;
+    InputError when matplotlib is missing."""
+    from asc_sizing.io.outputs import OutputDir
+    from asc_sizing.output.figures import PlotError, draw_usage
     from asc_sizing.schema.loader import Problem
 
     try:
         drawn = draw_usage(result)
     except PlotError as exc:
         raise InputError([Problem("--figures", None, None, "", str(exc))]) from None
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError([Problem(str(directory), None, None, "", f"cannot create: {exc.strerror}")]) from None
-    for name, data in drawn:
-        try:
-            write_bytes(directory / name, data)
-        except PlotError as exc:
-            raise InputError([Problem(str(directory / name), None, None, "", str(exc))]) from None
+    target = OutputDir(directory, "--figures")
+    target.write_all(drawn)
+    note = target.replaced_note()
+    if note:
+        typer.echo(f"note: {note}", err=True)
 
 
 @usage_app.command("synth")
 def synth(
-    output: Path = typer.Option(..., "-o", "--output", help="Directory to write the fleet into."),
-    vehicles: int = typer.Option(20, "--vehicles", help="Number of vehicles."),
-    hours: float = typer.Option(100.0, "--hours", help="Hours of driving of the whole fleet."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the generator."),
-    rate: float = typer.Option(50.0, "--rate", help="Sample rate [Hz]."),
-    config: Path = typer.Option(None, "--config", help="Spec whose vehicle is driven (default: the reference)."),
+    output: Path = output_dir_option(
+        "-o", "--output", help="Directory to write the fleet into (new or empty).", kind="fleet", required=True
+    ),
+    vehicles: int = typer.Option(20, "--vehicles", metavar="N", help="Number of vehicles."),
+    hours: float = quantity(
+        "100 h", "--hours", unit="h", help="Driving time of the whole fleet, e.g. 100 or '100 h'", metavar="TIME"
+    ),
+    seed: int = typer.Option(0, "--seed", metavar="N", help="Seed of the generator."),
+    rate: float = quantity(
+        "50 Hz",
+        "--rate",
+        unit="Hz",
+        help="Sample rate, e.g. 50 or '50 Hz' (at most 10 kHz)",
+        high=1e4,
+        metavar="FREQUENCY",
+    ),
+    config: Path = input_option(
+        "spec",
+        "--config",
+        help="Spec whose vehicle is driven ('-': standard input; default: the reference).",
+        stdin=True,
+    ),
+    max_steps: int = max_steps_option(MAX_SYNTH_SAMPLES, "samples"),
 ) -> None:
     """Write a synthetic fleet as partitioned Parquet (vehicle=.../trip=...), with its generating
     parameters in DIR/_synth.json."""
@@ -175,8 +255,8 @@ def synth(
 
     from asc_sizing.usage.synth import Sensors, VehicleModel, plan_fleet, write_fleet
 
-    if vehicles < 1 or hours <= 0 or rate <= 0:
-        usage_error("need --vehicles >= 1, --hours > 0 and --rate > 0")
+    if vehicles < 1:
+        usage_error("need --vehicles >= 1")
     try:
         import pyarrow  # noqa: F401
     except ImportError:
@@ -184,7 +264,14 @@ def synth(
     if output.exists() and any(output.iterdir()):
         usage_error(f"{output} exists and is not empty; choose a new directory")
     cfg, _, _ = load_spec(config)
-    plan = plan_fleet(vehicles, hours, seed, VehicleModel.from_spec(cfg), Sensors(rate=rate))
+    hours_h = hours / 3600.0
+    samples = int(min(hours * rate, 1e18))
+    bound(
+        Estimate(f"a synthetic fleet of {hours_h:g} h at {rate:g} Hz", samples, "samples"),
+        max_steps=max_steps,
+        fix="give fewer --hours or a lower --rate",
+    )
+    plan = plan_fleet(vehicles, hours_h, seed, VehicleModel.from_spec(cfg), Sensors(rate=rate))
     write_fleet(output, plan)
     n = sum(int(p.duration * rate) for p in plan.trips)
     sys.stderr.write(f"wrote {len(plan.trips)} trips of {vehicles} vehicles, about {n} samples, to {output}\n")

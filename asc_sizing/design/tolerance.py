@@ -60,6 +60,14 @@ def default_sobol_base(samples: int, d: int) -> int:
     return max(16, 2 ** int(math.floor(math.log2(max(samples / (d + 2), 1.0)))))
 
 
+def batch_points(d: int, samples: int, sobol_base: int | None = None) -> int:
+    """Design points of the one batch of :func:`run` for ``d`` toleranced values: the corners,
+    the tornado, the Monte Carlo sample and the Saltelli design of the Sobol indices."""
+    n_sob = sobol_base if sobol_base is not None else default_sobol_base(samples, d)
+    corners = 2**d if d <= MAX_CORNER_PARAMETERS else 0
+    return corners + 2 * d + samples + n_sob * (d + 2)
+
+
 @dataclass(frozen=True)
 class ToleranceResult:
     parameters: tuple[Toleranced, ...]

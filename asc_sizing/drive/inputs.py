@@ -8,6 +8,7 @@ unit of the same dimension may replace. Problems name file, line and column.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -20,6 +21,22 @@ LOG_CHANNELS = {
     "steering_angle": "rad",
 }
 _ALIASES = {"t": "time", "a_y": "lateral_acceleration", "ay": "lateral_acceleration", "steering": "steering_angle"}
+STEP_BYTES = 200.0
+"""Memory of one control step of a drive: the inputs, the controller's and the kernel's arrays,
+the record [bytes] (measured: about 75 bytes a step on long drives, 150 on drives recorded at
+every step)."""
+
+
+def check_steps(
+    n: float, limit=None, bytes_per_step: float = STEP_BYTES, unit: str = "control steps", rounding=round
+) -> int:
+    """``rounding(n)`` steps as an int, after ``limit(steps, bytes_per_step, unit)`` has judged them
+    (it raises when the run is too long); an ``n`` that is no finite number is judged as the
+    largest."""
+    steps = int(rounding(n)) if np.isfinite(n) and 0 <= n < 2**62 else 2**62
+    if limit is not None:
+        limit(steps, bytes_per_step, unit)
+    return steps
 
 
 @dataclass
@@ -71,15 +88,18 @@ def resample(t: np.ndarray, values: np.ndarray, dt: float) -> np.ndarray:
     return np.interp(t[0] + np.arange(n) * dt, t, values)
 
 
-def read_log(path: str | Path, dt: float) -> DriveInputs:
-    """Read a drive log (CSV) and resample it to the control step ``dt`` [s].
+def read_log(path: str | Path, dt: float, limit=None) -> DriveInputs:
+    """Read a drive log (CSV) and resample it to the control step ``dt`` [s]; ``limit`` judges
+    the number of control steps before they are made (:func:`check_steps`).
 
     Raises :class:`~asc_sizing.schema.loader.InputError` on a missing file, a missing or
-    unit-less column, a bad number, or a time column that does not increase.
+    unit-less column, a bad number, a value beyond its channel's plausible range
+    (:data:`asc_sizing.io.columns.LIMITS`), or a time column that does not increase.
     """
     import re
 
     from asc_sizing.bench import MAX_PROBLEMS, channel_columns, number_problem, read_table
+    from asc_sizing.io.columns import ColumnKind
     from asc_sizing.schema.loader import InputError, Problem
 
     def norm(name: str) -> str:
@@ -108,8 +128,11 @@ def read_log(path: str | Path, dt: float) -> DriveInputs:
                 if len(problems) < MAX_PROBLEMS:
                     problems.append(table.problem(r, j, why))
                 continue
-            vals[r] = float(text) * factor
-        data[name] = vals
+            vals[r] = float(text)
+        if not problems:
+            where = lambda i, why, j=j: table.problem(i, j, why)  # noqa: E731
+            ColumnKind(name, table.header[j].text, factor, file_name=file).checked(vals, where=where)
+        data[name] = vals * factor
     if problems:
         raise InputError(problems)
     t = data["time"]
@@ -119,6 +142,7 @@ def read_log(path: str | Path, dt: float) -> DriveInputs:
     if bad.size:
         r = int(bad[0]) + 1
         raise InputError([table.problem(r, columns["time"][0], "time must increase from row to row")])
+    check_steps((t[-1] - t[0]) / dt + 1, limit, rounding=math.floor)
     out = {k: resample(t, v, dt) for k, v in data.items() if k != "time"}
     return DriveInputs(
         name=Path(path).name,

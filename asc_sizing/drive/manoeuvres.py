@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from asc_sizing.constants import DEG_PER_RAD
-from asc_sizing.drive.inputs import DriveInputs
+from asc_sizing.drive.inputs import DriveInputs, check_steps
 from asc_sizing.drive.vehicle import single_track_matrices, spec_understeer_gradient, steer_for_curvature
 from asc_sizing.model import expm
 
@@ -45,13 +45,14 @@ def _zoh(v, cfg, drive, dt):
     return E[:2, :2], E[:2, 2], C, D
 
 
-def iso4138(cfg, drive) -> DriveInputs:
+def iso4138(cfg, drive, limit=None) -> DriveInputs:
     """ISO 4138 constant-radius method as a quasi-static ramp: on a circle of radius ``R`` the
     speed rises so that ``a_y = v**2/R`` grows at ``ramp_rate`` to ``ramp_end``; the steering
-    angle is the single-track steady-state one."""
+    angle is the single-track steady-state one. ``limit(steps)`` judges the run's length before
+    anything is allocated (:func:`~asc_sizing.drive.inputs.check_steps`)."""
     m = drive.manoeuvres
     dt = drive.control_dt
-    n = int(round(m.ramp_end / m.ramp_rate / dt)) + 1
+    n = check_steps(m.ramp_end / m.ramp_rate / dt, limit) + 1
     a_y = np.arange(n) * dt * m.ramp_rate
     speed = np.sqrt(a_y * m.circle_radius)
     veh, K_us = _vehicle(cfg, drive)
@@ -59,15 +60,16 @@ def iso4138(cfg, drive) -> DriveInputs:
     return DriveInputs("iso4138", dt, a_y, speed, steer, meta={"radius": m.circle_radius, "ramp_rate": m.ramp_rate})
 
 
-def iso7401(cfg, drive) -> DriveInputs:
+def iso7401(cfg, drive, limit=None) -> DriveInputs:
     """ISO 7401 step steer: the steering wheel turns within ``step_rise_time`` to the angle whose
-    steady state is ``step_lateral_acceleration`` at ``step_speed``, from 0.5 s on."""
+    steady state is ``step_lateral_acceleration`` at ``step_speed``, from 0.5 s on (``limit`` as
+    in :func:`iso4138`)."""
     m = drive.manoeuvres
     dt = drive.control_dt
     v = m.step_speed
+    n = check_steps(m.step_duration / dt, limit)
     veh, K_us = _vehicle(cfg, drive)
     delta_ss = float(steer_for_curvature(v, m.step_lateral_acceleration / v**2, veh.wheelbase, K_us))
-    n = int(round(m.step_duration / dt))
     t = np.arange(n) * dt
     delta = delta_ss * np.clip((t - 0.5) / m.step_rise_time, 0.0, 1.0)
     Phi, Gam, C, D = _zoh(v, cfg, drive, dt)
@@ -100,8 +102,9 @@ def lane_change_path(X, offset):
     return np.where(X < x2, up, np.where(X < x3, offset, offset - down))
 
 
-def iso3888(cfg, drive, speed: float | None = None) -> DriveInputs:
-    """ISO 3888-1 double lane change at ``speed`` [m/s] (default the spec's, 60 km/h).
+def iso3888(cfg, drive, speed: float | None = None, limit=None) -> DriveInputs:
+    """ISO 3888-1 double lane change at ``speed`` [m/s] (default the spec's, 60 km/h; ``limit``
+    as in :func:`iso4138`).
 
     A single-point preview driver steers the single-track vehicle along the course centre
     line: the road-wheel angle is the steady-state angle of the curvature that reaches the
@@ -113,7 +116,7 @@ def iso3888(cfg, drive, speed: float | None = None) -> DriveInputs:
     v = float(m.lane_change_speed if speed is None else speed)
     veh, K_us = _vehicle(cfg, drive)
     length = LEAD_IN + sum(ISO3888_SECTIONS) + RUN_OUT
-    n = int(round(length / v / dt))
+    n = check_steps(length / v / dt, limit)
     Phi, Gam, C, D = _zoh(v, cfg, drive, dt)
     Lp = v * m.lane_change_preview
     steer_gain = veh.wheelbase + K_us * v * v

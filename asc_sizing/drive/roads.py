@@ -22,10 +22,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from asc_sizing.drive.inputs import DriveInputs
+from asc_sizing.drive.inputs import DriveInputs, check_steps
 from asc_sizing.drive.vehicle import spec_understeer_gradient, steer_for_curvature
 
 DS = 1.0  # distance grid [m]
+GRID_BYTES = 100.0  # memory of one point of the distance grid (curvature, speeds, class, time) [bytes]
 
 
 def gauss_markov(rng, n: int, sd: float, corr_length: float, ds: float = DS) -> np.ndarray:
@@ -55,9 +56,12 @@ def speed_profile(v_wish: np.ndarray, kappa: np.ndarray, a_lat: np.ndarray, a_ac
     return np.sqrt(v2f)
 
 
-def road_mix(cfg, drive) -> DriveInputs:
-    """Inputs of the road mix of ``drive.roads`` at the control step."""
+def road_mix(cfg, drive, limit=None) -> DriveInputs:
+    """Inputs of the road mix of ``drive.roads`` at the control step. ``limit(steps, bytes, unit)``
+    judges the distance grid and then the control steps before they are allocated
+    (:func:`~asc_sizing.drive.inputs.check_steps`)."""
     mix = drive.roads
+    check_steps(sum(c.share for c in mix.classes) * mix.distance / DS, limit, GRID_BYTES, "metres of road (1 m grid)")
     rng = np.random.default_rng(mix.seed)
     kap, vw, alat, cls = [], [], [], []
     for j, c in enumerate(mix.classes):
@@ -75,7 +79,7 @@ def road_mix(cfg, drive) -> DriveInputs:
     # time at each grid point (trapezoidal 1/v)
     t_grid = np.concatenate([[0.0], np.cumsum(2.0 * DS / (v[1:] + v[:-1]))])
     dt = drive.control_dt
-    n_steps = int(np.floor(t_grid[-1] / dt))
+    n_steps = check_steps(t_grid[-1] / dt, limit, rounding=np.floor)
     t = np.arange(n_steps) * dt
     s_t = np.interp(t, t_grid, s)
     v_t = np.interp(s_t, s, v)

@@ -33,6 +33,7 @@ from asc_sizing.schema.motor_design import MotorDesignSpec
 
 N_HARMONICS = 25  # odd field harmonics kept for tooth and yoke fluxes (nu <= 49)
 _POSITIONS = 33  # rotor positions over half a pole pitch searched for the largest tooth flux
+MAX_AIRGAP_DIAMETER = 1.0  # [m] the widest bore sized: an actuator motor beyond it is no design of this kind
 
 
 # ---------------------------------------------------------------- requirement (Eq. 16, Table 5)
@@ -515,10 +516,12 @@ def size_candidate(P: int, d: MotorDesignSpec, tau_m: float, D_max: float) -> Mo
         "electrical_frequency": winding.electrical_frequency(p, d.design_speed),
     }
 
-    if not D_torque < D_max:
-        # the bore alone is wider than the housing may be: no magnet design can make it fit
+    limit = min(D_max, MAX_AIRGAP_DIAMETER)
+    if not D_torque < limit:
+        # the bore alone is wider than the housing may be (or than any motor of this kind, where
+        # the packaging sets no limit): no magnet design can make it fit
         return _infeasible(
-            common, f"the torque needs an air-gap diameter of {D_torque:.4g} m, above the {D_max:.4g} m limit", D_torque
+            common, f"the torque needs an air-gap diameter of {D_torque:.4g} m, above the {limit:.4g} m limit", D_torque
         )
     D_g = D_torque
     for _ in range(60):

@@ -44,9 +44,17 @@ def passive_roll_angle(cfg: Config, mu: float) -> float:
     return mu * passive_roll_gradient(v.sprung_mass, v.roll_arm, v.front.roll_stiffness, v.rear.roll_stiffness, G0)
 
 
-def refusals(cfg: Config) -> list[tuple[str, str]]:
-    """``(field path, message)`` for every rule the spec breaks; empty when it is usable."""
-    out: list[tuple[str, str]] = []
+def refusals(cfg: Config) -> list[tuple[str | tuple, str]]:
+    """``(field path, message)`` for every rule the spec breaks; empty when it is usable. A
+    ``tolerances`` entry is named by the tuple ``("tolerances", key)`` (its key holds dots)."""
+    out: list[tuple[str | tuple, str]] = []
+    if cfg.tolerances:
+        from asc_sizing.schema.paths import PathError, resolve_tolerances
+
+        try:
+            resolve_tolerances(cfg)
+        except PathError as exc:  # at the entry's own line, not the document's first
+            out.append((("tolerances", exc.key), exc.message) if exc.key else ("tolerances", str(exc)))
     v, t, s = cfg.vehicle, cfg.targets, cfg.simulation
 
     # the target roll angle must lie below the passive one, or the actuators have nothing to do and

@@ -3,46 +3,19 @@ plain messages that name file, line, field path and what was expected."""
 
 from __future__ import annotations
 
-import os
 import re
-import stat
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from asc_sizing.io import inputs
+from asc_sizing.io.inputs import STDIN, STDIN_DISPLAY, display_name  # noqa: F401  (the loader's names)
+from asc_sizing.io.problems import InputError, Problem  # noqa: F401  (raised by every reader)
+
 MAX_NODES = 100_000  # expanded size limit: an alias bomb fails fast instead of eating memory
-MAX_BYTES = 5_000_000
+MAX_BYTES = inputs.TEXT_BYTES
 MAX_DEPTH = 50  # nesting levels; a spec needs five
-
-
-@dataclass(frozen=True)
-class Problem:
-    """One thing wrong with an input file."""
-
-    file: str
-    line: int | None  # 1-based
-    column: int | None  # 1-based
-    field: str  # dotted field path, "" for the whole document
-    message: str
-
-    def __str__(self) -> str:
-        where = self.file
-        if self.line is not None:
-            where += f":{self.line}"
-            if self.column is not None:
-                where += f":{self.column}"
-        field = f" {self.field}:" if self.field else ""
-        return f"{where}:{field} {self.message}"
-
-
-class InputError(Exception):
-    """Bad input: one or more problems, each with its location. The CLI exits 2 on it."""
-
-    def __init__(self, problems: list[Problem]):
-        super().__init__("\n".join(str(p) for p in problems))
-        self.problems = problems
 
 
 Positions = dict[tuple, tuple[int, int]]  # field path -> (line, column), 1-based
@@ -198,49 +171,11 @@ def parse_yaml(text: str, file: str) -> tuple[Any, Positions]:
     return data, pos
 
 
-STDIN = "-"  # the file name that reads standard input
-STDIN_DISPLAY = "<stdin>"
-
-
 def read_bytes(path: str | Path, what: str = "file", limit: int = MAX_BYTES) -> bytes:
-    """Read an input file of at most ``limit`` bytes; any failure becomes an :class:`InputError`.
-
-    ``-`` reads standard input. Anything else must be a regular file: a FIFO or a device would
-    block or never end, so it is refused before it is opened.
-    """
-    if str(path) == STDIN:
-        import sys
-
-        raw = sys.stdin.buffer.read(limit + 1)
-        if len(raw) > limit:
-            raise InputError([Problem(STDIN_DISPLAY, None, None, "", f"input is larger than {limit} bytes")])
-        return raw
-    p = Path(path)
-    try:
-        st = os.stat(p)
-        if stat.S_ISDIR(st.st_mode):
-            raise InputError([Problem(str(path), None, None, "", f"is a directory, expected a {what}")])
-        if not stat.S_ISREG(st.st_mode):
-            raise InputError(
-                [Problem(str(path), None, None, "", f"is not a regular file (a FIFO or device?), expected a {what}")]
-            )
-        with p.open("rb") as fh:
-            raw = fh.read(limit + 1)
-    except InputError:
-        raise
-    except FileNotFoundError:
-        raise InputError([Problem(str(path), None, None, "", "no such file")]) from None
-    except (OSError, ValueError) as exc:
-        why = getattr(exc, "strerror", None) or exc
-        raise InputError([Problem(str(path), None, None, "", f"cannot read: {why}")]) from None
-    if len(raw) > limit:
-        raise InputError([Problem(str(path), None, None, "", f"file is larger than {limit} bytes")])
-    return raw
-
-
-def display_name(path: str | Path) -> str:
-    """How an input is named in messages and reports (``<stdin>`` for ``-``)."""
-    return STDIN_DISPLAY if str(path) == STDIN else str(path)
+    """Read an input file of at most ``limit`` bytes through the input gate
+    (:func:`asc_sizing.io.inputs.read_bytes`): ``-`` reads standard input, anything else must be a
+    regular file; any failure becomes an :class:`InputError`."""
+    return inputs.read_bytes(path, what, limit)
 
 
 def decode_utf8(raw: bytes, file: str) -> str:
@@ -377,8 +312,18 @@ def _validate(text: str, raw: bytes, file: str):
     return cfg, file, raw
 
 
-def _located(findings: list[tuple[str, str]], pos: Positions, file: str) -> InputError:
-    problems = [Problem(file, *locate(pos, tuple(f.split("."))), f, msg) for f, msg in findings]
+def _located(findings: list[tuple[str | tuple, str]], pos: Positions, file: str) -> InputError:
+    """Problems at the lines of their fields: a field is a dotted path, or a tuple of keys where a
+    key holds dots itself (a ``tolerances`` entry)."""
+    problems = [
+        Problem(
+            file,
+            *locate(pos, f if isinstance(f, tuple) else tuple(f.split("."))),
+            ".".join(f) if isinstance(f, tuple) else f,
+            msg,
+        )
+        for f, msg in findings
+    ]
     problems.sort(key=lambda p: (p.line or 0, p.column or 0, p.field))
     return InputError(problems)
 

@@ -14,7 +14,7 @@ from asc_sizing.constants import G0
 from asc_sizing.schema.bench_profile import BenchProfileSpec
 from asc_sizing.schema.drive import DriveSpec
 from asc_sizing.schema.motor_design import MotorDesignSpec
-from asc_sizing.schema.paths import field_ref, resolve_tolerances
+from asc_sizing.schema.paths import field_ref
 from asc_sizing.schema.quantity import Q
 from asc_sizing.schema.simulation import SimulationSpec
 
@@ -390,12 +390,6 @@ class Config(_Model):
             if parts[0] == "actuators" and len(parts) > 1 and getattr(acts, parts[1], None) is None:
                 raise ValueError(f"{path}: actuators.{parts[1]} is not set in the spec")
         return tolerances
-
-    @model_validator(mode="after")
-    def _tolerances(self) -> "Config":
-        if self.tolerances:
-            resolve_tolerances(self)  # raises ValueError naming the path
-        return self
 
     @model_validator(mode="after")
     def _temperature(self) -> "Config":

@@ -22,7 +22,16 @@ from asc_sizing.units import to_si
 
 
 class PathError(ValueError):
-    """A path that names no numeric field, or a value it cannot take (the CLI exits 2)."""
+    """A path that names no numeric field, or a value it cannot take (the CLI exits 2).
+    ``key`` is the ``tolerances`` entry at fault, where there is one."""
+
+    key: str | None = None
+
+
+def _tolerance_error(path: str, message: str) -> PathError:
+    exc = PathError(f"tolerances.{path}: {message}")
+    exc.key, exc.message = path, message
+    return exc
 
 
 @dataclass(frozen=True)
@@ -253,28 +262,27 @@ def resolve_tolerances(cfg) -> tuple[Toleranced, ...]:
     out = []
     for path, tol in cfg.tolerances.items():
         if path.startswith("simulation."):
-            raise PathError(f"tolerances.{path}: simulation settings are not design parameters")
+            raise _tolerance_error(path, "simulation settings are not design parameters")
         try:
             ref = field_ref(cfg, path)
         except PathError as exc:
-            raise PathError(f"tolerances: {exc}") from None
+            raise _tolerance_error(path, str(exc)) from None
         if ref.integer:
-            raise PathError(f"tolerances.{path}: an integer field cannot carry a tolerance")
+            raise _tolerance_error(path, "an integer field cannot carry a tolerance")
         try:
             x0 = get_value(cfg, path)
         except PathError as exc:
-            raise PathError(f"tolerances.{exc}") from None
+            raise _tolerance_error(path, str(exc).removeprefix(f"{path}: ")) from None
         raw = tol.sd if tol.distribution == "normal" else tol.plus_minus
         scale = _spread(raw, ref, x0)
         if not scale > 0:
-            raise PathError(f"tolerances.{path}: the spread must be positive, got {raw!r}")
+            raise _tolerance_error(path, f"the spread must be positive, got {raw!r}")
         t = Toleranced(path, tol.distribution, x0, scale, ref.unit)
         for x in (t.lo, t.hi):
             if not ref.admits(x):
                 what = "nominal -/+ 3 sd" if tol.distribution == "normal" else "nominal -/+ plus_minus"
-                raise PathError(
-                    f"tolerances.{path}: {what} reaches {x:.6g} {ref.unit}, outside the field's limits "
-                    f"({ref.limits_text()})"
+                raise _tolerance_error(
+                    path, f"{what} reaches {x:.6g} {ref.unit}, outside the field's limits ({ref.limits_text()})"
                 )
         out.append(t)
     return tuple(out)

@@ -7,6 +7,13 @@ built from a spec that validated are stored, so bad input is always reported. En
 sheet's JSON form (floats written with ``repr``, which reads back bit for bit) in the user cache directory:
 ``$ASC_CACHE_DIR``, else ``$XDG_CACHE_HOME/asc-sizing``, else ``~/.cache/asc-sizing``. A cache
 that cannot be read or written is ignored. ``asc size --no-cache`` bypasses it.
+
+An entry is never trusted: it carries its key, the sha256 of the spec's bytes and the sha256 of
+its own content, and a read entry must match all three, read back into a sheet, and hold checks
+whose verdict agrees with their own numbers (:func:`consistent`). Anything else (an edited
+requirement, a flipped ``passed``, a truncated or malformed file, JSON nested too deeply, an
+entry of another spec under this key) is a miss: the sheet is computed again and the entry
+rewritten. A shared or restored CI cache therefore cannot change a verdict.
 """
 
 from __future__ import annotations
@@ -22,7 +29,8 @@ from asc_sizing.sheet.serial import sheet_data, sheet_exact
 from asc_sizing.sheet.serial import sheet_from_data as serial_sheet_from_data
 from asc_sizing.sheet.types import Sheet
 
-FORMAT = 2  # layout of a cache entry
+FORMAT = 3  # layout of a cache entry
+MAX_ENTRY_BYTES = 20_000_000  # a larger file is no entry of this cache
 
 
 def cache_dir() -> Path:
@@ -81,32 +89,70 @@ def sheet_from_data(d: dict, config_path: str, strict: bool) -> Sheet:
 
 
 # ---------------------------------------------------------------- reading and writing entries
-def load(key: str, config_path: str, strict: bool) -> Sheet | None:
-    """The cached sheet of ``key``, or None (missing, unreadable or of another layout)."""
+def _digest(data: dict) -> str:
+    """sha256 of the canonical JSON of an entry's sheet data."""
+    text = json.dumps(data, sort_keys=True, separators=(",", ":"), allow_nan=True)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def _holds(c) -> bool | None:
+    """What a check's own numbers say of it: ``value op limit`` for ``>=`` and ``<=`` (None where
+    the numbers do not decide it alone)."""
+    if c.passed is None or c.value is None or c.limit is None or c.op not in (">=", "<="):
+        return None
+    return c.value >= c.limit if c.op == ">=" else c.value <= c.limit
+
+
+def consistent(sheet: Sheet) -> bool:
+    """Whether every check of ``sheet`` that its own numbers decide has the verdict they give."""
+    return all(_holds(c) in (None, c.passed) for a in sheet.actuators for c in a.checks)
+
+
+def load(key: str, raw: bytes, config_path: str, strict: bool) -> Sheet | None:
+    """The cached sheet of ``key`` for the spec bytes ``raw``, or None: missing, unreadable,
+    malformed, of another layout, key or spec, edited (its digest), or inconsistent."""
+    from asc_sizing.io.inputs import read_bytes
+
     try:
-        with open(cache_dir() / f"{key}.json", encoding="utf-8") as fh:
-            return sheet_from_data(json.load(fh), config_path, strict)
-    except (OSError, ValueError, KeyError, TypeError):
+        entry = json.loads(read_bytes(cache_dir() / f"{key}.json", "cache entry", MAX_ENTRY_BYTES))
+        if not (
+            isinstance(entry, dict)
+            and entry.get("format") == FORMAT
+            and entry.get("key") == key
+            and entry.get("spec_sha256") == hashlib.sha256(raw).hexdigest()
+            and isinstance(entry.get("sheet"), dict)
+            and entry.get("digest") == _digest(entry["sheet"])
+            and entry["sheet"]["config"]["sha256"] == entry["spec_sha256"]
+        ):
+            return None
+        sheet = sheet_from_data(entry["sheet"], config_path, strict)
+        return sheet if consistent(sheet) else None
+    except Exception:  # noqa: BLE001 - whatever an entry holds, it is a miss, never an error
         return None
 
 
-def store(key: str, sheet: Sheet) -> None:
+def store(key: str, raw: bytes, sheet: Sheet) -> None:
     """Write the entry of ``key`` atomically; failures are ignored (the cache is an optimisation)."""
+    from asc_sizing.io.outputs import replace
+
     try:
-        text = json.dumps(sheet_to_data(sheet), allow_nan=True)
+        data = json.loads(json.dumps(sheet_to_data(sheet), allow_nan=True))  # the form a reader sees
+        entry = {
+            "format": FORMAT,
+            "key": key,
+            "spec_sha256": hashlib.sha256(raw).hexdigest(),
+            "digest": _digest(data),
+            "sheet": data,
+        }
+        text = json.dumps(entry, allow_nan=True)
     except (TypeError, ValueError):
         return  # a value JSON cannot hold: not cached
     directory = cache_dir()
-    tmp = directory / f".{key}.{os.getpid()}.tmp"
     try:
         directory.mkdir(parents=True, exist_ok=True)
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, directory / f"{key}.json")
+        replace(directory / f"{key}.json", text.encode("utf-8"))
     except OSError:
-        try:
-            tmp.unlink()
-        except OSError:
-            pass
+        pass
 
 
 def cached_build(
@@ -120,7 +166,7 @@ def cached_build(
     key = None
     if use_cache:
         key = cache_key(raw, annotate)
-        hit = load(key, config_path, strict)
+        hit = load(key, raw, config_path, strict)
         if hit is not None:
             return hit
     return _build_and_store(cfg, config_path, raw, strict, key, annotate)
@@ -134,7 +180,7 @@ def _build_and_store(cfg, config_path: str, raw: bytes, strict: bool, key: str |
     if annotate is not None:
         sheet = annotate(cfg, sheet)
     if key is not None:
-        store(key, sheet)
+        store(key, raw, sheet)
     return sheet
 
 
@@ -155,7 +201,7 @@ def size_sheet(config: str | Path | None, strict: bool = False, use_cache: bool 
     else:
         raw, display = read_bytes(config), display_name(config)
     key = cache_key(raw, annotate)
-    hit = load(key, display, strict)
+    hit = load(key, raw, display, strict)
     if hit is not None:
         return hit
     # the bytes already read are validated (standard input cannot be read twice)

@@ -19,15 +19,51 @@ from asc_sizing.usage.trip import TripAccumulator, TripError, TripSummary
 
 def summarise_trip(src: TripSource, params: UsageParams, mapping: dict[str, str] | None = None) -> TripSummary:
     """Stream one trip through a :class:`TripAccumulator`. A trip that cannot be used comes back
-    with ``vector=None`` and the reason as its note; a file with missing channels or wrong units
-    raises :class:`InputError`."""
+    with ``vector=None`` and the reason, naming its file, as its note; a file with missing
+    channels, wrong units or column types, or implausible values raises :class:`InputError`."""
     acc = TripAccumulator(src.key, params)
+    tally: list = []
     try:
-        for columns, factors in iter_blocks(src, mapping):
+        for columns, factors in iter_blocks(src, mapping, tally):
             acc.feed(columns, factors)
-        return acc.finish()
+        summary = acc.finish()
     except TripError as exc:
-        return TripSummary(src.key, None, notes=(f"trip {src.key} skipped: {exc}",))
+        return TripSummary(src.key, None, notes=(f"trip {src.key} ({_files(src)}) skipped: {exc}",))
+    missing = tuple(f"trip {src.key}: {n}" for n in (k.missing_note() for k in tally) if n)
+    if missing:
+        summary.notes = missing + summary.notes
+    return summary
+
+
+def _files(src: TripSource) -> str:
+    return src.files[0] + (f" and {len(src.files) - 1} more file(s)" if len(src.files) > 1 else "")
+
+
+SCHEDULER_SCHEMES = ("tcp", "tls", "ws", "wss", "ucx", "inproc")
+CONNECT_TIMEOUT = "5s"  # the longest wait for a Dask scheduler that does not answer
+
+
+def check_scheduler(address: str) -> None:
+    """Refuse a ``--scheduler`` that is no Dask address (``tcp://HOST:PORT``) before anything
+    runs: an empty one, an unknown scheme (``http://``), a port that is no number."""
+    import re
+
+    def refuse(why: str):
+        raise InputError([Problem("command line", None, None, "--scheduler", why)])
+
+    text = address.strip()
+    if not text:
+        refuse("needs the address of a Dask scheduler, e.g. tcp://10.0.0.5:8786")
+    m = re.fullmatch(r"(?:([a-z]+)://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9._-]+)(?::([0-9]+))?", text)
+    if not m:
+        refuse(f"{address!r} is not a Dask address; expected tcp://HOST:PORT")
+    scheme, _, port = m.groups()
+    if scheme is not None and scheme not in SCHEDULER_SCHEMES:
+        refuse(f"{address!r}: the scheme {scheme}:// is not a Dask protocol ({', '.join(SCHEDULER_SCHEMES)})")
+    if port is not None and not 0 < int(port) < 65536:
+        refuse(f"{address!r}: the port must lie in 1..65535")
+    if scheme != "inproc" and port is None:
+        refuse(f"{address!r} needs its port, e.g. tcp://HOST:8786")
 
 
 def summarise_partition(
@@ -106,11 +142,19 @@ def run_dask(
         where = "--scheduler" if scheduler else "--workers"
         raise InputError([Problem(where, None, None, "", "needs Dask: pip install 'asc-sizing[fleet]'")]) from None
     cluster = None
-    if scheduler:
+    if scheduler is not None:
+        check_scheduler(scheduler)
         try:
-            client = Client(scheduler, timeout="10s")
-        except (OSError, TimeoutError) as exc:
-            raise InputError([Problem(scheduler, None, None, "", f"cannot reach the Dask scheduler: {exc}")]) from None
+            client = Client(scheduler, timeout=CONNECT_TIMEOUT)
+        except Exception as exc:  # noqa: BLE001 - distributed raises OSError, TimeoutError, ValueError, CommClosedError...
+            why = str(exc).splitlines()[0][:200] if str(exc) else type(exc).__name__
+            raise InputError(
+                [
+                    Problem(
+                        "command line", None, None, "--scheduler", f"cannot reach the Dask scheduler {scheduler}: {why}"
+                    )
+                ]
+            ) from None
     else:
         # the workers' statistical profiler samples every thread's stack; it costs CPU and the GIL
         dask.config.set({"distributed.worker.profile.enabled": False})
@@ -166,7 +210,7 @@ def run(
             bar.advance(task, k)
 
     try:
-        if workers or scheduler:
+        if workers or scheduler is not None:
             return run_dask(sources, params, mapping, workers=workers, scheduler=scheduler, progress=tick)
         n = default_threads() if threads is None else threads
         return run_local(sources, params, mapping, progress=tick, threads=n)

@@ -14,13 +14,15 @@ columns are ignored. ``mapping`` renames columns (``{"steering_angle": "SWA [deg
 
 from __future__ import annotations
 
-import os
 import re
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from asc_sizing.io.columns import column_kinds
+from asc_sizing.io.inputs import RECORD_BYTES, STREAMED_BYTES, files_in, open_binary, regular_file
 from asc_sizing.schema.loader import InputError, Problem
 from asc_sizing.units import UnitError, describe, parse_unit
 from asc_sizing.usage.trip import CHANNELS
@@ -154,10 +156,8 @@ def discover(paths: list[str | Path]) -> list[TripSource]:
         if not p.exists():
             raise InputError([Problem(str(given), None, None, "", "no such file or directory")])
         if p.is_dir():
-            files = []
-            for root, dirs, names in os.walk(p):
-                dirs[:] = sorted(d for d in dirs if not _skipped(d))
-                files += [Path(root) / n for n in sorted(names) if not _skipped(n) and n.endswith(".parquet")]
+            # every .parquet file below, in path order; a FIFO or device among them is refused
+            files = files_in(p, lambda name: name.endswith(".parquet"), recursive=True, skip=_skipped)
             if not files:
                 raise InputError([Problem(str(given), None, None, "", "no .parquet files in this directory")])
             for f in files:
@@ -176,6 +176,7 @@ def discover(paths: list[str | Path]) -> list[TripSource]:
                 raise InputError(
                     [Problem(str(given), None, None, "", "expected a .parquet or .csv drive log, or a directory")]
                 )
+            regular_file(p, "drive log", STREAMED_BYTES if kind == "parquet" else RECORD_BYTES)
             key = p.name
             if key in trips:
                 key = str(p)
@@ -185,41 +186,69 @@ def discover(paths: list[str | Path]) -> list[TripSource]:
 
 
 # ---------------------------------------------------------------- reading
+@contextmanager
 def _parquet_file(path: str):
+    """The ``pyarrow.parquet.ParquetFile`` of ``path``, opened through the input gate (a FIFO
+    put in its place is refused, not waited on)."""
     import pyarrow.parquet as pq
 
-    try:
-        return pq.ParquetFile(path)
-    except Exception as exc:  # pyarrow raises several kinds for a broken file
-        raise InputError([Problem(path, None, None, "", f"not a readable Parquet file: {exc}")]) from None
+    with open_binary(path, "Parquet file", STREAMED_BYTES) as fh:
+        try:
+            pf = pq.ParquetFile(fh)
+        except Exception as exc:  # pyarrow raises several kinds for a broken file
+            raise InputError([Problem(path, None, None, "", f"not a readable Parquet file: {exc}"[:300])]) from None
+        yield pf
+
+
+def _parquet_columns(schema, file: str, mapping) -> tuple[list[Column], list]:
+    """The four channel columns of a Parquet schema and how each is read. A column whose name
+    carries no ``[unit]`` may carry it in its field metadata (``unit``), as for bench records."""
+    shown, real = [], {}
+    for f in schema:
+        unit = (f.metadata or {}).get(b"unit")
+        name = f.name if unit is None or "[" in f.name else f"{f.name} [{unit.decode('utf-8', 'replace')}]"
+        shown.append(name)
+        real[name] = f.name
+    cols = [Column(real[c.name], c.factor) for c in resolve_columns(shown, file, mapping)]
+    return cols, column_kinds(schema, cols, file)
 
 
 def check_source(src: TripSource, mapping: dict[str, str] | None = None) -> None:
-    """Check the channels of a trip's first file (a quick look before the full run)."""
+    """Check the channels of a trip's first file, their units and column types (a quick look
+    before the full run)."""
     if src.kind == "parquet":
-        resolve_columns(_parquet_file(src.files[0]).schema_arrow.names, src.files[0], mapping)
+        with _parquet_file(src.files[0]) as pf:
+            _parquet_columns(pf.schema_arrow, src.files[0], mapping)
 
 
-def iter_blocks(src: TripSource, mapping: dict[str, str] | None = None):
+def iter_blocks(src: TripSource, mapping: dict[str, str] | None = None, tally: list | None = None):
     """Yield the trip's samples as ``(columns, factors)``: the four channels (as
-    :data:`CHANNELS`) in the file's units and the factors to SI."""
+    :data:`CHANNELS`) in the file's units and the factors to SI. Each column is checked on the
+    way (:mod:`asc_sizing.io.columns`: its type, timestamps in seconds, plausible values); the
+    :class:`~asc_sizing.io.columns.ColumnKind` of every column read is appended to ``tally``
+    (their counts of missing samples)."""
     if src.kind == "csv":
-        yield from _csv_blocks(src.files[0], mapping)
+        yield from _csv_blocks(src.files[0], mapping, tally)
         return
     for path in src.files:
-        pf = _parquet_file(path)
-        cols = resolve_columns(pf.schema_arrow.names, path, mapping)
-        names = [c.name for c in cols]
-        factors = tuple(c.factor for c in cols)
-        try:
-            for batch in pf.iter_batches(batch_size=BATCH_ROWS, columns=names, use_threads=False):
-                yield [batch.column(i).to_numpy(zero_copy_only=False) for i in range(4)], factors
-        except (ValueError, TypeError, OSError) as exc:
-            raise InputError([Problem(path, None, None, "", f"cannot read the drive log: {exc}")]) from None
+        with _parquet_file(path) as pf:
+            cols, kinds = _parquet_columns(pf.schema_arrow, path, mapping)
+            if tally is not None:
+                tally.extend(kinds)
+            names = [c.name for c in cols]
+            factors = tuple(k.factor for k in kinds)
+            row = 0
+            try:
+                for batch in pf.iter_batches(batch_size=BATCH_ROWS, columns=names, use_threads=False):
+                    yield [k.values(batch.column(i), row) for i, k in enumerate(kinds)], factors
+                    row += batch.num_rows
+            except (ValueError, TypeError, OSError) as exc:
+                raise InputError([Problem(path, None, None, "", f"cannot read the drive log: {exc}"[:300])]) from None
 
 
-def _csv_blocks(path: str, mapping):
+def _csv_blocks(path: str, mapping, tally=None):
     from asc_sizing.bench import number_problem, read_table
+    from asc_sizing.io.columns import plain_kinds
 
     table = read_table(path, frozenset())
     names = [c.text for c in table.header]
@@ -246,4 +275,9 @@ def _csv_blocks(path: str, mapping):
             except ValueError:
                 why = number_problem(text) or f"not a number: {text!r}"
                 raise InputError([table.problem(r, j, why)]) from None
+    kinds = plain_kinds(cols, path)
+    for i, (k, j) in enumerate(zip(kinds, index)):
+        k.checked(block[i], where=lambda r, why, j=j: table.problem(r, j, why))
+    if tally is not None:
+        tally.extend(kinds)
     yield block, tuple(c.factor for c in cols)

@@ -141,6 +141,7 @@ class UsageResult:
     notes: tuple[str, ...]
     tool: str
     date: str
+    warnings: tuple[str, ...] = ()  # what a reader must know about the numbers (also among the notes)
 
 
 def _pair(a) -> tuple[float, float]:
@@ -173,6 +174,69 @@ def _distribution(total, boot, hist: slice, mom, width, scale, unit, qs, vmax) -
     )
 
 
+def bootstrap_estimate(trips: int, params: UsageParams):
+    """The work of the bootstrap of :func:`merge` over ``trips`` trips: resample-trips and the
+    memory of the resample matrix, its products with the trip summaries and their quantiles."""
+    from asc_sizing.io.work import Estimate
+
+    B, L = params.bootstrap, Layout.of(params)
+    memory = 8.0 * B * (2 * trips + 3 * L.size)  # counts, boot, and the quantiles' cumulative sums
+    return Estimate(f"the bootstrap of {B:,} resamples over {trips:,} trips", B * trips, "resample-trips", memory)
+
+
+def _no_trip(summaries, dataset) -> InputError:
+    """Why no trip could be used: each skipped trip's reason (up to ten)."""
+    reasons = [n for s in summaries for n in s.notes if "skipped:" in n]
+    where = ", ".join(dataset) or "logs"
+    if not reasons:
+        return InputError([Problem(where, None, None, "", "no usable trip in the logs")])
+    shown = [Problem(where, None, None, "", f"no usable trip: {r}") for r in sorted(reasons)[:10]]
+    if len(reasons) > 10:
+        shown.append(Problem(where, None, None, "", f"... and {len(reasons) - 10} more trips skipped"))
+    return InputError(shown)
+
+
+def lower_bound(dist: Distribution, bins, scale: float, q: float) -> bool:
+    """Whether quantile ``q`` of ``dist`` lies in the last bin of its histogram ``bins`` (which
+    also holds every value beyond the range), so that it is only a lower bound."""
+    end = bins.width * (bins.count - 1) / scale
+    return dist.quantiles[quantile_key(q)] >= end and dist.overflow_share > 0
+
+
+def target_refusals(r: UsageResult) -> list[str]:
+    """Why a target of ``r`` cannot be written into a targets fragment (empty: it can): a quantile
+    that is only a lower bound, or not a finite number."""
+    p = r.params
+    out = []
+    for name, value, dist, bins, scale, q in (
+        ("normal_use_lateral_acceleration", r.normal_use_lateral_acceleration, r.lateral_acceleration,
+         p.lateral_bins, 1.0, p.normal_use_quantile),
+        ("design_steering_rate", r.design_steering_rate, r.steering_rate, p.steering_bins, RAD_PER_DEG,
+         p.design_quantile),
+    ):  # fmt: skip
+        if not np.isfinite(value):
+            out.append(f"{name} is not a finite number")
+        elif lower_bound(dist, bins, scale, q):
+            end = bins.width * (bins.count - 1) / scale
+            out.append(
+                f"{name}: p{q:g} lies beyond {end:g} {dist.unit}, the histogram's range, so it is only a lower bound"
+            )
+    return out
+
+
+def _range_warnings(dist: Distribution, bins, scale: float, qs, name: str) -> list[str]:
+    """A quantile in the last histogram bin is only a lower bound: say so for each."""
+    end = bins.width * (bins.count - 1) / scale
+    out = []
+    for q in qs:
+        if lower_bound(dist, bins, scale, q):
+            out.append(
+                f"p{q:g} of |{name}| lies in the histogram's last bin (from {end:g} {dist.unit}; "
+                f"{dist.overflow_share:.3%} of the distance is there): it is only a lower bound"
+            )
+    return out
+
+
 def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: str = "", date: str = "") -> UsageResult:
     """Merge trip summaries (in any order) into the fleet statistics.
 
@@ -183,7 +247,7 @@ def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: s
     kept = sorted((s for s in summaries if s.vector is not None), key=lambda s: s.key)
     notes = tuple(sorted(n for s in summaries for n in s.notes))
     if not kept:
-        raise InputError([Problem(", ".join(dataset) or "logs", None, None, "", "no usable trip in the logs")])
+        raise _no_trip(summaries, dataset)
     keys = [s.key for s in kept]
     if len(set(keys)) != len(keys):
         raise InputError([Problem(", ".join(dataset), None, None, "", "a trip appears twice in the inputs")])
@@ -198,6 +262,17 @@ def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: s
         raise InputError(
             [Problem(", ".join(dataset), None, None, "", "no samples at or above the minimum speed in the logs")]
         )
+    if total[L["r_w"]] <= 0:
+        longest = float(M[:, L["duration"]].max())
+        n, missing, gaps = (int(total[L[k]]) for k in ("samples", "finite", "gaps"))
+        missing = n - missing
+        why = (
+            f"every Savitzky-Golay window of {params.sg_window:g} s holds a missing sample or a gap "
+            f"({missing:,} of {n:,} samples have a missing channel, {gaps:,} gaps)"
+            if longest > params.sg_window
+            else f"the --window of {params.sg_window:g} s is longer than every trip (the longest has {longest:.3g} s)"
+        )
+        raise InputError([Problem(", ".join(dataset), None, None, "", f"no steering-rate sample: {why}")])
 
     qs = tuple(sorted(set(QUANTILES) | {params.normal_use_quantile, params.design_quantile}))
     lat = _distribution(
@@ -261,6 +336,9 @@ def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: s
         at_design_se=se_at,
         points=pts,
     )
+    warnings = _range_warnings(lat, params.lateral_bins, 1.0, qs, "a_y") + _range_warnings(
+        steer, params.steering_bins, RAD_PER_DEG, qs, "steering rate"
+    )
     return UsageResult(
         dataset=tuple(dataset),
         trips=n,
@@ -280,7 +358,8 @@ def merge(summaries: list[TripSummary], params: UsageParams, dataset=(), tool: s
         design_steering_rate=design,
         design_ci95=steer.ci95[dk],
         params=params,
-        notes=notes,
+        notes=notes + tuple(warnings),
         tool=tool,
         date=date,
+        warnings=tuple(warnings),
     )

@@ -275,19 +275,17 @@ def logged(plan: TripPlan, fleet: FleetPlan, truth: dict[str, np.ndarray] | None
     return cols, keep
 
 
-def write_fleet(out: str | Path, fleet: FleetPlan, progress=None) -> Path:
-    """Write the fleet as ``OUT/vehicle=V/trip=T/part-0.parquet`` plus ``OUT/_synth.json`` (the
-    generating parameters). Returns the output directory."""
+def fleet_files(fleet: FleetPlan, progress=None):
+    """The files of the fleet, one trip at a time, as ``(name, bytes)``: ``vehicle=V/trip=T/part-0.parquet``
+    for each trip and ``_synth.json`` (the generating parameters)."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     for plan in fleet.trips:
         cols, _ = logged(plan, fleet)
-        d = out / f"vehicle={plan.vehicle}" / f"trip={plan.trip}"
-        d.mkdir(parents=True, exist_ok=True)
-        pq.write_table(pa.table(cols), d / "part-0.parquet")
+        buf = pa.BufferOutputStream()
+        pq.write_table(pa.table(cols), buf)
+        yield f"vehicle={plan.vehicle}/trip={plan.trip}/part-0.parquet", buf.getvalue().to_pybytes()
         if progress:
             progress(1)
     meta = {
@@ -299,13 +297,25 @@ def write_fleet(out: str | Path, fleet: FleetPlan, progress=None) -> Path:
         "road_classes": {k: asdict(v) for k, v in fleet.classes.items()},
         "trips": [asdict(p) for p in fleet.trips],
     }
-    (out / "_synth.json").write_text(json.dumps(meta, indent=1) + "\n", encoding="utf-8")
-    return out
+    yield "_synth.json", json.dumps(meta, indent=1) + "\n"
+
+
+def write_fleet(out: str | Path, fleet: FleetPlan, progress=None) -> Path:
+    """Write the fleet (:func:`fleet_files`) into the directory ``out`` through the output gate.
+    Returns the output directory."""
+    from asc_sizing.io.outputs import OutputDir
+
+    target = OutputDir(out, "-o")
+    for name, data in fleet_files(fleet, progress):
+        target.write(name, data)
+    return Path(out)
 
 
 def load_plan(directory: str | Path) -> FleetPlan:
     """The :class:`FleetPlan` recorded in ``DIR/_synth.json``."""
-    meta = json.loads((Path(directory) / "_synth.json").read_text(encoding="utf-8"))
+    from asc_sizing.io.inputs import read_bytes
+
+    meta = json.loads(read_bytes(Path(directory) / "_synth.json", "generator record"))
     veh = {k: v for k, v in meta["vehicle"].items() if k != "understeer_gradient"}
     classes = {k: RoadClass(**{**v, "wavelengths": tuple(v["wavelengths"])}) for k, v in meta["road_classes"].items()}
     trips = [TripPlan(**{**p, "seed": tuple(p["seed"])}) for p in meta["trips"]]

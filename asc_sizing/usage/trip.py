@@ -77,6 +77,11 @@ class TripError(Exception):
     """The trip cannot be used (the run goes on without it; the reason becomes a note)."""
 
 
+MAX_WINDOW_SAMPLES = 100_001
+"""Most samples in one Savitzky-Golay window (10 s at 10 kHz). A window of more says that the
+trip's time step is implausibly small, most often a time column in the wrong unit."""
+
+
 @dataclass
 class TripSummary:
     """Summary of one trip: the merged vector, the steering events and notes."""
@@ -153,7 +158,8 @@ class TripAccumulator:
     def finish(self) -> TripSummary:
         if self.h is None:
             if self.n_buf < 8:
-                raise TripError(f"only {self.n_buf} samples")
+                got = "no samples" if self.n_buf == 0 else f"only {self.n_buf} sample{'s' * (self.n_buf > 1)}"
+                raise TripError(f"{got}; a trip needs at least 8")
             self._start()
         h = self.h
         while self.buf.shape[1] < self.n_buf + h:
@@ -175,9 +181,17 @@ class TripAccumulator:
         dt = np.diff(self.buf[0, : min(self.n_buf, 4096)])
         dt = dt[np.isfinite(dt) & (dt > 0)]
         if dt.size == 0:
-            raise TripError("no increasing time stamps at the start of the trip")
+            raise TripError(f"time does not increase anywhere in the first {min(self.n_buf, 4096):,} samples")
         self.dt = float(np.median(dt))
-        n = window_samples(self.p.sg_window, self.dt)
+        n = window_samples(self.p.sg_window, self.dt) if self.p.sg_window / self.dt < 2 * MAX_WINDOW_SAMPLES else 0
+        if not 0 < n <= MAX_WINDOW_SAMPLES:
+            from asc_sizing.io.work import WorkError
+
+            raise WorkError(
+                f"trip {self.key}: the --window of {self.p.sg_window:g} s spans {self.p.sg_window / self.dt:,.0f} "
+                f"samples at the trip's time step of {self.dt:.3g} s, more than the cap of {MAX_WINDOW_SAMPLES:,}: "
+                "is the unit of the time column right?"
+            )
         self.h = n // 2
         self.coef = derivative_coefficients(n, self.p.sg_order)
         while self.buf.shape[1] < self.n_buf + self.h:
@@ -211,7 +225,9 @@ class TripAccumulator:
             broken = (steps > gap) | ~both
         if bad_order is not None and bad_order.any():
             j = int(np.argmax(bad_order))
-            raise TripError(f"time does not increase at t = {t[j]:.6g} s")
+            k = int(self.vec[L["samples"]]) + j + 1 - h  # 0-based index in the trip of the sample that goes back
+            what = "repeats" if t[j + 1] == t[j] else "goes back"
+            raise TripError(f"time {what} at sample {k + 1:,} of the trip (t = {t[j + 1]:.6g} s after {t[j]:.6g} s)")
         m = n - 1 if final else n  # pairs starting in this block (not the one into the end padding)
         if broken is not None and broken.any():
             starts = broken[h - 1 : h - 1 + m] & fin[h - 1 : h - 1 + m]

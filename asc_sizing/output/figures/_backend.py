@@ -7,8 +7,6 @@ path of a command that draws nothing.
 from __future__ import annotations
 
 import hashlib
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -153,21 +151,11 @@ def save_figure(fig, path: Path, close: bool = True) -> None:
 
 
 def write_bytes(path: Path, data: bytes) -> None:
-    directory = path.parent if str(path.parent) else Path(".")
-    try:
-        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{path.name}.", suffix=".tmp")
-    except OSError as exc:
-        raise PlotError(f"cannot write {path}: {exc.strerror or exc}") from None
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except OSError as exc:
-        Path(tmp).unlink(missing_ok=True)
-        raise PlotError(f"cannot write {path}: {exc.strerror or exc}") from None
+    """Write figure bytes to ``path`` through the output gate (:func:`asc_sizing.io.outputs.write`:
+    atomic, mode kept, links written through, never over an input of the run)."""
+    from asc_sizing.io.outputs import write
+
+    write(path, data, "--plot")
 
 
 def save_items(items, path: Path) -> None:

@@ -216,12 +216,15 @@ def _figure_of(meas, rep) -> tuple[str, float | None, str]:
 
 
 def bench_figures(check_report, bench, cfg, stamp: Stamp) -> list[FigureItem]:
-    """One overlay figure per recorded trace."""
+    """One overlay figure per recorded trace, named ``bench-<slug>`` with one slug per record
+    (:func:`asc_sizing.output.escape.unique_slugs`: ``a/run.csv`` and ``b/run.csv`` give
+    ``bench-a-run`` and ``bench-b-run``), so that no record's figure replaces another's."""
+    from asc_sizing.output.escape import unique_slugs
     from asc_sizing.output.figures.bench import BENCH_SIZE, fig_bench_trace
 
     items = []
-    for o in trace_overlays(check_report, bench, cfg):
-        stem = Path(o.file).stem
+    names = unique_slugs([tr.file for tr in bench.traces])
+    for o, stem in zip(trace_overlays(check_report, bench, cfg), names, strict=True):
         what = {
             "voltage_step": "the transient model's step with the spec's and the identified parameters; the "
             "maximum-rate window and its slope marked",
@@ -264,6 +267,29 @@ def _encode_group(fn, args, fmt: str) -> list[EncodedFigure]:
     return out
 
 
+def _quiet_worker() -> None:
+    """A figure worker dies with the command that forked it and says nothing itself: on Linux it
+    gets SIGKILL when its parent goes (``prctl(PR_SET_PDEATHSIG)``), and its own stderr goes to
+    the null device, so that a killed ``asc report`` leaves no BrokenPipe tracebacks behind.
+    A figure that fails still reaches the parent as the exception of its task."""
+    import os
+    import signal
+    import sys
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # 1: PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+    try:
+        sys.stderr = open(os.devnull, "w")  # noqa: SIM115 - the worker's whole life
+    except OSError:
+        pass
+
+
 def encode_figures(groups, fmt: str, jobs: int | None = None) -> list[EncodedFigure]:
     """Compute, draw and encode every group's figures as ``fmt``, in paper order.
 
@@ -280,7 +306,7 @@ def encode_figures(groups, fmt: str, jobs: int | None = None) -> list[EncodedFig
         from asc_sizing.output.figures._backend import pyplot
 
         pyplot()  # import matplotlib once, before forking
-        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+        with multiprocessing.get_context("fork").Pool(jobs, initializer=_quiet_worker) as pool:
             parts = pool.starmap(_encode_group, [(fn, args, fmt) for fn, args in groups], chunksize=1)
     else:
         parts = [_encode_group(fn, args, fmt) for fn, args in groups]

@@ -1,11 +1,12 @@
 """The design report as one self-contained HTML page: inline CSS and SVG, no script, no
-external resource, A4 print styles. Every interpolated string goes through :func:`_e`."""
+external resource, A4 print styles. Every interpolated string goes through :func:`_e` (the HTML
+escaper, :func:`asc_sizing.output.escape.html`), every id through :func:`_id` (the slug)."""
 
 from __future__ import annotations
 
 import re
-from html import escape
 
+from asc_sizing.output.escape import html, slug
 from asc_sizing.output.numbers import fmt
 from asc_sizing.output.wording.sheet import check_state
 from asc_sizing.report.inputs import ReportInputs
@@ -44,7 +45,12 @@ tr.default td { color: var(--mute); }
 
 
 def _e(x) -> str:
-    return escape(str(x), quote=True)
+    return html(x)
+
+
+def _id(*parts) -> str:
+    """An element id from its parts, ``[a-z0-9-]`` only (the one slug function)."""
+    return "-".join(slug(p) for p in parts)
 
 
 def _n(x, digits: int = 4) -> str:
@@ -58,7 +64,7 @@ def _status(word: str | None) -> str:
 
 
 def _field_anchor(field: str) -> str:
-    return "in-" + re.sub(r"[^A-Za-z0-9_.-]", "_", field)
+    return _id("in", field)
 
 
 class _Lines:
@@ -122,7 +128,7 @@ def sheet_section(r: ReportInputs, lines: _Lines) -> str:
             ins = ", ".join(lines.link(f) for f in q.basis.get("inputs", []))
             at = _basis_html(q.basis)
             out.append(
-                f"<tr id='req-{a.axle}-{q.id}'><td>{_e(q.label)}</td><td>{_e(q.kind)}</td>"
+                f"<tr id='{_id('req', a.axle, q.id)}'><td>{_e(q.label)}</td><td>{_e(q.kind)}</td>"
                 f"<td class='num'>{_n(q.computed)}</td><td class='num'>{eff}</td><td>{_e(_unit(q.unit))}</td>"
                 f"<td>{_e(q.condition_text)}</td>"
                 f"<td>{_e(q.source)}{at}<div class='small'>inputs: {ins}</div>{ov}</td></tr>"
@@ -205,7 +211,7 @@ def checks_section(r: ReportInputs) -> str:
             unit = "" if c.unit == "-" else _e(_unit(c.unit))
             judged = f"{_n(c.value)} {unit}" + (f" {_e(op)} {_n(c.limit)} {unit}" if c.limit is not None else "")
             out.append(
-                f"<tr id='check-{a.axle}-{_e(c.id)}'><td>{_e(title)}<div class='small'><code>{_e(c.id)}</code>"
+                f"<tr id='{_id('check', a.axle, c.id)}'><td>{_e(title)}<div class='small'><code>{_e(c.id)}</code>"
                 f"</div></td><td>{_status(check_state(c, r.sheet.strict))}<div class='small'>{_e(c.level)}</div></td>"
                 f"<td class='num'>{judged}</td><td class='num'>{_margin(c)}</td>"
                 f"<td class='wrap'>{('<b>' + _e(c.eq) + '</b>') if c.eq else ''}{_terms_html(c)}</td></tr>"
@@ -306,9 +312,11 @@ def inputs_section(r: ReportInputs) -> str:
     return "\n".join(out)
 
 
-def _svg_inline(data: bytes, prefix: str) -> str:
+def _svg_inline(data: bytes, name: str) -> str:
     """A matplotlib SVG for inlining: the XML prologue dropped and every element id (and every
-    reference to one) prefixed, so that the ids of several figures on one page stay unique."""
+    reference to one) prefixed with the slug of the figure's ``name``, so that the ids of several
+    figures on one page stay unique and no name can put markup into the page."""
+    prefix = slug(name)
     text = data.decode("utf-8")
     text = text[text.index("<svg") :]
     text = re.sub(r'\bid="([^"]+)"', lambda m: f'id="{prefix}-{m.group(1)}"', text)
@@ -322,7 +330,7 @@ def figures_section(figs) -> str:
     for k, item in enumerate(figs, start=1):
         svg = item.data
         out.append(
-            f"<figure id='fig-{_e(item.name)}' data-figure='{_e(item.name)}'>{_svg_inline(svg, item.name)}"
+            f"<figure id='{_id('fig', item.name)}' data-figure='{_e(item.name)}'>{_svg_inline(svg, item.name)}"
             f"<figcaption><b>Figure {k} ({_e(item.paper)}).</b> {_e(item.caption)}</figcaption></figure>"
         )
     out.append("</section>")

@@ -3,8 +3,8 @@
 
 from __future__ import annotations
 
-import json
+from asc_sizing.output.json import dumps
 
 
 def render(s: dict) -> str:
-    return json.dumps(s, indent=2) + "\n"
+    return dumps(s, ensure_ascii=True)

@@ -8,13 +8,12 @@ non-finite values written as ``null``.
 from __future__ import annotations
 
 import hashlib
-import json
 import math
 
 import numpy as np
 
 from asc_sizing.model.scenarios import HoldResult, SineResult, StepResult, SweepResult
-from asc_sizing.output.json import tool
+from asc_sizing.output.json import dumps, tool
 from asc_sizing.output.numbers import rounded
 
 UNITS = {
@@ -173,4 +172,4 @@ def document(summary: dict, raw: bytes) -> dict:
 
 def render(doc: dict) -> str:
     """The :func:`document` as JSON text."""
-    return json.dumps(doc, indent=2) + "\n"
+    return dumps(doc, ensure_ascii=True)

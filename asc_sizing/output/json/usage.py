@@ -3,10 +3,10 @@ targets they imply and the method."""
 
 from __future__ import annotations
 
-import json
 import math
 
 from asc_sizing.constants import G0
+from asc_sizing.output.json import dumps
 from asc_sizing.output.numbers import rounded
 from asc_sizing.usage.stats import Distribution, UsageResult
 
@@ -109,4 +109,4 @@ def to_dict(r: UsageResult) -> dict:
 
 
 def render(r: UsageResult) -> str:
-    return json.dumps(to_dict(r), indent=2, sort_keys=False, allow_nan=False) + "\n"
+    return dumps(to_dict(r), ensure_ascii=True)

@@ -15,8 +15,18 @@ class Case:
 
 
 def junit_xml(suites: list[tuple[str, list[Case]]], name: str, properties: dict[str, str]) -> str:
-    """Serialise ``suites`` (name, cases) as a ``<testsuites>`` document."""
+    """Serialise ``suites`` (name, cases) as a ``<testsuites>`` document. Every string passes the
+    XML escaper (:func:`asc_sizing.output.escape.xml`; the element tree escapes markup)."""
     import xml.etree.ElementTree as ET
+
+    from asc_sizing.output.escape import xml
+
+    name = xml(name)
+    properties = {xml(k): xml(v) for k, v in properties.items()}
+    suites = [
+        (xml(s), [Case(xml(c.classname), xml(c.name), c.outcome, xml(c.message), xml(c.text)) for c in cases])
+        for s, cases in suites
+    ]
 
     root = ET.Element("testsuites", name=name)
     totals = {"tests": 0, "failures": 0, "skipped": 0}

@@ -3,7 +3,7 @@ traces, the frequency response and the model against the bench."""
 
 from __future__ import annotations
 
-from asc_sizing.output.markdown import cell
+from asc_sizing.output.markdown import cell, code
 from asc_sizing.output.numbers import fmt
 from asc_sizing.output.wording.check import (
     STATUS_MARK,
@@ -28,7 +28,8 @@ def identification_markdown(reports) -> list[str]:
         if r.values:
             out += ["| Parameter | Identified | Spec | Method | From |", "|---|---:|---:|---|---|"]
             for v in r.values:
-                out.append(f"| {v.name} | {value_text(v)} | {spec_text(v)} | {cell(v.method)} | `{cell(v.source)}` |")
+                source = code(v.source, table=True)
+                out.append(f"| {v.name} | {value_text(v)} | {spec_text(v)} | {cell(v.method)} | {source} |")
             out.append("")
         if r.comparisons:
             out += [
@@ -37,7 +38,7 @@ def identification_markdown(reports) -> list[str]:
             ]
             for c in r.comparisons:
                 meas, spec, fit, rms = comparison_cells(c)
-                out.append(f"| `{cell(c.source)}` | {c.figure} | {meas} | {spec} | {fit} | {rms} |")
+                out.append(f"| {code(c.source, table=True)} | {c.figure} | {meas} | {spec} | {fit} | {rms} |")
             out.append("")
         out += [f"- {cell(n)}" for n in r.notes]
         if r.notes:
@@ -47,8 +48,8 @@ def identification_markdown(reports) -> list[str]:
 
 def render(report: CheckReport) -> str:
     out = [f"## asc check: {'PASS' if report.passed else 'FAIL'}", ""]
-    files = ", ".join(f"`{f}`" for f in report.bench_files)
-    out += [f"Config `{report.config_path}` (sha256 `{report.config_sha256[:12]}`); bench data {files}.", ""]
+    files = ", ".join(code(f) for f in report.bench_files)
+    out += [f"Config {code(report.config_path)} (sha256 `{report.config_sha256[:12]}`); bench data {files}.", ""]
     out += [
         "| Actuator | Requirement | Required | Condition | Measured | Margin | Status |",
         "|---|---|---:|---|---:|---:|---|",
@@ -65,7 +66,9 @@ def render(report: CheckReport) -> str:
     if details:
         out += ["<details><summary>Evidence notes</summary>", ""]
         for r, e in details:
-            out.append(f"- {r.actuator} {r.requirement.id} ({e.measurement.source}, {e.status}): {cell(e.detail)}")
+            out.append(
+                f"- {r.actuator} {r.requirement.id} ({cell(e.measurement.source)}, {e.status}): {cell(e.detail)}"
+            )
         out += ["", "</details>", ""]
     if report.traces:
         out += [
@@ -76,7 +79,7 @@ def render(report: CheckReport) -> str:
         ]
         for t in report.traces:
             cells = (
-                f"`{t.file}`",
+                code(t.file, table=True),
                 t.test,
                 t.actuator,
                 str(t.samples),

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from asc_sizing.output.markdown import cell
+from asc_sizing.output.markdown import cell, code
 from asc_sizing.output.wording.diff import coverage_cell, delta_text, old_new, verdict_line
 from asc_sizing.sheet.diff import DiffReport
 
 
 def render(report: DiffReport) -> str:
     out = [f"## asc diff: {'PASS' if report.passed else 'FAIL'}", ""]
-    out += [f"`{report.base_path}` → `{report.new_path}`", ""]
+    out += [f"{code(report.base_path)} → {code(report.new_path)}", ""]
     changed = [c for c in report.changes if c.changed]
     if changed:
         out += [

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from asc_sizing.output.escape import markdown
 from asc_sizing.output.wording.drive import AXLE_ROWS, ROWS, cell, title
 
 
 def render(s: dict) -> str:
-    lines = [f"## {title(s)}", "", "| item | value | unit |", "| --- | ---: | --- |"]
+    lines = [f"## {markdown(title(s), table=False)}", "", "| item | value | unit |", "| --- | ---: | --- |"]
     for key, label, unit in ROWS:
         if s.get(key) is not None:
             lines.append(f"| {label} | {cell(s[key])} | {unit} |")

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+from asc_sizing.output.markdown import code
 from asc_sizing.output.numbers import fmt
 from asc_sizing.output.wording.explore import axis_unit, runs_text, summary_lines
 
 
 def render(r) -> str:
-    out = ["# Design space — " + " × ".join(f"`{a.path}`" for a in r.axes), ""]
+    out = ["# Design space — " + " × ".join(code(a.path) for a in r.axes), ""]
     if r.grid is not None and len(r.axes) == 2:
         a0, a1 = r.axes
         out += [f"| {a0.path}{axis_unit(a0)} | passing {a1.path}{axis_unit(a1)} |", "|---:|---|"]

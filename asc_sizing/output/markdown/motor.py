@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from asc_sizing.motor.study import MotorStudy
+from asc_sizing.output.markdown import code
 from asc_sizing.output.wording.motor import (
     LEGEND,
     ROTOR_COLUMNS,
@@ -27,7 +28,7 @@ def _table(s: MotorStudy, columns, extra_head: str, extra: list[str]) -> list[st
 
 
 def render(s: MotorStudy) -> str:
-    out = [f"# Motor study — {s.axle} actuator — `{s.config_path}`", ""]
+    out = [f"# Motor study — {s.axle} actuator — {code(s.config_path)}", ""]
     out += ["## Candidates, N_s = 1.5 P: stator (Fig. 12)", ""]
     out += _table(s, STATOR_COLUMNS, "status", [candidate_status(s, i) for i in range(len(s.candidates))])
     out += ["", "## Rotor", ""]

@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-from asc_sizing.output.markdown import cell
+from asc_sizing.output.markdown import cell, code
 from asc_sizing.output.wording.hints import hint_lines
 from asc_sizing.output.wording.sheet import computed_text, requirement_text, status, verdict_line
 from asc_sizing.sheet import Sheet
 
 
 def render(sheet: Sheet) -> str:
-    out = [f"# Requirement sheet — `{sheet.config_path}`", ""]
+    out = [f"# Requirement sheet — {code(sheet.config_path)}", ""]
     for a in sheet.actuators:
         out += [f"## {a.axle.capitalize()} actuator", ""]
         out += ["| Item | Requirement | Computed | Unit | Condition | Source |", "|---|---:|---:|---|---|---|"]

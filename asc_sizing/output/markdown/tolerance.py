@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+from asc_sizing.output.escape import markdown
 from asc_sizing.output.numbers import fmt
 from asc_sizing.output.wording.tolerance import headline, pct, sobol_rows, tornado_rows
 
 
 def render(r) -> str:
-    out = ["# Tolerance analysis", ""] + [f"- {x}" for x in headline(r)] + [""]
+    out = ["# Tolerance analysis", ""] + [f"- {markdown(x, table=False)}" for x in headline(r)] + [""]
     out += [
         "| Check | P(pass) | 95 % CI | P5 / P50 / P95 | Unit | Sobol first / total | Tornado (margin) |",
         "|---|---:|---:|---:|---|---|---|",

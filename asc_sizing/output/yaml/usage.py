@@ -11,7 +11,13 @@ from asc_sizing.usage.stats import UsageResult
 
 
 def targets_yaml(r: UsageResult) -> str:
-    """The fragment as commented YAML text."""
+    """The fragment as commented YAML text; ValueError when a target is only a lower bound or no
+    finite number (a fragment never carries one)."""
+    from asc_sizing.usage.stats import target_refusals
+
+    refused = target_refusals(r)
+    if refused:
+        raise ValueError("; ".join(refused))
     d = targets_data(r)
     t, pv = d["targets"], d["provenance"]
     lo, hi = r.normal_use_ci95
