@@ -394,14 +394,23 @@ def encode_figures(groups, fmt: str, jobs: int | None = None, dpi: float | None 
     parts = []
     with progress.task(f"figures: {len(groups)} group(s) computed and drawn", len(groups)) as bar:
         if jobs > 1 and "fork" in multiprocessing.get_all_start_methods():
+            import gc
+
             from asc_sizing.output.figures._backend import pyplot
 
             pyplot()  # import matplotlib once, before forking
-            with multiprocessing.get_context("fork").Pool(jobs) as pool:
-                work = [(fn, args, fmt, dpi) for fn, args in groups]
-                for part in pool.imap_unordered(_star_encode, work, chunksize=1):
-                    parts.append(part)
-                    bar.advance()
+            # the workers' garbage collector leaves the inherited objects alone: otherwise each
+            # collection writes to every page it visits and the kernel copies them (about 10 % of the CPU)
+            gc.collect()
+            gc.freeze()
+            try:
+                with multiprocessing.get_context("fork").Pool(jobs) as pool:
+                    work = [(fn, args, fmt, dpi) for fn, args in groups]
+                    for part in pool.imap_unordered(_star_encode, work, chunksize=1):
+                        parts.append(part)
+                        bar.advance()
+            finally:
+                gc.unfreeze()
         else:
             for fn, args in groups:
                 parts.append(_encode_group(fn, args, fmt, dpi))
