@@ -79,6 +79,7 @@ def test_loosened_requirement_passes(run_cli, write_config):
     assert _changes(res.stdout)[("rear", "length")]["changed"] is False
 
 
+@pytest.mark.slow  # two failing sheets with their hint searches (about 1.5 s of CPU)
 def test_stiffness_band_narrowing_is_a_tightening(run_cli, write_config):
     new = write_config({"tolerance: 4.9 N*m/deg": "tolerance: 3 N*m/deg"})
     res = run_cli(["diff", REFERENCE, new.path, "--bench", TABLE4, "-f", "json"])
@@ -129,7 +130,7 @@ def test_diff_junit_and_markdown(run_cli, write_config):
     assert failure.get("message").startswith("Torque (front) tightened")
     md = run_cli(["diff", REFERENCE, new.path, "--bench", TABLE4, "-f", "markdown"]).stdout
     assert md.startswith("## asc diff: FAIL")
-    assert "| front | Torque | min. 585 N*m at 40 A | min. 700 N*m at 40 A | +115 (+19.7 %) | tightened |" in md
+    assert "| front | Torque | min. 585 N*m at 40 A | min. 700 N*m at 40 A | +115 N*m (+19.7 %) | tightened |" in md
 
 
 def _git(repo: Path, *args: str) -> None:

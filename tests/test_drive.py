@@ -3,6 +3,7 @@ both kernel paths. Runs are short (a few thousand steps) to keep the suite fast.
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import math
 from pathlib import Path
@@ -16,7 +17,7 @@ from asc_sizing.schema.drive import DriveSpec, RoadMixSpec
 from asc_sizing.schema.loader import InputError, load_config
 
 G0 = 9.80665
-HAS_NUMBA = kernel.numba_available()
+HAS_NUMBA = importlib.util.find_spec("numba") is not None  # looked up, not imported, at collection
 
 
 @pytest.fixture(scope="module")
@@ -45,7 +46,11 @@ def test_passive_step_response_is_the_damped_roll_oscillator(cfg):
     c, d = _with(cfg)
     W_s, h_s = 1762.0, 0.452
     k = 48380.0 + 44330.0 - W_s * G0 * h_s
-    I, damping = d.roll_inertia, d.roll_damping
+    # the default inertia about the roll axis: radius of gyration 0.36 of the mean track about the
+    # centre of gravity, shifted by W_s*h_s^2 (parallel axes): 542.3 + 360.0 = 902.25 kg*m^2
+    I, damping = W_s * ((0.36 * (1.536 + 1.546) / 2) ** 2 + h_s**2), d.roll_damping
+    assert I == pytest.approx(902.25, abs=0.01)
+    assert simulate.RollPlane.from_config(c, d).I_x == pytest.approx(I, rel=1e-12)
     a0 = 3.0
     n = 1500
     inp = DriveInputs("step", d.control_dt, np.full(n, a0))
@@ -155,7 +160,25 @@ def test_active_lane_change_rolls_less_with_less_hysteresis_than_passive(cfg):
     assert act["peak_lateral_acceleration"] > 4.0
     assert act["hysteresis_width_deg"] < pas["hysteresis_width_deg"]
     assert act["roll_gradient_deg_per_mps2"] == pytest.approx(0.2, abs=0.02)
-    assert pas["roll_gradient_deg_per_mps2"] == pytest.approx(0.5375, rel=0.05)
+    # Passive: the body is the damped roll oscillator of test_passive_step_response, H(jw) =
+    # 1/(1 - r^2 + 2j zeta r), r = w/w_n. A least-squares line through the origin of its response
+    # against the input has the slope G * sum(Re H |A|^2) / sum(|A|^2) over the input's spectrum
+    # A (Parseval): Eq. (1)'s static G = 0.5375 deg/(m/s^2) times the lane change's dynamic
+    # amplification, about 2 %. The summary fits |phi| against |a_y| below the blend start rather
+    # than every sample: 0.5 % for that (measured 0.02 %).
+    W_s, h_s = 1762.0, 0.452
+    k = 48380.0 + 44330.0 - W_s * G0 * h_s
+    G = math.degrees(W_s * h_s / k)
+    # the roll plane's inertia about the roll axis: the ASSUMED default about the sprung mass's
+    # centre of gravity, W_s*(0.36*mean track)^2, shifted by W_s*h_s^2 (parallel axes)
+    I_x = W_s * (0.36 * (1.536 + 1.546) / 2.0) ** 2 + W_s * h_s**2
+    w_n, zeta = math.sqrt(k / I_x), d.roll_damping / (2.0 * math.sqrt(k * I_x))
+    A2 = np.abs(np.fft.rfft(inp.a_y)) ** 2
+    r = 2.0 * math.pi * np.fft.rfftfreq(inp.a_y.size, inp.dt) / w_n
+    re_h = (1.0 - r**2) / ((1.0 - r**2) ** 2 + (2.0 * zeta * r) ** 2)
+    dynamic = float((re_h * A2).sum() / A2.sum())
+    assert dynamic > 1.01  # the static gradient alone would miss by more than the tolerance
+    assert pas["roll_gradient_deg_per_mps2"] == pytest.approx(G * dynamic, rel=0.005)
 
 
 def test_road_mix_shares_and_per_class_table(cfg):
@@ -258,6 +281,7 @@ def _sheet_checks(cfg):
     return {c.id: c for a in sheet.actuators for c in a.checks}, sheet
 
 
+@pytest.mark.slow  # three sheets with drives and a hint search (about 1.5 s of CPU)
 def test_sheet_has_drive_checks_only_with_a_drive_section(cfg):
     from asc_sizing.schema.drive import RoadMixSpec
 
@@ -308,7 +332,7 @@ def test_clamped_body_reproduces_the_bench_integrator(cfg):
     from asc_sizing.model._integrator import discretize, integrate
     from asc_sizing.model.params import ActuatorParams
 
-    c, d = _with(cfg, roll_inertia=1e30)
+    c, d = _with(cfg, roll_inertia_cg=1e30)
     acts = tuple(simulate.actuator_data(c, axle) for axle in ("front", "rear"))
     body = simulate.RollPlane.from_config(c, d)
     mats = discrete.step_matrices(acts, body, d.control_dt)
@@ -350,12 +374,18 @@ def test_bad_drive_section_is_a_clear_input_error(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(
         ref
-        + "\ndrive:\n  roll_inertia: -3 kg*m^2\n  roads:\n    classes:\n"
+        + "\ndrive:\n  roll_inertia_cg: -3 kg*m^2\n  roads:\n    classes:\n"
         + "      - {name: a, share: 0.5, speed_mean: 50 km/h, speed_sd: 5 km/h, curvature_sd: 0.01 1/m,\n"
         + "         curvature_correlation_length: 50 m, max_lateral_acceleration: 3 m/s^2}\n"
     )
     res = CliRunner().invoke(app, ["drive", "-m", "iso7401", "--config", str(bad)])
     assert res.exit_code == 2
     err = res.stderr if hasattr(res, "stderr") else res.output
-    assert "drive.roll_inertia" in err and "drive.roads.classes" in err and "add up to 1" in err
+    assert "drive.roll_inertia_cg" in err and "drive.roads.classes" in err and "add up to 1" in err
     assert "Traceback" not in err
+    # the inertia of earlier versions had no stated axis: the error says what replaces it
+    bad.write_text(ref + "\ndrive:\n  roll_inertia: 600 kg*m^2\n")
+    res = CliRunner().invoke(app, ["drive", "-m", "iso7401", "--config", str(bad)])
+    err = res.stderr if hasattr(res, "stderr") else res.output
+    assert res.exit_code == 2 and f"{bad}:{ref.count(chr(10)) + 3}:3: drive.roll_inertia: " in err
+    assert "no stated axis" in err and "roll_inertia_cg" in err

@@ -6,10 +6,9 @@ import re
 import sys
 
 import pytest
+from conftest import REPORT_FIGURES, ROOT, needs, svg_texts
 
-pytest.importorskip("matplotlib")
-
-from conftest import REPORT_FIGURES, ROOT  # noqa: E402
+pytestmark = needs("matplotlib")
 
 EXAMPLES = ROOT / "configs" / "bench" / "examples"
 
@@ -25,26 +24,57 @@ def test_size_plot_svg_keeps_text_and_stamp(run_cli, tmp_path):
 
 
 @pytest.mark.parametrize(
-    ("args", "title"),
+    ("args", "title", "texts"),
     [
-        (["simulate", "step", "-V", "12", "-V", "17"], "Torque rate at each voltage (Fig. 15)"),
-        (["simulate", "sine", "--frequency", "2"], "Torque frequency response"),
-        (["simulate", "hold"], "current reduction (Fig. 21)"),
+        (
+            ["simulate", "step", "-V", "12", "-V", "17"],
+            "Torque rate at each voltage (Fig. 15)",
+            # both axes of both panels with their units, a curve per step voltage, the requirement
+            (
+                "time $t$ [s]",
+                "output torque $T$ [N·m]",
+                "step voltage $V$ [V]",
+                "largest torque rate $dT/dt$ [N·m/s]",
+                "12 V",
+                "17 V",
+            ),
+        ),
+        (
+            ["simulate", "sine", "--frequency", "2"],
+            "Torque frequency response",
+            ("frequency $f$ [Hz]", "phase lag [deg]", "gain output/command [-]", "45° lag"),
+        ),
+        (
+            ["simulate", "hold"],
+            "current reduction (Fig. 21)",
+            (
+                "time $t$ [s]",
+                "motor current $i$ [A]",
+                r"output angle $\theta$ [deg]",
+                "with reduction",
+                "without reduction",
+            ),
+        ),
     ],
 )
-def test_simulate_plot(run_cli, tmp_path, args, title):
+def test_simulate_plot(run_cli, tmp_path, args, title, texts):
     out = tmp_path / "sim.svg"
     r = run_cli([*args, "--plot", out])
     assert r.exit_code == 0, r.output
-    assert title in out.read_text(encoding="utf-8")
+    drawn = svg_texts(out.read_text(encoding="utf-8"))
+    assert any(title in t for t in drawn)
+    assert set(texts) <= set(drawn), set(texts) - set(drawn)
 
 
 def test_check_plot_pdf_has_a_page_per_trace(run_cli, tmp_path):
     out = tmp_path / "bench.pdf"
-    r = run_cli(["check", EXAMPLES, "--plot", out, "-f", "json"])
+    # --no-model: the pages draw the recorded traces (the model overlays are tested in test_figures
+    # and drawn in the report)
+    traces = [EXAMPLES / "front-step-17V.csv", EXAMPLES / "front-stiffness.csv"]  # two kinds of record
+    r = run_cli(["check", *traces, "--plot", out, "-f", "json", "--no-model"])
     assert r.exit_code == 0, r.output
     data = out.read_bytes()
-    n_traces = len(list(EXAMPLES.glob("*.csv")))
+    n_traces = len(traces)
     assert data.startswith(b"%PDF") and len(re.findall(rb"/Type /Page\b", data)) == n_traces
 
 
@@ -55,11 +85,13 @@ def test_check_plot_needs_a_trace(run_cli, tmp_path):
     assert not out.exists()
 
 
+@pytest.mark.slow  # the motor study again, as PNG (test_motor_cli reads the SVG's content)
 def test_motor_plot_png(run_cli, tmp_path):
     out = tmp_path / "motor.png"
     r = run_cli(["motor", "--plot", out, "-f", "json"])
     assert r.exit_code == 0, r.output
-    assert out.read_bytes().startswith(b"\x89PNG")
+    png = out.read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(png[16:20], "big") > 600  # signature, IHDR width
 
 
 @pytest.mark.parametrize("cmd", [["size"], ["simulate", "hold"], ["check", EXAMPLES], ["motor"]])
@@ -75,6 +107,7 @@ def test_plot_without_matplotlib_is_a_clear_error(run_cli, tmp_path, monkeypatch
     assert r.exit_code == 2 and "matplotlib" in r.stderr and not out.exists()
 
 
+@pytest.mark.slow  # every figure of both axles drawn again as PNG (the default tier draws them in the report)
 def test_figures_writes_one_file_per_figure(run_cli, tmp_path):
     out = tmp_path / "figs"
     r = run_cli(["figures", "-o", out, "-f", "png"])

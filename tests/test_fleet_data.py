@@ -44,7 +44,7 @@ def test_a_timestamp_time_column_is_read_in_its_own_unit(run_cli, tmp_path):
     cols = fleet_columns(n, dt)
     start = 1_700_000_000_000_000  # us since 1970
     cols[T] = pa.array([start + int(i * dt * 1e6) for i in range(n)], pa.timestamp("us"))
-    res = run_cli(["usage", _fleet(tmp_path, cols), "--bootstrap", "10", "--window", "5 s", "-f", "json"])
+    res = run_cli(["usage", _fleet(tmp_path, cols), "--bootstrap", "10", "--window", "10 s", "-f", "json"])
     assert res.exit_code == 0, res.output
     d = json.loads(res.stdout)
     assert d["duration"] == pytest.approx(12 * 3600, rel=1e-12)  # n samples of dt each; was 23 years
@@ -57,12 +57,19 @@ def test_missing_samples_are_counted_and_never_become_nan_in_the_targets(run_cli
     cols = fleet_columns(3000)
     cols[A] = [math.nan if i % 7 == 0 else (math.inf if i % 11 == 0 else a) for i, a in enumerate(cols[A])]
     targets = tmp_path / "targets.yaml"
-    res = run_cli(["usage", _fleet(tmp_path, cols), "--bootstrap", "10", "-t", targets])
+    res = run_cli(["usage", _fleet(tmp_path, cols), "--bootstrap", "10", "--window", "0.25 s", "-t", targets])
     assert res.exit_code == 2, res.output  # was exit 0, steering rate 0.0 and 'nan deg/s' in the fragment
     assert "no steering-rate sample: every Savitzky-Golay window of 0.25 s holds a missing sample" in res.stderr
     n_missing = sum(1 for i in range(3000) if i % 7 == 0 or i % 11 == 0)
     assert f"{n_missing:,} of 3,000 samples have a missing channel" in res.stderr
     assert not targets.exists()
+
+
+def test_a_window_too_short_for_its_fit_is_exit_2_naming_the_option(run_cli, tmp_path):
+    # 5 s at 1 Hz is 5 samples, too few for the quintic fit (was a ValueError, exit 3)
+    res = run_cli(["usage", _fleet(tmp_path, fleet_columns(600, 1.0)), "--bootstrap", "10", "--window", "5 s"])
+    assert res.exit_code == 2, res.output
+    assert "--window: 5 s holds only 5 samples" in res.stderr and "--order" in res.stderr
 
 
 def test_missing_samples_are_reported_per_column(run_cli, tmp_path):

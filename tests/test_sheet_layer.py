@@ -8,7 +8,6 @@ import pytest
 
 from asc_sizing.cli.common import render_rich
 from asc_sizing.output import registry as renderers
-from asc_sizing.schema.loader import load_config
 from asc_sizing.sheet import CHECKS, REQUIREMENTS, CheckDef, Term, check_def
 from asc_sizing.sheet import checks as sheet_checks
 from asc_sizing.sheet.build import build_sheet
@@ -17,9 +16,8 @@ from asc_sizing.sheet.wording import check_detail
 
 
 @pytest.fixture(scope="module")
-def reference():
-    cfg, path, raw = load_config(None)
-    return cfg, path, raw, build_sheet(cfg, path, raw)
+def reference(embedded_sheet):
+    return embedded_sheet
 
 
 def test_every_row_and_check_of_the_reference_is_registered(reference):

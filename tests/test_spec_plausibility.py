@@ -128,15 +128,18 @@ def test_requirement_that_comes_out_negative_is_refused(run_cli, monkeypatch):
     assert "comes out -3.291e+04 N*m/s; a requirement must be positive" in first
 
 
-def _warnings(run_cli, path, axle="front") -> dict:
+def _warnings(run_cli, path, axle="front", code=0) -> dict:
     res = run_cli(["size", path, "-f", "json"])
-    assert res.exit_code in (0, 1), res.output  # a warning alone never fails without --strict
+    assert res.exit_code == code, res.output  # a warning alone never fails without --strict
     doc = json.loads(res.stdout)
     sheet = next(a for a in doc["actuators"] if a["axle"] == axle)
     return {c["id"]: c for c in sheet["checks"] if c["id"].startswith("plausible_")}
 
 
-# (id, substitutions, check id, value, limit)
+# (id, substitutions, check id, value, limit); a spec whose required checks fail is marked
+# FAILS: its exit code is 1 with or without the warning
+# the rear motor no longer fits (and holds); a lever ratio of 3 fails the total stiffness check
+FAILS = {"light_vehicle", "large_roll_target", "lever_ratio_slip"}
 WARNED = [
     ("tiny_resistance", {"resistance: 0.204 ohm": "resistance: 1e-9 ohm"}, "plausible_resistance", 1e-9, 1e-3),
     ("many_pole_pairs", {"pole_pairs: 4": "pole_pairs: 40"}, "plausible_pole_pairs", 40, 24),
@@ -160,6 +163,14 @@ WARNED = [
         None,
         None,
         None,
+    ),
+    # a lever ratio of 3 (the usual 0.15-0.6): 2*14760*3^2 = 265680 N*m/rad, not the 49 N*m/deg of the spec
+    (
+        "lever_ratio_slip",
+        {"transmission_ratio: 0.301": "transmission_ratio: 3.0"},
+        "plausible_transmission_ratio",
+        3.0,
+        1.5,
     ),
     # the front actuator gives n*(eta_p*K_t*I_max - tau_b) = 200*0.73*0.15*40 = 876 N*m
     ("hold_beyond_the_actuator", {"hold_torque: 500 N*m": "hold_torque: 900 N*m"}, "plausible_hold_torque", 900, 876),
@@ -188,10 +199,15 @@ WARNED = [
 ]
 
 
-@pytest.mark.parametrize("subs, cid, value, limit", [c[1:] for c in WARNED], ids=[c[0] for c in WARNED])
-def test_implausible_spec_gets_a_warning_and_fails_only_strict(run_cli, write_config, subs, cid, value, limit):
+def _tier(case):
+    # a spec that fails its checks costs a hint search (about a second): the slow tier
+    return pytest.param(*case, id=case[0], marks=pytest.mark.slow if case[0] in FAILS else ())
+
+
+@pytest.mark.parametrize("name, subs, cid, value, limit", [_tier(c) for c in WARNED])
+def test_implausible_spec_gets_a_warning_and_fails_only_strict(run_cli, write_config, name, subs, cid, value, limit):
     cfg = write_config(subs)
-    found = _warnings(run_cli, cfg.path)
+    found = _warnings(run_cli, cfg.path, code=1 if name in FAILS else 0)
     if cid is None:  # within the usual range: no warning
         assert found == {}
         return

@@ -11,19 +11,21 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from conftest import needs
 
-pa = pytest.importorskip("pyarrow")
-pq = pytest.importorskip("pyarrow.parquet")
+from asc_sizing.constants import RAD_PER_DEG
+from asc_sizing.schema.loader import load_config
+from asc_sizing.usage.params import KMH, UsageParams
+from asc_sizing.usage.run import partitions, run_dask, summarise_partition
+from asc_sizing.usage.sg import derivative_coefficients, savgol_derivative
+from asc_sizing.usage.sources import discover
+from asc_sizing.usage.stats import histogram_quantiles, merge
+from asc_sizing.usage.synth import FleetPlan, Sensors, TripPlan, VehicleModel, logged, trip_signals, write_fleet
+from asc_sizing.usage.trip import TripAccumulator
 
-from asc_sizing.constants import RAD_PER_DEG  # noqa: E402
-from asc_sizing.schema.loader import load_config  # noqa: E402
-from asc_sizing.usage.params import KMH, UsageParams  # noqa: E402
-from asc_sizing.usage.run import partitions, run_dask, summarise_partition  # noqa: E402
-from asc_sizing.usage.sg import derivative_coefficients, savgol_derivative  # noqa: E402
-from asc_sizing.usage.sources import discover  # noqa: E402
-from asc_sizing.usage.stats import histogram_quantiles, merge  # noqa: E402
-from asc_sizing.usage.synth import FleetPlan, Sensors, TripPlan, VehicleModel, logged, trip_signals, write_fleet  # noqa: E402
-from asc_sizing.usage.trip import TripAccumulator  # noqa: E402
+pytestmark = needs("pyarrow")  # the fleet logs are Parquet files
+
+from conftest import FLEET_FIGURES  # noqa: E402
 
 PARAMS = UsageParams(bootstrap=300, chunk=4096)
 COLS = ["time [s]", "speed [km/h]", "steering_angle [deg]", "lateral_acceleration [m/s^2]"]
@@ -56,6 +58,68 @@ def test_sg_derivative_against_analytic():
     d = savgol_derivative(x, dt, c)
     exact = (A * w * np.cos(w * t))[h:-h]
     assert np.max(np.abs(d - exact)) < 2e-3 * A * w
+
+
+@pytest.mark.parametrize("n, order", [(13, 3), (15, 5), (31, 5), (7, 3)])
+def test_sg_gain_matches_scipy_frequency_response(n, order):
+    """gain() against scipy's own Savitzky-Golay weights and frequency response (freqz)."""
+    signal = pytest.importorskip("scipy.signal")
+    from asc_sizing.usage.sg import gain
+
+    dt = 0.02
+    f = np.array([0.5, 1.0, 2.0, 3.0, 4.5])
+    c = signal.savgol_coeffs(n, order, deriv=1, delta=dt, use="dot")
+    _, H = signal.freqz(c[::-1], worN=2 * np.pi * f * dt)
+    # the two weight sets agree to a few 1e-12 (least squares by pseudo-inverse here, by lstsq there)
+    np.testing.assert_allclose(gain(n, order, f, dt), np.abs(H) / (2 * np.pi * f), rtol=1e-10)
+
+
+def test_sg_window_rule_meets_the_bias_at_3_hz():
+    """The steering window from the sample rate: order 5, widest window with at most 1 % bias at
+    3 Hz -- 9, 15 and 31 samples at 25, 50 and 100 Hz; the next wider window misses the bound."""
+    from asc_sizing.usage.sg import gain
+
+    for rate, samples in ((25.0, 9), (50.0, 15), (100.0, 31)):
+        f = UsageParams().steering_filter(1.0 / rate)
+        assert (f.samples, f.order, f.meets_bias) == (samples, 5, True), rate
+        assert 0.99 <= f.gain_at_bandwidth <= 1.0
+        assert gain(samples + 2, 5, 3.0, 1.0 / rate) < 0.99
+    # the jerk keeps its own cubic 0.25 s filter: 13 samples at 50 Hz
+    j = UsageParams().jerk_filter(0.02)
+    assert (j.samples, j.order) == (13, 3)
+
+
+def _two_sine_quantile(a1: float, a2: float, q: float, m: int = 2000) -> float:
+    """Exact q-quantile of |a1 cos(th1) + a2 cos(th2)| for independent uniform phases, on a dense
+    m x m midpoint grid of the two phases (the distribution of |omega| over a long record of two
+    incommensurate sines)."""
+    th = (np.arange(m) + 0.5) * 2 * np.pi / m
+    x = np.abs(a1 * np.cos(th)[:, None] + a2 * np.cos(th)[None, :]).ravel()
+    return float(np.quantile(x, q))
+
+
+def test_design_steering_rate_of_2_to_3_hz_steering_is_not_biased_low(tmp_path, run_cli):
+    """Steering 4 deg at 2 Hz + 3 deg at 2.83 Hz (incommensurate) for 600 s at 50 Hz, end to end
+    through `asc usage`: the p97.7 of |steering rate| within 1 % of the exact value of the phase
+    distribution; the former default filter (0.25 s, cubic) reads it 2.85 % low."""
+    fs, T = 50.0, 600.0
+    t = np.arange(int(T * fs)) / fs
+    A1, f1, A2, f2 = 4.0, 2.0, 3.0, 2.0 * math.sqrt(2.0)
+    delta = A1 * np.sin(2 * np.pi * f1 * t) + A2 * np.sin(2 * np.pi * f2 * t + 0.7)  # [deg]
+    exact = _two_sine_quantile(A1 * 2 * np.pi * f1, A2 * 2 * np.pi * f2, 0.977)  # [deg/s]
+    assert exact == pytest.approx(99.873, rel=1e-4)
+    log = _csv(tmp_path / "two-sines.csv", t, np.full_like(t, 60.0), delta, np.full_like(t, 1.0))
+    found = {}
+    for name, extra in (("auto", []), ("old", ["--window", "0.25", "--order", "3"])):
+        r = run_cli(["usage", log, "--bootstrap", "10", "--format", "json", *extra])
+        assert r.exit_code == 0, r.output
+        d = json.loads(r.stdout)
+        found[name] = d["steering_rate"]["quantiles"]["p97_7"]
+        if name == "auto":
+            steer = d["method"]["derivative"]["steering"]
+            assert (steer["samples"], steer["order"]) == (15, 5)
+    assert found["auto"] / exact - 1.0 == pytest.approx(0.0, abs=0.01)
+    assert found["old"] / exact - 1.0 == pytest.approx(-0.0285, abs=0.002)
 
 
 # ---------------------------------------------------------------- weighting, bins, quantiles
@@ -93,7 +157,9 @@ def test_histogram_quantiles_hand_case():
 
 # ---------------------------------------------------------------- the jerk relation
 def test_jerk_relation_exact_line():
-    # a_y = c * delta at every sample, so jerk = c * omega and each event's peaks lie on y = c x
+    # a_y = c * delta at every sample, so with the same filter for both derivatives jerk = c * omega
+    # and each event's peaks lie on y = c x
+    params = replace(PARAMS, sg_window=PARAMS.jerk_window, sg_order=PARAMS.jerk_order)
     c = 3.0  # m/s^3 per rad/s
     dt = 0.02
     t = np.arange(0, 120, dt)
@@ -104,9 +170,9 @@ def test_jerk_relation_exact_line():
         m = (t >= t0) & (t <= t0 + T)
         ph = 2 * math.pi * (t[m] - t0) / T
         delta[m] += A * np.sin(ph) * np.sin(ph / 2) ** 2
-    acc = TripAccumulator("exact", PARAMS)
+    acc = TripAccumulator("exact", params)
     acc.feed(np.vstack([t, np.full_like(t, 60 * KMH), delta, c * delta]))
-    res = merge([acc.finish()], PARAMS)
+    res = merge([acc.finish()], params)
     j = res.jerk_relation
     assert j.events >= 18
     assert j.slope == pytest.approx(c * RAD_PER_DEG, rel=1e-9)  # per deg/s
@@ -125,6 +191,13 @@ def fleet(tmp_path_factory):
     return out, plan
 
 
+@pytest.fixture(scope="module")
+def merged(fleet):
+    """The statistics of the whole fleet, in this process (one partition)."""
+    out, _ = fleet
+    return merge(summarise_partition(discover([out]), PARAMS), PARAMS)
+
+
 def _key_stats(res):
     return (
         res.lateral_acceleration.distance_share,
@@ -139,11 +212,11 @@ def _key_stats(res):
     )
 
 
-def test_merge_invariance(fleet, tmp_path):
+def test_merge_invariance(fleet, merged):
     out, _ = fleet
     sources = discover([out])
     assert len(sources) == 24
-    one = merge(summarise_partition(sources, PARAMS), PARAMS)
+    one = merged
     # 64 partitions (some empty), results shuffled
     many = []
     for part in partitions(sources, 64):
@@ -151,6 +224,15 @@ def test_merge_invariance(fleet, tmp_path):
     random.Random(5).shuffle(many)
     shuffled = merge(many, PARAMS)
     assert _key_stats(one) == _key_stats(shuffled)
+
+
+@pytest.mark.slow  # writes the fleet again as 64 Parquet files and reads them back
+def test_merge_invariance_over_files_cut_anywhere(fleet, merged, tmp_path):
+    import pyarrow.parquet as pq
+
+    out, _ = fleet
+    sources = discover([out])
+    one = merged
     # the same data written as 64 files: 20 trips cut at random rows into three parts
     rng = np.random.default_rng(1)
     split = tmp_path / "fleet"
@@ -170,11 +252,12 @@ def test_merge_invariance(fleet, tmp_path):
     assert _key_stats(one) == _key_stats(resplit)
 
 
-def test_dask_local_cluster_identical(fleet):
-    pytest.importorskip("distributed")
+@pytest.mark.slow  # starts a two-worker dask.distributed cluster
+@needs("distributed")
+def test_dask_local_cluster_identical(fleet, merged):
     out, _ = fleet
     sources = discover([out])
-    local = merge(summarise_partition(sources, PARAMS), PARAMS)
+    local = merged
     on_dask = merge(run_dask(sources, PARAMS, workers=2, processes=False), PARAMS)
     assert _key_stats(local) == _key_stats(on_dask)
 
@@ -186,9 +269,9 @@ def _weighted_quantile(x, w, q):
     return float(np.interp(q / 100 * cw[-1], cw, xs))
 
 
-def test_estimates_against_generator_truth(fleet):
+def test_estimates_against_generator_truth(fleet, merged):
     out, plan = fleet
-    res = merge(summarise_partition(discover([out]), PARAMS), PARAMS)
+    res = merged
     a_all, r_all, w_all = [], [], []
     for trip in plan.trips:
         s = trip_signals(trip, plan)
@@ -253,31 +336,63 @@ def test_bad_logs(tmp_path, run_cli):
 
 
 def test_cli_json_and_targets_overlay(fleet, tmp_path, run_cli):
-    out, _ = fleet
+    out, plan = fleet
     frag = tmp_path / "targets.yaml"
-    figs = tmp_path / "figs"
-    r = run_cli(["usage", out, "-f", "json", "--bootstrap", "20", "-t", frag, "--figures", figs])
+    r = run_cli(["usage", out, "-f", "json", "--bootstrap", "20", "-t", frag])
     assert r.exit_code == 0, r.output
-    assert sorted(p.name for p in figs.iterdir()) == ["fig10.png", "fig5.png", "fig9.png"]
     d = json.loads(r.stdout)
-    for k in ("trips", "samples", "distance", "duration", "lateral_acceleration", "steering_rate", "targets"):
-        assert k in d
-    for k in ("p50", "p90", "p97_7", "p99", "p99_9"):
-        assert k in d["steering_rate"]["quantiles"] and len(d["steering_rate"]["ci95"][k]) == 2
-    assert set(d["jerk_relation"]) >= {"slope", "intercept", "unit", "at_design_steering_rate"}
+    assert (d["trips"], d["trips_skipped"]) == (len(plan.trips), 0)
+    assert 0 < d["samples_used"] <= d["samples"] and 0 < d["distance_used"] <= d["distance"]
+    q, ci = d["steering_rate"]["quantiles"], d["steering_rate"]["ci95"]
+    keys = ["p50", "p90", "p97_7", "p99", "p99_9"]
+    assert list(q) == keys and [q[k] for k in keys] == sorted(q[k] for k in keys)
+    assert all(ci[k][0] <= q[k] <= ci[k][1] for k in keys)  # each interval holds its estimate
+    j = d["jerk_relation"]
+    # the design steering rate is the p97.7 of the distribution, and the jerk there is the fitted
+    # line's value (JSON rounds to 10 significant digits)
+    assert j["design_steering_rate"] == q["p97_7"]
+    assert j["at_design_steering_rate"] == pytest.approx(j["intercept"] + j["slope"] * q["p97_7"], rel=1e-9)
+    assert (j["unit"], j["slope_unit"]) == ("m/s^3", "m/s^3 per deg/s")
     r2 = run_cli(["usage", out, "-f", "json", "--bootstrap", "20"])
     assert r2.stdout == r.stdout  # deterministic
     # the fragment goes into asc size: the torque-rate inputs are the fragment's values
     s = run_cli(["size", "--targets", frag, "-f", "json"])
-    assert s.exit_code in (0, 1), s.output
+    # the synthetic fleet drives more gently than the paper's design point: the sheet still passes
+    assert s.exit_code == 0, s.output
     text = frag.read_text()
     assert f"{d['targets']['targets']['design_steering_rate']}" in text
     jerk = float(d["targets"]["targets"]["jerk_relation"]["jerk"].split()[0])
     assert f"{jerk:.5g} m/s^3" in text
     assert str(frag) in s.stdout
+    # the fragment states where it comes from, that the logs are synthetic, and the sheet says so
+    import yaml
+
+    prov = yaml.safe_load(text)["provenance"]
+    assert prov["synthetic"] is True and prov["generator"]["name"] == "asc usage synth"
+    assert (prov["trips"], prov["vehicles"], prov["logs"]) == (len(plan.trips), 4, len(plan.trips))
+    assert prov["sample_rate_hz"] == {"median": 25.0, "min": 25.0, "max": 25.0}
+    assert prov["derivative"]["steering"]["samples"] == 9  # order 5 at 25 Hz (1 % at 3 Hz)
+    sj = json.loads(run_cli(["size", "--targets", frag, "-f", "json"]).stdout)
+    (syn,) = [c for c in sj["actuators"][0]["checks"] if c["id"] == "targets_synthetic"]
+    assert syn["passed"] is False and "synthetic drive logs" in syn["detail"]
+    assert run_cli(["size", "--targets", frag, "--strict"]).exit_code == 1
+    rows = {r["id"]: r for r in sj["actuators"][1]["requirements"]}
+    assert (
+        "SYNTHETIC" in rows["torque_rate"]["provenance"]
+        and f"{len(plan.trips)} trips of 4 vehicles" in (rows["torque_rate"]["provenance"])
+    )
+    # partitions copied without the generator's _synth.json still say they are synthetic
+    import shutil
+
+    from asc_sizing.usage.sources import origin
+
+    copy = tmp_path / "copied"
+    shutil.copytree(out, copy, ignore=shutil.ignore_patterns("_synth.json"))
+    o = origin([copy], discover([copy]))
+    assert (o.synthetic, o.synthetic_share, o.logs) == (True, 1.0, len(plan.trips))
     # asc diff shows how the sheet moves when the fleet's targets replace the spec's
     g = run_cli(["diff", "configs/reference.yaml", "configs/reference.yaml", "--new-targets", frag, "-f", "json"])
-    assert g.exit_code in (0, 1), g.output
+    assert g.exit_code == 0, g.output  # the requirements change, the new sheet passes
     changed = {(c["actuator"], c["id"]) for c in json.loads(g.stdout)["requirements"] if c["changed"]}
     assert ("rear", "torque_rate") in changed
     # a bad value in the fragment is reported at the fragment's line and column
@@ -291,6 +406,109 @@ def test_cli_json_and_targets_overlay(fleet, tmp_path, run_cli):
     assert b.exit_code == 2 and f"{bad}:3:1: extra:" in b.stderr
 
 
+@needs("matplotlib")
+def test_figures_5_9_10_draw_the_fleet_statistics(merged):
+    """Each figure draws the result's numbers: the distance shares as bars (in %), the quantile
+    used as the requirement as a vertical line, the jerk relation's events and line (jerk in
+    g0/s, as the sheet states it), with the quantities' units on the axes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from asc_sizing.constants import G0
+    from asc_sizing.output.figures.usage import figure_5, figure_9, figure_10, fleet_stamp
+
+    res = merged
+    stamp = fleet_stamp(res, b"{}")
+    for fn, dist, mark, label in (
+        (
+            figure_5,
+            res.lateral_acceleration,
+            res.normal_use_lateral_acceleration,
+            "|lateral acceleration| $|a_y|$ [m/s²]",
+        ),
+        (
+            figure_9,
+            res.steering_rate,
+            res.design_steering_rate,
+            r"|steering angular velocity| $|\dot\delta_H|$ [deg/s]",
+        ),
+    ):
+        fig = fn(res, stamp)
+        ax = fig.axes[0]
+        assert (ax.get_xlabel(), ax.get_ylabel()) == (label, "share of distance [%]")
+        heights = [p.get_height() for p in ax.patches]
+        share = 100.0 * np.array(dist.distance_share)
+        assert heights == pytest.approx(list(share[: len(heights)]), rel=1e-12)
+        assert share[len(heights) :].sum() == 0.0  # every occupied bin is drawn
+        (line,) = ax.get_lines()
+        assert line.get_xdata()[0] == mark
+        plt.close(fig)
+    fig = figure_10(res, stamp)
+    a10 = fig.axes[0]
+    assert a10.get_xlabel() == r"peak |steering angular velocity| $|\dot\delta_H|$ [deg/s]"
+    assert a10.get_ylabel() == "peak |lateral jerk| [g0/s]"
+    events, fit, design = a10.get_lines()
+    j = res.jerk_relation
+    assert len(events.get_xdata()) == j.events
+    x = np.asarray(fit.get_xdata())
+    assert np.allclose(fit.get_ydata(), (j.intercept + j.slope * x) / G0, rtol=1e-12, atol=1e-12)
+    assert (design.get_xdata()[0], design.get_ydata()[0]) == (
+        j.design_steering_rate,
+        pytest.approx(j.at_design_steering_rate / G0, rel=1e-15),
+    )
+    plt.close(fig)
+
+
+@pytest.mark.slow  # draws and encodes three PNG figures (the figures' content is tested above)
+@needs("matplotlib")
+def test_cli_figures_writes_three_pngs(fleet, tmp_path, run_cli):
+    out, _ = fleet
+    figs = tmp_path / "figs"
+    r = run_cli(["usage", out, "-f", "json", "--bootstrap", "20", "--figures", figs])
+    assert r.exit_code == 0, r.output
+    assert sorted(p.name for p in figs.iterdir()) == sorted(f"{n}.png" for n in FLEET_FIGURES)
+    for p in figs.iterdir():  # PNG signature, then the IHDR size: 6.6 x 4.4 in at the default 150 dpi
+        png = p.read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")) == (990, 660)
+
+
 def test_params_replace_keeps_defaults():
     p = replace(PARAMS, min_speed=20 * KMH)
-    assert p.sg_window == 0.25 and p.lateral_bins.width == 0.05
+    assert p.sg_window is None and p.sg_order == 5 and p.jerk_window == 0.25 and p.lateral_bins.width == 0.05
+
+
+@pytest.mark.slow
+def test_report_shows_the_fleet_of_its_logs_or_of_a_targets_fragment(fleet, tmp_path, run_cli):
+    """Figs. 5, 9, 10 and the fleet's statistics in the design report, from ``--fleet`` logs or
+    from the logs a targets fragment's provenance names; a fragment whose logs are gone says so."""
+    pytest.importorskip("matplotlib")
+    from asc_sizing.cli._figures import figure_groups, fleet_items
+    from asc_sizing.output.figures import encode_figures
+    from asc_sizing.output.html.report import render
+    from asc_sizing.report.inputs import load_inputs
+
+    out, _ = fleet
+    frag = tmp_path / "targets.yaml"
+    assert run_cli(["usage", out, "--bootstrap", "20", "-t", frag, "-f", "json"]).exit_code == 0
+    by_frag = load_inputs(None, None, targets=frag)
+    assert by_frag.fleet.result is not None and by_frag.fleet.result.trips == 24
+    assert str(out) in by_frag.fleet.source
+    # the fragment's targets are the sheet's (its normal-use a_y is the fleet's p99.9)
+    normal = by_frag.fleet.result.normal_use_lateral_acceleration
+    assert by_frag.cfg.targets.normal_use_lateral_acceleration == pytest.approx(normal, rel=1e-4)
+    assert any(fn is fleet_items for fn, _ in figure_groups(by_frag))
+    figs = encode_figures([(fleet_items, (by_frag.fleet.result,))], "svg", jobs=1)
+    assert sorted(f.name for f in figs) == sorted(FLEET_FIGURES)
+    page = render(by_frag, figs, "asc report --targets targets.yaml", "2024-01-01 00:00 UTC")
+    assert "<section id='fleet'><h2>5. Fleet statistics</h2>" in page
+    assert all(f"data-figure='{n}'" in page for n in FLEET_FIGURES)
+    assert f"{frag}:" in page  # the targets the fragment sets are listed with its file and line
+
+    gone = tmp_path / "gone.yaml"
+    gone.write_text(frag.read_text(encoding="utf-8").replace(str(out), str(tmp_path / "nowhere")), encoding="utf-8")
+    missing = load_inputs(None, None, targets=gone)
+    assert missing.fleet.result is None and "not found" in missing.fleet.note
+    assert not any(fn is fleet_items for fn, _ in figure_groups(missing))

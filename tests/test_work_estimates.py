@@ -75,7 +75,7 @@ def test_a_time_column_in_the_wrong_unit_is_refused(run_cli, tmp_path):
     log.write_text(log.read_text().replace("time [s]", "time [ns]"))
     res = run_cli(["usage", log, "--bootstrap", "10"])
     assert res.exit_code == 2, res.output
-    assert "the --window of 0.25 s spans 12,500,000,000 samples" in res.stderr
+    assert "the --jerk-window of 0.25 s spans 12,500,000,000 samples" in res.stderr
     assert "is the unit of the time column right?" in res.stderr
 
 

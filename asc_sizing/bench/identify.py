@@ -10,10 +10,12 @@ test and matching the measured torque.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing import _fast
 from asc_sizing.gear import loss_constant_from_drive
 
 
@@ -160,40 +162,86 @@ class StepRecord:
 
 
 MODEL_DT = 5e-4  # integration step of the identification runs [s]; halving it moves tau_b by 0.3 %
+FIT_SAMPLES = 20_000  # a record with more samples is fitted on every k-th of them (k the least that fits)
 MAX_CONDITION = 1e10  # a column-scaled Jacobian beyond this condition number leaves the values undetermined
 MAX_MODEL_STEPS = 40_000  # a model run over a record longer than this many steps (20 s) is refused
 MODEL_SPAN = MAX_MODEL_STEPS * MODEL_DT  # [s]
 MODEL_ERROR = 1e-3  # RMS discretisation error of the identification runs, share of the torque range
 CURRENT_RTOL_FIT = 0.05  # model current within 5 % of the recorded peak current (RMS over the record)
 RESIDUAL_MAX = 2.0  # a fit whose RMS residual exceeds twice the record's noise does not explain the record
+# model runs of a fit and its checks, usually: the start, two or three line-search batches, the
+# current check, the comparisons (6 for the example records, 27 for a 10^6-row step)
+FIT_RUNS_USUAL = 8
 
 
 def _not_identified(reason: str, points: int, method: str) -> Fit:
     return Fit({}, {}, (), float("nan"), "N*m", points, method, ok=False, reason=reason)
 
 
-def _model_torques(params, tau_b, eta_p, records, duration, dt):
-    """Output torque of the transient model for every (parameter set, record) pair.
+def step_runs(params, tau_b, eta_p, records, duration: float, dt: float, compiled=None):
+    """Run the model's voltage step of every record for every ``(tau_b, eta_p)`` in one batch.
 
-    ``tau_b`` and ``eta_p`` are arrays of shape (P,); returns (t [N+1], T [P, R, N+1]).
+    :func:`asc_sizing.model.step_traces` (the numbers of :func:`asc_sizing.model.simulate_step`,
+    torque and current only) over the pairs (parameter set, record).
+
+    Parameters
+    ----------
+    params : ActuatorParams
+        The actuator (single set).
+    tau_b : array_like, shape (P,)
+        Loss constants [N*m].
+    eta_p : array_like, shape (P,)
+        Forward efficiencies [-].
+    records : list of StepRecord
+        Step voltage and current limit of each record.
+    duration : float
+        Simulated time [s].
+    dt : float
+        Integration step [s].
+    compiled : bool or None
+        The compiled kernel or the numpy path (the same numbers).
+
+    Returns
+    -------
+    StepTraces
+        Arrays of shape (P, R, ...).
     """
-    from asc_sizing.model import simulate_step
+    from asc_sizing.model import step_traces
 
     tb = np.asarray(tau_b, dtype=float)[:, None]
     ep = np.asarray(eta_p, dtype=float)[:, None]
     V = np.array([r.voltage for r in records])[None, :]
     I_max = np.array([r.current_limit for r in records])[None, :]
     p = params.replace(tau_b=tb, eta_p=ep, I_max=I_max)
-    res = simulate_step(p, voltage=V, duration=duration, dt=dt, record=True)
-    t = np.asarray(res.series.t).reshape(-1, np.shape(res.series.t)[-1])[0]
-    return t, np.asarray(res.series.output_torque)
+    return step_traces(p, V, duration, dt, compiled=compiled, what="bench identification")
 
 
-def predict_torque(t_sim, T_sim, rec: StepRecord, t0: float, offset: float):
+def _model_torques(params, tau_b, eta_p, records, duration, dt, compiled=None):
+    """Output torque of the transient model for every (parameter set, record) pair.
+
+    ``tau_b`` and ``eta_p`` are arrays of shape (P,); returns (t [N+1], T [P, R, N+1]).
+    """
+    runs = step_runs(params, tau_b, eta_p, records, duration, dt, compiled)
+    return runs.t, runs.torque
+
+
+def decimated(rec: StepRecord, every: int) -> StepRecord:
+    """Every ``every``-th sample of a record (the same test, fewer points for the fit)."""
+    if every <= 1:
+        return rec
+    cur = None if rec.current is None else rec.current[::every]
+    return StepRecord(
+        rec.t[::every], rec.torque[::every], rec.voltage, rec.current_limit, rec.t_step, rec.offset, rec.label, cur
+    )
+
+
+def predict_torque(t_sim, T_sim, rec: StepRecord, t0: float, offset: float, derivative: bool = True):
     """Model torque at the record's sample times for a step at ``t0`` plus the offset, and its
-    derivative with respect to ``t0``."""
+    derivative with respect to ``t0`` (None unless ``derivative``)."""
     s = rec.t - t0
     m = np.interp(s, t_sim, T_sim, left=0.0, right=T_sim[-1])
+    if not derivative:
+        return m + offset, None
     dm = np.interp(s, t_sim, np.gradient(T_sim, t_sim), left=0.0, right=0.0)
     return m + offset, -dm
 
@@ -205,7 +253,11 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     The model (:func:`asc_sizing.model.simulate_step`: motor, drive with current
     limit, strain-wave gear of Table 5 with its stuck band, bars fixed) is run for every record;
     ``tau_b``, ``eta_p`` (shared by all records) and a step time and a sensor offset per record
-    are adjusted by Gauss-Newton least squares on the torque samples, with step halving. The
+    are adjusted by Gauss-Newton least squares on the torque samples, with step halving. A long
+    record (more than :data:`FIT_SAMPLES` samples in all) is fitted on every k-th sample, k the
+    least that keeps to that count; its noise is measured on all of them. The model runs on the
+    compiled kernel once its numpy runs, with the :data:`FIT_RUNS_USUAL` runs a fit usually makes
+    at the cost of the last, would cost what importing numba costs (the same numbers either way). The
     other parameters are those of ``params``. The uncertainty is the least-squares one from
     the residual scatter; model error that repeats from sample to sample makes it optimistic.
 
@@ -242,6 +294,11 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     # error (about 0.1 % of the torque range at MODEL_DT)
     span = max(float(np.ptp(r.torque)) for r in records)
     noise = max(max(noise_sigma(r.t, r.torque) for r in records), MODEL_ERROR * span)
+    # a long record is fitted on a decimated time grid: every k-th sample, the noise measured above
+    # on all of them
+    n_samples = sum(int(r.t.size) for r in records)
+    every = max(1, -(-n_samples // FIT_SAMPLES))
+    records = [decimated(r, every) for r in records]
     if duration / dt > MAX_MODEL_STEPS:
         return _not_identified(
             f"the records last {duration:.4g} s, more than the {MAX_MODEL_STEPS * dt:.4g} s the model is run over; "
@@ -255,31 +312,42 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
     off = np.array([r.offset for r in records], dtype=float)
     d_tb, d_ep = 0.01, 0.002
     n_g = 2 if fit_eta_p else 1
+    kernel = {"compiled": None, "spent": 0.0, "runs": 0}  # the numpy runs so far, whether to run compiled
 
     def evaluate_many(points, jacobian: bool):
         """Residuals (and Jacobians) at several parameter points from one model batch."""
         cand_tb, cand_ep, rows = [], [], []
         for tb_, ep_, _, _ in points:
             ctb = [tb_, tb_ + d_tb] + ([tb_] if fit_eta_p else [])
-            cep = [ep_, ep_] + ([min(ep_ + d_ep, 1.0)] if fit_eta_p else [])
+            # a forward difference in eta_p, backward at its bound 1 (a zero step is no derivative)
+            cep = [ep_, ep_] + ([ep_ + d_ep if ep_ + d_ep <= 1.0 else ep_ - d_ep] if fit_eta_p else [])
             if not jacobian:
                 ctb, cep = ctb[:1], cep[:1]
             rows.append(len(cand_tb))
             cand_tb += ctb
             cand_ep += cep
-        t_sim, T = _model_torques(params, cand_tb, cand_ep, records, duration, dt)
+        started = time.process_time()
+        t_sim, T = _model_torques(params, cand_tb, cand_ep, records, duration, dt, kernel["compiled"] or False)
+        if not kernel["compiled"]:  # the same numbers either way; compiled as soon as the fit is long
+            cost = time.process_time() - started
+            kernel["spent"] += cost
+            kernel["runs"] += 1
+            # ski rental with a forecast: once the numpy runs so far and the runs a fit usually still
+            # makes at this cost would cost what numba's import costs, import it
+            ahead = max(0, FIT_RUNS_USUAL - kernel["runs"]) * cost
+            kernel["compiled"] = _fast.use_compiled(kernel["spent"] + ahead, "bench identification")
         out = []
         for (_, ep_, t0_, off_), a in zip(points, rows):
             preds, cols = [], []
             for k, rec in enumerate(records):
-                m, dm_dt0 = predict_torque(t_sim, T[a, k], rec, t0_[k], off_[k])
+                m, dm_dt0 = predict_torque(t_sim, T[a, k], rec, t0_[k], off_[k], jacobian)
                 preds.append(m)
                 if jacobian:
                     c = np.zeros((rec.t.size, n_g + 2 * K))
-                    c[:, 0] = (predict_torque(t_sim, T[a + 1, k], rec, t0_[k], off_[k])[0] - m) / d_tb
+                    c[:, 0] = (predict_torque(t_sim, T[a + 1, k], rec, t0_[k], off_[k], False)[0] - m) / d_tb
                     if fit_eta_p:
                         step = cand_ep[a + 2] - ep_
-                        c[:, 1] = (predict_torque(t_sim, T[a + 2, k], rec, t0_[k], off_[k])[0] - m) / step
+                        c[:, 1] = (predict_torque(t_sim, T[a + 2, k], rec, t0_[k], off_[k], False)[0] - m) / step
                     c[:, n_g + k] = dm_dt0
                     c[:, n_g + K + k] = 1.0
                     cols.append(c)
@@ -287,15 +355,17 @@ def fit_gear_loss_model(params, records, fit_eta_p: bool = True, dt: float = MOD
         return out
 
     method = "transient model, least squares"
+    if every > 1:
+        method += f" on every {every}-th of the {n_samples} samples"
     try:
         with np.errstate(all="ignore"):
             fit = _gauss_newton(evaluate_many, y, tb, ep, t0, off, fit_eta_p, n_g, K, max_iter, noise, method)
-            return _current_check(fit, params, records, duration, dt) if fit.ok else fit
+            return _current_check(fit, params, records, duration, dt, kernel["compiled"] or False) if fit.ok else fit
     except (np.linalg.LinAlgError, FloatingPointError, ValueError, OverflowError, ZeroDivisionError) as exc:
         return _not_identified(f"the least-squares fit failed ({type(exc).__name__}: {exc})", int(y.size), method)
 
 
-def _current_check(fit: Fit, params, records, duration, dt) -> Fit:
+def _current_check(fit: Fit, params, records, duration, dt, compiled=None) -> Fit:
     """Refuse a fit whose model current does not follow the recorded current.
 
     The torque alone cannot tell a loss constant from a winding resistance that differs from the
@@ -303,18 +373,14 @@ def _current_check(fit: Fit, params, records, duration, dt) -> Fit:
     model's current must match it within the current's noise plus :data:`CURRENT_RTOL_FIT` of
     its peak (RMS over the record)."""
     from asc_sizing.bench.extract import noise_sigma
-    from asc_sizing.model import simulate_step
 
     with_current = [r for r in records if r.current is not None]
     if not with_current:
         return fit
     tb, ep = fit.values["tau_b"], fit.values["eta_p"]
-    V = np.array([r.voltage for r in with_current])
-    I_max = np.array([r.current_limit for r in with_current])
-    p = params.replace(tau_b=tb, eta_p=ep, I_max=I_max)
-    res = simulate_step(p, voltage=V, duration=duration, dt=dt, record=True)
-    t_sim = np.asarray(res.series.t).reshape(-1, np.shape(res.series.t)[-1])[0]
-    i_sim = np.asarray(res.series.motor_current).reshape(len(with_current), -1)
+    runs = step_runs(params, [tb], [ep], with_current, duration, dt, compiled)
+    t_sim = runs.t
+    i_sim = runs.current.reshape(len(with_current), -1)
     labels = [r.label for r in records]
     for k, rec in enumerate(with_current):
         t0 = fit.values["t_step"][labels.index(rec.label)]

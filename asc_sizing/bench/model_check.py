@@ -151,8 +151,8 @@ def electrical_fit(trace, params, w: float = 0.01):
     t = trace.t
     i = trace.channels["current"]
     u = trace.channels["voltage"]
-    omega = float(params.n) * extract.local_slope(t, trace.channels["angle"], w)
-    di = extract.local_slope(t, i, w)
+    d_angle, di = extract.local_slope(t, np.stack([trace.channels["angle"], i]), w)  # the same windows
+    omega = float(params.n) * d_angle
     i0 = extract.step_index(t, trace.channels["torque"], u)
     I_max = float(trace.conditions.get("current_limit", params.I_max))
     sel = (
@@ -179,29 +179,23 @@ def _rms(a) -> float:
 def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, fit):
     """Every record run through the model with the spec's and the identified gear constants, in
     one batch (parameter set x record)."""
-    from asc_sizing.model import simulate_step
-
     out = []
     duration = max(float(r.t[-1] - r.t_step) for r in records) + 0.01
     sets = [p_spec] + ([p_fit] if p_fit is not None else [])
-    tb = np.array([[float(p.tau_b)] for p in sets])
-    ep = np.array([[float(p.eta_p)] for p in sets])
-    I_max = np.array([[r.current_limit for r in records]])
-    V = np.array([[r.voltage for r in records]])
-    batch = simulate_step(
-        p_spec.replace(tau_b=tb, eta_p=ep, I_max=I_max), voltage=V, duration=duration, dt=identify.MODEL_DT
-    )
-    t_sim = np.asarray(batch.series.t).reshape(-1, np.shape(batch.series.t)[-1])[0]
-    T_sim = np.asarray(batch.series.output_torque).reshape(len(sets), len(records), -1)
-    rate = np.asarray(batch.torque_rate_max).reshape(len(sets), len(records))
-    final = np.asarray(batch.torque_final).reshape(len(sets), len(records))
+    tb = [float(p.tau_b) for p in sets]
+    ep = [float(p.eta_p) for p in sets]
+    batch = identify.step_runs(p_spec, tb, ep, records, duration, identify.MODEL_DT)
+    t_sim = batch.t
+    T_sim = batch.torque
+    rate = batch.torque_rate_max
+    final = batch.torque_final
     for k, rec in enumerate(records):
         tr = traces_by_file[rec.label]
         t0s = [rec.t_step, fit.values["t_step"][k] if fit else None]
         offs = [rec.offset, fit.values["offset"][k] if fit else None]
         rms, curves = [None, None], [None, None]
         for j in range(len(sets)):
-            m, _ = identify.predict_torque(t_sim, T_sim[j, k], rec, t0s[j], offs[j])
+            m, _ = identify.predict_torque(t_sim, T_sim[j, k], rec, t0s[j], offs[j], derivative=False)
             rms[j] = _rms(rec.torque - m)
             curves[j] = m
         meas = reports_by_file[rec.label].measurements[0]
@@ -321,7 +315,9 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
         src = ", ".join(r.label for r in records)
         if fit.ok:
             p_fit = p_spec.replace(tau_b=fit.values["tau_b"], eta_p=fit.values["eta_p"])
-            method = f"transient model fitted to {len(records)} recorded step(s), RMS {fit.rms:.3g} N*m"
+            grid = fit.method.partition(" on every ")[2]
+            grid = f" (on every {grid})" if grid else ""
+            method = f"transient model fitted to {len(records)} recorded step(s){grid}, RMS {fit.rms:.3g} N*m"
             values.append(
                 Identified("tau_b", fit.values["tau_b"], fit.se["tau_b"], "N*m", g.loss_constant, method, src)
             )
@@ -387,15 +383,23 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
 
 def identify_all(cfg, bench) -> tuple[IdentificationReport, ...]:
     """:func:`identify_actuator` for every actuator that has bench data."""
+    from asc_sizing import progress
+
     out = []
-    for actuator in sorted({m.actuator for m in bench.measurements} | {t.actuator for t in bench.traces}):
-        try:
-            with np.errstate(all="ignore"):
-                rep = identify_actuator(cfg, actuator, bench)
-        except (np.linalg.LinAlgError, FloatingPointError, OverflowError, ZeroDivisionError, ValueError) as exc:
-            # information only: a numerical failure is reported, it never replaces the verdict
-            why = f"identification failed ({type(exc).__name__}: {exc})"[:300]
-            rep = IdentificationReport(actuator, (), (), (why,))
-        if rep is not None:
-            out.append(rep)
-    return tuple(out)
+    actuators = sorted({m.actuator for m in bench.measurements} | {t.actuator for t in bench.traces})
+    with progress.task("identifying the actuators from the bench records", len(actuators)) as bar:
+        for actuator in actuators:
+            out.append(_identified(cfg, actuator, bench))
+            bar.advance()
+    return tuple(rep for rep in out if rep is not None)
+
+
+def _identified(cfg, actuator: str, bench) -> IdentificationReport | None:
+    """:func:`identify_actuator`, a numerical failure reported as a note."""
+    try:
+        with np.errstate(all="ignore"):
+            return identify_actuator(cfg, actuator, bench)
+    except (np.linalg.LinAlgError, FloatingPointError, OverflowError, ZeroDivisionError, ValueError) as exc:
+        # information only: a numerical failure is reported, it never replaces the verdict
+        why = f"identification failed ({type(exc).__name__}: {exc})"[:300]
+        return IdentificationReport(actuator, (), (), (why,))

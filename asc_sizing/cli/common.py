@@ -3,6 +3,7 @@ exit code 2 with a readable message."""
 
 from __future__ import annotations
 
+import os
 import sys
 from enum import Enum
 from pathlib import Path
@@ -81,25 +82,15 @@ def quantity_option(name: str, text: str | None, unit: str) -> float | None:
         input_error(err)
 
 
-LAST_EPOCH = 253_402_300_799  # 9999-12-31 23:59:59 UTC, the last second a date can show
-
-
 def source_date_epoch() -> int | None:
-    """``SOURCE_DATE_EPOCH`` (reproducible builds): the seconds since 1970-01-01 UTC it holds, or
-    None when it is unset or empty. Anything but a whole number of seconds up to the year 9999 is
-    a usage error (exit 2), as the reproducible-builds convention asks."""
-    import os
+    """``SOURCE_DATE_EPOCH`` as seconds, or None (:func:`asc_sizing.io.inputs.source_date_epoch`);
+    a malformed value exits 2."""
+    from asc_sizing.io.inputs import source_date_epoch as read
 
-    text = os.environ.get("SOURCE_DATE_EPOCH")
-    if text is None or not text.strip():
-        return None
-    digits = text.strip()
-    if not (digits.isascii() and digits.isdigit()):
-        usage_error(f"SOURCE_DATE_EPOCH must be a whole number of seconds since 1970-01-01 UTC, got {text[:40]!r}")
-    value = int(digits[:20])
-    if len(digits) > 20 or value > LAST_EPOCH:
-        usage_error(f"SOURCE_DATE_EPOCH {digits[:20]} is after the year 9999")
-    return value
+    try:
+        return read()
+    except InputError as err:
+        input_error(err)
 
 
 FORMAT_HELP = "Output format. Default: from the extension of -o (.json, .md, .xml), else table."
@@ -204,14 +195,34 @@ def render_rich(renderable, width: int = FILE_WIDTH) -> str:
     return "\n".join(line.rstrip() for line in buf.getvalue().splitlines()) + "\n"
 
 
+def _plain_stdout() -> bool:
+    """stdout is a pipe or a file that takes UTF-8, where rich prints no styles, and nothing in the
+    environment asks rich to act as a terminal."""
+    if sys.platform == "win32" or "TTY_COMPATIBLE" in os.environ or "FORCE_COLOR" in os.environ:
+        return False
+    try:
+        if sys.stdout.isatty():
+            return False
+    except (AttributeError, ValueError):
+        return False
+    return (getattr(sys.stdout, "encoding", None) or "utf-8").lower().startswith("utf")
+
+
 def print_rich(renderable) -> None:
     """Print a rich object on stdout: at the terminal's width; on a pipe or a redirected file at
     least 80 columns (``COLUMNS``) and as wide as its longest line, so that nothing is cut or
     broken for ``grep``."""
-    from rich.console import Console
-
     if OUTPUT["quiet"]:
         return
+    if _plain_stdout():  # what rich would print there, without importing it (asc_sizing.output.table.layout)
+        from asc_sizing.output.table.layout import plain_text
+
+        text = plain_text(renderable, MAX_WIDTH)
+        if text is not None:
+            sys.stdout.write(text)
+            return
+    from rich.console import Console
+
     console = Console()
     if console.is_terminal:
         console.print(renderable)

@@ -11,6 +11,7 @@ from asc_sizing.cli._design import check_plot_name, draw, load_spec
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, emit, usage_error
 from asc_sizing.cli.params import input_argument, max_steps_option, output_option
+from asc_sizing.cli.plot import DPI_OPTION
 from asc_sizing.output import format_enum
 
 ExploreFormat = format_enum("explore", "ExploreFormat")
@@ -51,6 +52,7 @@ def explore(
         suffixes=(".png", ".svg"),
     ),
     max_steps: int = max_steps_option(MAX_POINTS, "design points (model evaluations)"),
+    dpi: float = DPI_OPTION,
 ) -> None:
     """Evaluate every required check of both actuators over one or two spec paths and report the
     feasible region (exit 0 some point passes, 1 none does, 2 bad input)."""
@@ -60,6 +62,8 @@ def explore(
     check_plot_name(plot)
     if not 2 <= points <= 401:
         usage_error(f"--points must lie in 2..401, got {points}")
+    from asc_sizing import progress
+
     cfg, path, sha = load_spec(config)
     from asc_sizing.checks.batch import POINT_BYTES, POINT_SECONDS
     from asc_sizing.io.work import Estimate, bound
@@ -69,19 +73,20 @@ def explore(
     n = points ** len(vary) + 1
     bound(Estimate(f"the exploration of {path}", n, "design points", n * POINT_BYTES, n * POINT_SECONDS), max_steps)
     try:
-        result = run(
-            cfg,
-            [parse_vary(cfg, v) for v in vary],
-            points=points,
-            sample=sample.value,
-            seed=seed,
-            config_path=path,
-            config_sha256=sha,
-        )
+        with progress.task("asc explore: every required check over the design space"):
+            result = run(
+                cfg,
+                [parse_vary(cfg, v) for v in vary],
+                points=points,
+                sample=sample.value,
+                seed=seed,
+                config_path=path,
+                config_sha256=sha,
+            )
     except PathError as exc:
         usage_error(str(exc))
     except ImportError:
-        usage_error("--sample sobol needs scipy: pip install 'asc-sizing[design]'")
-    draw("save_explore_plot", result, plot)
+        usage_error("--sample sobol needs scipy, the design extra: pip install -e '.[design]' in a clone of asc-sizing")
+    draw("save_explore_plot", result, plot, dpi)
     emit("explore", result, fmt, output)
     raise typer.Exit(EXIT_PASS if result.feasible.any() else EXIT_FAIL)

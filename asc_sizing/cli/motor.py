@@ -20,7 +20,7 @@ from asc_sizing.cli.common import (
     usage_error,
 )
 from asc_sizing.cli.params import input_argument, output_option
-from asc_sizing.cli.plot import PLOT_SUFFIXES, check_plot_path, plot_errors
+from asc_sizing.cli.plot import DPI_OPTION, PLOT_SUFFIXES, check_plot_path, plot_errors
 from asc_sizing.output import format_enum
 
 MotorFormat = format_enum("motor", "MotorFormat")
@@ -47,6 +47,7 @@ def motor(
         kind="plot",
         suffixes=PLOT_SUFFIXES,
     ),
+    dpi: float = DPI_OPTION,
 ) -> None:
     """Size the N_s = 1.5 P motor candidates, select the smallest core that fits, and study magnet
     arc against cogging torque (exit 0 a candidate fits, 1 none fits, 2 bad input, 3 internal error)."""
@@ -69,6 +70,6 @@ def motor(
         from asc_sizing.output.figures import Stamp, motor_figure, save_figure
 
         with plot_errors():
-            save_figure(motor_figure(study, Stamp.of(path, raw, axle.value)).draw(), plot)
+            save_figure(motor_figure(study, Stamp.of(path, raw, axle.value)).draw(), plot, dpi=dpi)
     emit("motor", study, fmt, output)
     raise typer.Exit(EXIT_PASS if study.passed else EXIT_FAIL)

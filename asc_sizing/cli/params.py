@@ -150,6 +150,8 @@ class Quantity:
         Shown in help (``SPEED``).
     text : bool
         Return the text as given (checked) instead of the SI value, for readers that parse it.
+    auto : bool
+        ``auto`` is taken too, and given as None (the command chooses the value).
     """
 
     def __init__(
@@ -160,8 +162,10 @@ class Quantity:
         closed_low: bool = False,
         metavar: str = "VALUE",
         text: bool = False,
+        auto: bool = False,
     ):
         self.unit = unit
+        self.auto = auto
         self.low = low
         self.high = high
         self.closed_low = closed_low
@@ -172,6 +176,8 @@ class Quantity:
     def __call__(self, value):
         if isinstance(value, float) and not self.text:
             return value
+        if self.auto and (value is None or str(value).strip().lower() == "auto"):
+            return None
         from asc_sizing.io.problems import InputError, Problem
         from asc_sizing.units import UnitError, to_si
 
@@ -245,9 +251,11 @@ def quantity(
     closed_low: bool = False,
     metavar: str = "VALUE",
     text: bool = False,
+    auto: bool = False,
 ):
-    """A quantity option: ``help`` gains the unit (``[km/h]``) and the admitted range."""
-    parse = Quantity(unit, low, high, closed_low, metavar, text)
+    """A quantity option: ``help`` gains the unit (``[km/h]``) and the admitted range; with
+    ``auto`` the word ``auto`` is taken too (as None)."""
+    parse = Quantity(unit, low, high, closed_low, metavar, text, auto)
     parse.option = next((d for d in decls if d.startswith("--")), decls[0])  # --speed, as the spec syntax
     return typer.Option(
         default,

@@ -9,7 +9,7 @@ import typer
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, FORMAT_HELP, emit, input_error, output_format
 from asc_sizing.cli.params import input_argument, input_option, output_option
-from asc_sizing.cli.plot import PLOT_SUFFIXES, check_plot_path, save_items
+from asc_sizing.cli.plot import DPI_OPTION, PLOT_SUFFIXES, check_plot_path, save_items
 from asc_sizing.output import format_enum
 from asc_sizing.schema.loader import InputError, load_config
 
@@ -46,6 +46,7 @@ def size(
         kind="plot",
         suffixes=PLOT_SUFFIXES,
     ),
+    dpi: float = DPI_OPTION,
 ) -> None:
     """Size the actuators of a spec and print the requirement sheet.
 
@@ -75,6 +76,6 @@ def size(
 
         if targets is not None:  # the figures are drawn from the spec without the fragment
             cfg, path, raw = load_config(config)
-        save_items(sizing_items(cfg, sheet, Stamp.of(path, raw, " + ".join(cfg.axles))), plot)
+        save_items(sizing_items(cfg, sheet, Stamp.of(path, raw, " + ".join(cfg.axles))), plot, dpi=dpi)
     emit("sheet", sheet, fmt, output)
     raise typer.Exit(EXIT_PASS if sheet.passed else EXIT_FAIL)

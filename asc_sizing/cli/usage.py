@@ -3,13 +3,14 @@ and ``asc usage synth``: a synthetic fleet for tests, demos and benchmarks."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import typer
 
 from asc_sizing.cli._runtime import AscGroup
 from asc_sizing.cli.app import AscTyper, app
-from asc_sizing.cli.common import EXIT_PASS, emit, input_error, load_spec, source_date_epoch, usage_error, write_output
+from asc_sizing.cli.common import EXIT_PASS, emit, input_error, load_spec, usage_error, write_output
 from asc_sizing.cli.params import (
     input_argument,
     input_option,
@@ -18,6 +19,7 @@ from asc_sizing.cli.params import (
     output_option,
     quantity,
 )
+from asc_sizing.cli.plot import DPI_OPTION
 from asc_sizing.io.work import Estimate, bound
 from asc_sizing.output import format_enum
 from asc_sizing.schema.loader import InputError
@@ -56,17 +58,6 @@ def _mapping(items: list[str] | None) -> dict[str, str]:
     return out
 
 
-def _data_date(sources) -> str:
-    """SOURCE_DATE_EPOCH when set, else the newest modification time of the logs (UTC date)."""
-    import datetime as dt
-    import os
-
-    stamp = source_date_epoch()
-    if stamp is None:
-        stamp = max(int(os.stat(f).st_mtime) for s in sources for f in s.files)
-    return dt.datetime.fromtimestamp(stamp, tz=dt.timezone.utc).strftime("%Y-%m-%d")
-
-
 MAX_WINDOW = 60.0  # [s] the longest --window taken
 MAX_SPEED = 400 / 3.6  # [m/s] the highest --min-speed taken
 WORKERS_PER_CORE = 4  # --workers and --threads take at most this many per core
@@ -101,10 +92,31 @@ def run(
         metavar="SPEED",
     ),
     window: float = quantity(
-        "0.25 s",
+        "auto",
         "--window",
         unit="s",
-        help="Savitzky-Golay window of the derivatives, e.g. 0.25 or '250 ms' (at most 60 s)",
+        help="Steering-rate Savitzky-Golay window, e.g. '250 ms' (at most 60 s), or auto: the widest "
+        "losing at most 1 % at --bandwidth",
+        high=MAX_WINDOW,
+        metavar="TIME",
+        auto=True,
+    ),
+    order: int = typer.Option(
+        5, "--order", metavar="N", help="Polynomial degree of the steering-rate Savitzky-Golay fit (1..9)."
+    ),
+    bandwidth: float = quantity(
+        "3 Hz",
+        "--bandwidth",
+        unit="Hz",
+        help="Steering content the steering rate reads without bias (--window auto), e.g. 3 or '3 Hz' (at most 100 Hz)",
+        high=100.0,
+        metavar="FREQUENCY",
+    ),
+    jerk_window: float = quantity(
+        "0.25 s",
+        "--jerk-window",
+        unit="s",
+        help="Savitzky-Golay window of the lateral jerk (cubic fit), e.g. 0.25 or '250 ms' (at most 60 s)",
         high=MAX_WINDOW,
         metavar="TIME",
     ),
@@ -144,15 +156,19 @@ def run(
         1000, "--bootstrap", metavar="N", help="Bootstrap resamples over trips (at least 10)."
     ),
     seed: int = typer.Option(0, "--seed", metavar="N", help="Seed of the bootstrap."),
-    figures: Path = output_dir_option("--figures", help="Draw Figs. 5, 9, 10 as PNG into DIR (needs matplotlib)."),
+    figures: Path = output_dir_option(
+        "--figures",
+        help="Draw Figs. 5, 9, 10 as PNG into DIR: fig05-fleet-lateral-acceleration.png, ... (needs matplotlib).",
+    ),
+    dpi: float = DPI_OPTION,
 ) -> None:
     """Distance-weighted statistics of lateral acceleration and steering rate, the jerk relation and
     the targets they imply (exit 0 done, 2 bad input)."""
     from asc_sizing import __version__
     from asc_sizing.usage.params import UsageParams
-    from asc_sizing.usage.run import check_scheduler
+    from asc_sizing.usage.run import check_scheduler, data_date
     from asc_sizing.usage.run import run as run_summaries
-    from asc_sizing.usage.sources import check_source, discover
+    from asc_sizing.usage.sources import check_source, discover, origin
     from asc_sizing.usage.stats import bootstrap_estimate, merge
 
     if workers is not None and scheduler is not None:
@@ -166,15 +182,23 @@ def run(
             usage_error(f"{name} must lie between 0 and 100, got {q}")
     if bootstrap < BOOTSTRAP_MIN:
         usage_error(f"--bootstrap must be at least {BOOTSTRAP_MIN}, got {bootstrap}")
+    if not 1 <= order <= 9:
+        usage_error(f"--order must lie in 1..9, got {order}")
     params = UsageParams(
         min_speed=min_speed,
         sg_window=window,
+        sg_order=order,
+        bandwidth=bandwidth,
+        jerk_window=jerk_window,
         normal_use_quantile=normal_use_quantile,
         design_quantile=design_quantile,
         bootstrap=bootstrap,
         seed=seed,
     )
+    from asc_sizing import progress
+
     mapping = _mapping(channel)
+    umbrella = progress.task("asc usage: per-trip summaries and the bootstrap")
     try:
         sources = discover(logs)
         bound(bootstrap_estimate(len(sources), params), fix="give fewer --bootstrap resamples")
@@ -185,14 +209,20 @@ def run(
             params,
             dataset=[str(p) for p in logs],
             tool=f"asc-sizing {__version__}",
-            date=_data_date(sources),
+            date=data_date(sources),
+        )
+        o = origin(logs, sources)
+        result = replace(
+            result, logs=o.logs, synthetic=o.synthetic, synthetic_share=o.synthetic_share, generator=o.generator
         )
         for note in result.warnings:
             typer.echo(f"warning: {note}", err=True)
         if figures is not None:
-            _write_figures(result, figures)
+            _write_figures(result, figures, dpi)
     except InputError as err:
         input_error(err)
+    finally:
+        umbrella.close()
     if targets_out is not None:
         from asc_sizing.output.yaml.usage import targets_yaml
 
@@ -205,19 +235,21 @@ def run(
     raise typer.Exit(EXIT_PASS)
 
 
-def _write_figures(result, directory: Path) -> None:
-    """Figs. 5, 9 and 10 as PNG files into ``directory`` (created) through the output gate;
-    InputError when matplotlib is missing."""
+def _write_figures(result, directory: Path, dpi: float) -> None:
+    """Figs. 5, 9 and 10 as PNG files into ``directory`` (created) through the output gate, named
+    and stamped like every figure (``fig05-fleet-lateral-acceleration.png``, ...); InputError when
+    matplotlib is missing."""
+    from asc_sizing.cli._figures import fleet_items
     from asc_sizing.io.outputs import OutputDir
-    from asc_sizing.output.figures import PlotError, draw_usage
+    from asc_sizing.output.figures import PlotError, encode_figures
     from asc_sizing.schema.loader import Problem
 
     try:
-        drawn = draw_usage(result)
+        drawn = encode_figures([(fleet_items, (result,))], "png", jobs=1, dpi=dpi)
     except PlotError as exc:
         raise InputError([Problem("--figures", None, None, "", str(exc))]) from None
     target = OutputDir(directory, "--figures")
-    target.write_all(drawn)
+    target.write_all((f"{item.name}.png", item.data) for item in drawn)
     note = target.replaced_note()
     if note:
         typer.echo(f"note: {note}", err=True)
@@ -260,7 +292,7 @@ def synth(
     try:
         import pyarrow  # noqa: F401
     except ImportError:
-        usage_error("writing Parquet needs pyarrow: pip install 'asc-sizing[fleet]'")
+        usage_error("writing Parquet needs pyarrow, the fleet extra: pip install -e '.[fleet]' in a clone")
     if output.exists() and any(output.iterdir()):
         usage_error(f"{output} exists and is not empty; choose a new directory")
     cfg, _, _ = load_spec(config)
@@ -272,7 +304,10 @@ def synth(
         fix="give fewer --hours or a lower --rate",
     )
     plan = plan_fleet(vehicles, hours_h, seed, VehicleModel.from_spec(cfg), Sensors(rate=rate))
-    write_fleet(output, plan)
+    from asc_sizing import progress
+
+    with progress.task("trips written", len(plan.trips)) as bar:
+        write_fleet(output, plan, progress=bar.advance)
     n = sum(int(p.duration * rate) for p in plan.trips)
     sys.stderr.write(f"wrote {len(plan.trips)} trips of {vehicles} vehicles, about {n} samples, to {output}\n")
     raise typer.Exit(EXIT_PASS)

@@ -52,6 +52,9 @@ class DriveInputs:
     steering : steering-wheel angle [rad] or None
     segment : index into ``segments`` of each step (int64)
     segments : names of the segments (road classes), one for a single manoeuvre
+    lateral_acceleration_at : where ``a_y`` acts: ``"roll_axis"`` (the built-in manoeuvres and the
+        road mix: the single-track model's path acceleration) or ``"centre_of_gravity"`` (a log
+        measured at the sprung mass's centre of gravity)
     """
 
     name: str
@@ -62,6 +65,7 @@ class DriveInputs:
     segment: np.ndarray | None = None
     segments: tuple[str, ...] = ("all",)
     meta: dict = field(default_factory=dict)
+    lateral_acceleration_at: str = "roll_axis"
 
     def __post_init__(self):
         self.a_y = np.ascontiguousarray(self.a_y, dtype=float)
@@ -88,9 +92,10 @@ def resample(t: np.ndarray, values: np.ndarray, dt: float) -> np.ndarray:
     return np.interp(t[0] + np.arange(n) * dt, t, values)
 
 
-def read_log(path: str | Path, dt: float, limit=None) -> DriveInputs:
-    """Read a drive log (CSV) and resample it to the control step ``dt`` [s]; ``limit`` judges
-    the number of control steps before they are made (:func:`check_steps`).
+def read_log(path: str | Path, dt: float, lateral_acceleration_at: str = "roll_axis", limit=None) -> DriveInputs:
+    """Read a drive log (CSV) and resample it to the control step ``dt`` [s]; its lateral
+    acceleration was measured at ``lateral_acceleration_at`` (``drive.log_lateral_acceleration_at``);
+    ``limit`` judges the number of control steps before they are made (:func:`check_steps`).
 
     Raises :class:`~asc_sizing.schema.loader.InputError` on a missing file, a missing or
     unit-less column, a bad number, a value beyond its channel's plausible range
@@ -150,4 +155,5 @@ def read_log(path: str | Path, dt: float, limit=None) -> DriveInputs:
         a_y=out["lateral_acceleration"],
         speed=out.get("speed"),
         steering=out.get("steering_angle"),
+        lateral_acceleration_at=lateral_acceleration_at,
     )

@@ -190,3 +190,27 @@ def files_in(
     for p in found:
         record(p)
     return found
+
+
+LAST_EPOCH = 253_402_300_799  # 9999-12-31 23:59:59 UTC, the last second a date can show
+
+
+def source_date_epoch() -> int | None:
+    """``SOURCE_DATE_EPOCH`` (reproducible builds): the seconds since 1970-01-01 UTC it holds, or
+    None when it is unset or empty. Anything but a whole number of seconds up to the year 9999 is
+    an :class:`~asc_sizing.io.problems.InputError` (exit 2), as the reproducible-builds convention
+    asks: the environment is an input of the run like its files."""
+    text = os.environ.get("SOURCE_DATE_EPOCH")
+    if text is None or not text.strip():
+        return None
+    digits = text.strip()
+    if not (digits.isascii() and digits.isdigit()):
+        raise problem(
+            "environment",
+            f"must be a whole number of seconds since 1970-01-01 UTC, got {text[:40]!r}",
+            "SOURCE_DATE_EPOCH",
+        )
+    value = int(digits[:20])
+    if len(digits) > 20 or value > LAST_EPOCH:
+        raise problem("environment", f"{digits[:20]} is after the year 9999", "SOURCE_DATE_EPOCH")
+    return value

@@ -22,6 +22,7 @@ import numpy as np
 
 from asc_sizing.engine.holding import current_reduction_factor
 from asc_sizing.gear import backdrive_threshold, output_torque_from_motor, push_threshold
+from asc_sizing.model._advance import advance
 from asc_sizing.model._bench import (
     _flat_batch,
     _hold_batch,
@@ -39,7 +40,7 @@ from asc_sizing.model._bench import (
     sweep_grid,
 )
 from asc_sizing.model._control import BenchController, VoltageStep
-from asc_sizing.model._integrator import Energy, Run, discretize, energy, integrate, step_energies
+from asc_sizing.model._integrator import Energy, Run, energy
 from asc_sizing.model._motor import commutated_currents
 from asc_sizing.model.params import ActuatorParams
 from asc_sizing.schema.simulation import SimulationSpec
@@ -56,9 +57,11 @@ def _shaped(x: np.ndarray, shape: tuple[int, ...]):
 class Series:
     """Time series of a recorded scenario; arrays of shape ``batch + (N + 1,)`` (time last).
 
-    States (currents, speed, angle, torque) are the values at ``t``; the drive voltage, the
-    electrical power and the supply current are the values held over the step that starts at
-    ``t`` (the last row repeats the last step).
+    Every column of a row describes the instant ``t``: the states (currents, speed, angle,
+    torque), the drive voltage applied from ``t`` on (held over the step that starts at ``t``;
+    the last row repeats the last step), and the electrical power ``u*i`` and supply current
+    ``u*i/V`` that voltage and the current at ``t`` give. (The exact energy of each step, which
+    the summaries report, is the integral over the step, not the power at its start.)
 
     Attributes
     ----------
@@ -123,10 +126,9 @@ def _series(run: Run, V_supply: np.ndarray, shape: tuple[int, ...], rows: slice 
     N = run.n_steps
     k = np.arange(N + 1)
     t = k[None, :] * dt[:, None]  # (B, N+1)
-    power_steps = step_energies(run)["electrical"][:, rows] / dt[None, :]  # (N, B)
-    power = np.concatenate([power_steps, power_steps[-1:]], axis=0).T
     u = np.concatenate([rec.u[:, rows], rec.u[-1:, rows]], axis=0).T
     i = rec.i[:, rows].T
+    power = u * i  # at t: the voltage applied from t on and the current at t (0 W at rest)
     theta = rec.theta[:, rows].T
     I3 = commutated_currents(i, theta, np.asarray(p.p)[:, None])
 
@@ -271,6 +273,7 @@ def simulate_step(
     record: bool = True,
     settings: SimulationSpec | None = None,
     progress=None,
+    compiled: bool | None = None,
 ) -> StepResult:
     """Switch ``voltage`` onto the motor at ``t = 0`` with both bar ends fixed.
 
@@ -290,6 +293,9 @@ def simulate_step(
     settings : SimulationSpec, optional
     progress : callable, optional
         ``progress(steps_done)``.
+    compiled : bool, optional
+        The compiled kernel (True), the numpy integrator (False) or by the run's cost (None); the
+        numbers are the same (:func:`asc_sizing.model._advance.advance`).
 
     Returns
     -------
@@ -307,9 +313,8 @@ def simulate_step(
     if np.any(V <= 0):
         raise ValueError("the step voltage must be positive")
     n_steps = max(1, int(round(duration / dt)))
-    disc = discretize(pf, np.full(V.shape, dt))
     drive = VoltageStep(pf.I_max, V)
-    run = integrate(pf, disc, drive, n_steps, record=record, progress=progress)
+    run = advance(pf, np.full(V.shape, dt), drive, n_steps, record=record, progress=progress, compiled=compiled)
     fin = run.final
     settled = fin.omega == 0.0
     return StepResult(
@@ -326,6 +331,69 @@ def simulate_step(
         series=_series(run, V, shape) if record else None,
         energy=_energy_shaped(energy(run), shape) if record else None,
         run=run,
+    )
+
+
+@dataclass(frozen=True)
+class StepTraces:
+    """Voltage steps with only the output torque and the motor current kept (no energy terms).
+
+    Attributes
+    ----------
+    t : ndarray
+        Time from the step, shape (N + 1,) [s]
+    torque : ndarray
+        Output torque, shape ``batch + (N + 1,)`` [N*m]
+    current : ndarray
+        Motor current, shape ``batch + (N + 1,)`` [A]
+    torque_rate_max : ndarray
+        Largest torque rate, batch shape [N*m/s]
+    torque_final : ndarray
+        Output torque at the end, batch shape [N*m]
+    """
+
+    t: np.ndarray
+    torque: np.ndarray
+    current: np.ndarray
+    torque_rate_max: np.ndarray
+    torque_final: np.ndarray
+
+
+def step_traces(params: ActuatorParams, voltage, duration: float, dt: float, compiled=None, what="transient model"):
+    """:func:`simulate_step` keeping only torque and current: the same run and the same numbers
+    (``torque``, ``current``, ``torque_rate_max``, ``torque_final`` equal those of its result), for
+    callers that run many steps (the bench identification).
+
+    Parameters
+    ----------
+    params : ActuatorParams
+        Actuator(s); fields may be arrays.
+    voltage : array_like
+        Step voltage [V]; broadcasts against ``params``.
+    duration : float
+        Simulated time [s].
+    dt : float
+        Integration step [s].
+    compiled : bool, optional
+        As in :func:`simulate_step`.
+    what : str
+        What runs, for the notice of a long run without numba.
+
+    Returns
+    -------
+    StepTraces
+    """
+    shape, pf, (V,) = _flat_batch(params, voltage)
+    n_steps = max(1, int(round(float(duration) / dt)))
+    drive = VoltageStep(pf.I_max, V)
+    run = advance(pf, np.full(V.shape, dt), drive, n_steps, compiled=compiled, what=what)
+    kn = np.broadcast_to(np.asarray(pf.k_out) / np.asarray(pf.n), V.shape)
+    return StepTraces(
+        t=np.arange(n_steps + 1) * dt,
+        torque=(run.record.theta.T * kn[:, None]).reshape(shape + (n_steps + 1,)),
+        current=run.record.i.T.reshape(shape + (n_steps + 1,)),
+        torque_rate_max=(kn * drive.omega_max).reshape(shape),
+        torque_final=(pf.n * run.final.q).reshape(shape),
     )
 
 
@@ -428,6 +496,7 @@ def simulate_sine(
     record: bool = True,
     settings: SimulationSpec | None = None,
     progress=None,
+    compiled: bool | None = None,
 ) -> SineResult:
     """Sinusoidal torque command ``amplitude*sin(2*pi*frequency*t)`` through the PID angle
     controller (:class:`~asc_sizing.model._control.BenchController`, ``b = 1``), with the
@@ -455,6 +524,8 @@ def simulate_sine(
     record : bool
     settings : SimulationSpec, optional
     progress : callable, optional
+    compiled : bool, optional
+        As in :func:`simulate_step`.
 
     Returns
     -------
@@ -464,7 +535,7 @@ def simulate_sine(
     shape, pf, (f,) = _flat_batch(params, frequency)
     A, cycles, M, f_c = _sine_settings(s, f, amplitude, cycles, steps_per_period, dt, bandwidth)
     rows = _sine_rows(pf, f, A, M, cycles, f_c)
-    run, ctrl, sl = _run_rows([rows], cycles * M, record, progress)
+    run, ctrl, sl = _run_rows([rows], cycles * M, record, progress, compiled)
     series = _series(run, pf.V, shape, sl["sine"]) if record else None
     return _sine_result(ctrl, sl["sine"], rows, shape, series, run)
 
@@ -626,6 +697,7 @@ def simulate_hold(
     record: bool = True,
     settings: SimulationSpec | None = None,
     progress=None,
+    compiled: bool | None = None,
 ) -> HoldResult:
     """Move the output to the angle of ``torque`` (bar ends fixed), hold it, and return to zero,
     once without and once with the holding-current reduction, both in one batch.
@@ -652,6 +724,8 @@ def simulate_hold(
         Keep the time series and energy terms.
     settings : SimulationSpec, optional
     progress : callable, optional
+    compiled : bool, optional
+        As in :func:`simulate_step`.
 
     Returns
     -------
@@ -665,5 +739,5 @@ def simulate_hold(
         raise ValueError("dt, bandwidth and the move, hold and return times must be positive")
     shape, pf, (T_target, red) = _hold_batch(params, s.hold_torque if torque is None else torque)
     rows = _hold_rows(pf, T_target, red > 0.5, s, dt, times, f_c)
-    run, ctrl, sl = _run_rows([rows], rows.meta["k"][3], record, progress)
+    run, ctrl, sl = _run_rows([rows], rows.meta["k"][3], record, progress, compiled)
     return _hold_result(ctrl, sl["hold"], rows, shape, run, record)

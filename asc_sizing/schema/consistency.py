@@ -10,7 +10,8 @@ A spec that is possible but unusual gets a ``WARN`` check on the sheet instead
 from __future__ import annotations
 
 from asc_sizing.constants import DEG_PER_RAD, G0, RAD_PER_DEG
-from asc_sizing.engine.roll import axle_roll_stiffness, passive_roll_gradient
+from asc_sizing.engine.roll import axle_roll_stiffness, series_roll_stiffness, tyre_roll_stiffness
+from asc_sizing.engine.torques import passive_gradient
 from asc_sizing.schema.models import AXLES, Config
 
 # two statements of one axle's roll stiffness (K_phi and Eq. 2's 2 k_c + 2 k_t) farther apart
@@ -39,9 +40,48 @@ def tip_over_acceleration(track: float, h_cg: float) -> float:
 
 def passive_roll_angle(cfg: Config, mu: float) -> float:
     """Roll angle [rad] of the vehicle at lateral acceleration ``mu`` [m/s^2] with the actuators
-    holding their angle (Eq. 1 with no active moment)."""
-    v = cfg.vehicle
-    return mu * passive_roll_gradient(v.sprung_mass, v.roll_arm, v.front.roll_stiffness, v.rear.roll_stiffness, G0)
+    holding their angle (Eq. 1 with no active moment; Eq. 1' with compliant tyres)."""
+    return mu * passive_gradient(cfg.vehicle)
+
+
+COLD_EFFICIENCY_FIELDS = ("eta_p_cold", "eta_n_cold")
+
+
+def missing_cold_efficiencies(cfg: Config) -> list[tuple[str, str]]:
+    """``(field path, message)`` for every cold gear efficiency a temperature study needs and the
+    spec does not state: with ``operating_temperature`` starting below ``temperature.reference``
+    each actuator's gear must give ``eta_p_cold`` and ``eta_n_cold``.
+
+    No default is safe. A lower cold efficiency costs drive torque (``torque_at_current_limit``,
+    Eq. 16); a higher one costs holding (Eq. 19 asks for ``m_a >= eta_p*eta_n*T_a``, stricter the
+    better the gear), and no published source bounds the cold ``eta_p*eta_n`` from either side
+    (strain-wave gear catalogues plot efficiency down to -10 degC only; docs/design-space.md).
+    """
+    if cfg.operating_temperature is None:
+        return []
+    T_min, T_ref = cfg.operating_temperature[0], cfg.temperature.reference
+    if not T_min < T_ref:
+        return []
+    out = []
+    for axle in cfg.axles:
+        gear = cfg.actuator(axle).gear
+        for name in COLD_EFFICIENCY_FIELDS:
+            if getattr(gear, name) is None:
+                out.append((f"actuators.{axle}.gear.{name}", cold_efficiency_message(T_min, T_ref)))
+    return out
+
+
+def cold_efficiency_message(T_min: float, T_ref: float) -> str:
+    """Why a temperature study without stated cold gear efficiencies is refused (degC)."""
+    return (
+        f"operating_temperature starts at {T_min:g} degC, below the reference {T_ref:g} degC, but the gear's "
+        "efficiencies there are not given. Grease drag rises in the cold: a strain-wave gear's forward and "
+        "reverse efficiencies change, and no published figure gives them below -10 degC (manufacturers' curves "
+        "end there). A lower efficiency costs drive torque (torque_at_current_limit), a higher one costs "
+        "holding (Eq. 19), so no default is safe. State eta_p_cold and eta_n_cold at "
+        f"{T_min:g} degC from the gear supplier or a cold bench test; writing the {T_ref:g} degC values states "
+        "that the gear loses no efficiency."
+    )
 
 
 def refusals(cfg: Config) -> list[tuple[str | tuple, str]]:
@@ -57,9 +97,41 @@ def refusals(cfg: Config) -> list[tuple[str | tuple, str]]:
             out.append((("tolerances", exc.key), exc.message) if exc.key else ("tolerances", str(exc)))
     v, t, s = cfg.vehicle, cfg.targets, cfg.simulation
 
+    # with compliant tyres the series roll stiffness must still hold the body up (the schema checks
+    # the suspension alone); name the tyre field
+    tyres = [a for a in AXLES if v.axle(a).tyre_vertical_stiffness is not None]
+    K_e = {
+        a: series_roll_stiffness(
+            v.axle(a).roll_stiffness, tyre_roll_stiffness(v.axle(a).tyre_vertical_stiffness, v.axle(a).track)
+        )
+        if a in tyres
+        else v.axle(a).roll_stiffness
+        for a in AXLES
+    }
+    overturn = v.sprung_mass * G0 * v.roll_arm
+    unstable = bool(tyres) and K_e["front"] + K_e["rear"] <= overturn
+    if unstable:
+        out.append(
+            (
+                f"vehicle.{tyres[0]}.tyre_vertical_stiffness",
+                f"with the tyres in series the roll stiffness is {K_e['front'] + K_e['rear']:.6g} N*m/rad, not above "
+                f"W_s*g0*h_s = {overturn:.6g} N*m/rad: the body has no stable roll angle on these tyres",
+            )
+        )
+
+    # in the vehicle in the loop a compliant axle's roll has its dampers for dynamics
+    if tyres and cfg.drive is not None and not cfg.drive.roll_damping > 0:
+        out.append(
+            (
+                "drive.roll_damping",
+                f"{cfg.drive.roll_damping:g} N*m*s/rad: a compliant tyre needs roll damping on its axle "
+                f"(vehicle.{tyres[0]}.tyre_vertical_stiffness is given); the axle roll would have no dynamics",
+            )
+        )
+
     # the target roll angle must lie below the passive one, or the actuators have nothing to do and
     # every torque requirement comes out zero or negative
-    phi_p = passive_roll_angle(cfg, t.roll_angle_at)
+    phi_p = passive_roll_angle(cfg, t.roll_angle_at) if not unstable else float("inf")
     if t.roll_angle >= phi_p:
         out.append(
             (
@@ -136,6 +208,8 @@ def refusals(cfg: Config) -> list[tuple[str | tuple, str]]:
                     f"{st.total * RAD_PER_DEG:.4g} N*m/deg: the band would admit a zero or negative stiffness",
                 )
             )
+
+    out += missing_cold_efficiencies(cfg)
 
     # the sheet's model checks run one batch of sine_cycles x sine_steps_per_period steps
     # (docs/simulate.md): bounded work, and a step no coarser than the scenarios' own limit

@@ -8,7 +8,7 @@ descriptions name the paper's symbol; README's config reference is generated fro
 # its text again (a few ms of start-up for the Q(...) fields).
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, PrivateAttr, field_validator, model_validator
 
 from asc_sizing.constants import G0
 from asc_sizing.schema.bench_profile import BenchProfileSpec
@@ -55,6 +55,15 @@ class AxleSpec(_Model):
     transmission_ratio: float = Field(
         gt=0, description="gamma_f / gamma_r: roll moment to actuator torque ratio (Eqs. 12-15) [-]"
     )
+    tyre_vertical_stiffness: (
+        Q(
+            "N/m",
+            "k_z: vertical stiffness of ONE tyre of this axle, in series with the suspension (extension beyond "
+            "the paper: Eqs. 1'-15', docs/paper-reproduction.md); absent: rigid tyres, the paper's Eqs. 1-15",
+            gt=0,
+        )
+        | None
+    ) = None
 
 
 class VehicleSpec(_Model):
@@ -113,7 +122,12 @@ class JerkRelation(_Model):
 class TargetSpec(_Model):
     """Target roll curve, control range and the conditions the requirements are taken at."""
 
-    roll_angle: Q("rad", "phi_t: target roll angle at the target lateral acceleration (Fig. 4)", gt=0)
+    roll_angle: Q(
+        "rad",
+        "phi_t: target roll angle of the body against the road at the target lateral acceleration (Fig. 4); "
+        "with compliant tyres the axles' roll on their tyres is part of it",
+        gt=0,
+    )
     roll_angle_at: Q("m/s^2", "lateral acceleration of the target roll angle (Fig. 4)", gt=0)
     blend_start: Q("m/s^2", "lateral acceleration where the linear target roll curve ends (Sec. 2.1.2 b)", gt=0)
     control_range_end: Q("m/s^2", "end of the control range (Sec. 2.1.2 b)", gt=0)
@@ -179,13 +193,15 @@ class GearSpec(_Model):
         default=None,
         gt=0,
         le=1,
-        description="eta_p at the minimum operating temperature [-]; default eta_p (no cold loss known)",
+        description="eta_p at the minimum operating temperature [-]; required when operating_temperature starts "
+        "below temperature.reference (no default is conservative: docs/design-space.md)",
     )
     eta_n_cold: float | None = Field(
         default=None,
         gt=0,
         le=1,
-        description="eta_n at the minimum operating temperature [-]; default eta_n",
+        description="eta_n at the minimum operating temperature [-]; required when operating_temperature starts "
+        "below temperature.reference",
     )
 
 
@@ -424,6 +440,15 @@ class Config(_Model):
     bench_profile: BenchProfileSpec | None = Field(
         None, description="channel map of the rig's bench exports (docs/bench-data.md); --profile overrides it"
     )
+
+    # inputs laid over the spec after loading (``--targets`` fragments, :mod:`asc_sizing.schema.overlay`):
+    # not spec fields; the sheet judges what they change against the spec alone
+    _overlays: tuple = PrivateAttr(default=())
+
+    @property
+    def overlays(self) -> tuple:
+        """The :class:`~asc_sizing.schema.overlay.TargetsOverlay` laid over this spec, in order."""
+        return self._overlays
 
     @property
     def axles(self) -> tuple[str, ...]:

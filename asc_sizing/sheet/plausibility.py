@@ -37,11 +37,12 @@ class Range:
     scale: float = 1.0
     why: str = ""
 
-    def value(self, cfg, axle: str) -> float:
+    def value(self, cfg, axle: str) -> float | None:
+        """The value in the shown unit; None for an optional field the spec leaves out."""
         obj = cfg
         for part in self.field.format(axle=axle).split("."):
             obj = getattr(obj, part)
-        return float(obj) * self.scale
+        return None if obj is None else float(obj) * self.scale
 
 
 RANGES = (
@@ -49,6 +50,22 @@ RANGES = (
     Range("roll_arm", "vehicle.roll_arm", 0.1, 1.5, "m"),
     Range("track", "vehicle.{axle}.track", 1.0, 2.6, "m", why="road vehicles"),
     Range("roll_centre_height", "vehicle.{axle}.roll_centre_height", None, 0.8, "m"),
+    Range(
+        "tyre_vertical_stiffness",
+        "vehicle.{axle}.tyre_vertical_stiffness",
+        80e3,
+        1.5e6,
+        "N/m",
+        why="passenger-car to truck tyres",
+    ),
+    Range(
+        "transmission_ratio",
+        "vehicle.{axle}.transmission_ratio",
+        0.05,
+        1.5,
+        "-",
+        why="usually 0.15-0.6; 2 k_t_phi gamma^2 is the actuator's total stiffness",
+    ),
     Range("roll_angle", "targets.roll_angle", None, 6.0, "deg", DEG_PER_RAD, "an active system's roll target"),
     Range("gear_ratio", "actuators.{axle}.gear.ratio", 20.0, 500.0, "-", why="strain-wave gears"),
     Range("resistance", "actuators.{axle}.motor.resistance", 1e-3, 10.0, "ohm", why="12-48 V actuator motors"),
@@ -61,6 +78,8 @@ def _outside(ctx: AxleContext, r: Range, axle: str | None = None, name: str | No
     """The warning when ``r``'s value (of ``axle``, default the actuator's) leaves its range."""
     axle = ctx.axle if axle is None else axle
     x = r.value(ctx.cfg, axle)
+    if x is None:
+        return None
     if r.lo is not None and x < r.lo:
         bound, op = r.lo, ">="
     elif r.hi is not None and x > r.hi:
@@ -98,6 +117,28 @@ def _roll_stiffness_split(cfg, axle: str, name: str) -> Check | None:
     return _warn(name, abs(dev) * 100.0, ROLL_STIFFNESS_SPLIT * 100.0, "%", "<=", note)
 
 
+ROLL_GYRATION = (0.25, 0.50)  # usual roll radius of gyration of a sprung mass, in mean tracks
+
+
+def _roll_gyration(ctx: AxleContext) -> Check | None:
+    """The warning when a stated ``drive.roll_inertia_cg`` gives a roll radius of gyration
+    ``sqrt(I_cg/W_s)`` outside 0.25-0.50 of the mean track (road vehicles: 0.34-0.41), once."""
+    cfg = ctx.cfg
+    if cfg.drive is None or cfg.drive.roll_inertia_cg is None or ctx.axle != cfg.axles[0]:
+        return None
+    v = cfg.vehicle
+    k = (cfg.drive.roll_inertia_cg / v.sprung_mass) ** 0.5 / (0.5 * (v.front.track + v.rear.track))
+    lo, hi = ROLL_GYRATION
+    if lo <= k <= hi:
+        return None
+    note = (
+        f"drive.roll_inertia_cg = {cfg.drive.roll_inertia_cg:.4g} kg*m^2 gives a roll radius of gyration of "
+        f"{k:.3g} mean tracks, outside the usual {lo:g} to {hi:g} (road vehicles about 0.34-0.41, docs/drive.md); "
+        "an inertia about the roll axis must have W_s*h_s^2 subtracted"
+    )
+    return _warn("roll_radius_of_gyration", k, lo if k < lo else hi, "-", ">=" if k < lo else "<=", note)
+
+
 @axle_check
 def plausibility(ctx: AxleContext) -> list[Check]:
     """Warnings for values far outside the usual ranges and for unusual combinations."""
@@ -115,6 +156,9 @@ def plausibility(ctx: AxleContext) -> list[Check]:
             out += [c] if c is not None else []
         split = _roll_stiffness_split(cfg, other, f"{other}_roll_stiffness_split")
         out += [split] if split is not None else []
+
+    gyration = _roll_gyration(ctx)
+    out += [gyration] if gyration is not None else []
 
     if t.normal_use_lateral_acceleration > t.control_range_end:
         note = (

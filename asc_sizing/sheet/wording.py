@@ -99,8 +99,9 @@ def _current_reduction_ratio(c) -> str:
 
 @describes("total_stiffness_consistency")
 def _total_stiffness_consistency(c) -> str:
+    word = "within" if c.passed is not False else "outside"  # the words follow the verdict
     return (
-        f"{c.expression} = {c.value:.4g} {c.unit} within {c.limit:.4g} +/- {c.term('tolerance'):.3g} {c.unit} "
+        f"{c.expression} = {c.value:.4g} {c.unit} {word} {c.limit:.4g} +/- {c.term('tolerance'):.3g} {c.unit} "
         "of the specified total stiffness"
     )
 
@@ -115,6 +116,21 @@ def _roll_stiffness_split(c) -> str:
 
 @describes("plausible")
 def _plausible(c) -> str:
+    return "; ".join(c.notes)
+
+
+@describes("weakened")
+def _weakened(c) -> str:
+    return "; ".join(c.notes)
+
+
+@describes("targets_synthetic")
+def _targets_synthetic(c) -> str:
+    return "; ".join(c.notes)
+
+
+@describes("targets_provenance")
+def _targets_provenance(c) -> str:
     return "; ".join(c.notes)
 
 

@@ -275,6 +275,10 @@ def logged(plan: TripPlan, fleet: FleetPlan, truth: dict[str, np.ndarray] | None
     return cols, keep
 
 
+SYNTHETIC_KEY = b"asc-sizing.synthetic"
+"""Parquet key-value metadata of every trip file the generator writes (value ``true``)."""
+
+
 def fleet_files(fleet: FleetPlan, progress=None):
     """The files of the fleet, one trip at a time, as ``(name, bytes)``: ``vehicle=V/trip=T/part-0.parquet``
     for each trip and ``_synth.json`` (the generating parameters)."""
@@ -283,8 +287,10 @@ def fleet_files(fleet: FleetPlan, progress=None):
 
     for plan in fleet.trips:
         cols, _ = logged(plan, fleet)
+        # the mark travels with the file: copied partitions still say they are synthetic
+        table = pa.table(cols).replace_schema_metadata({SYNTHETIC_KEY: b"true", b"asc-sizing.seed": str(fleet.seed)})
         buf = pa.BufferOutputStream()
-        pq.write_table(pa.table(cols), buf)
+        pq.write_table(table, buf)
         yield f"vehicle={plan.vehicle}/trip={plan.trip}/part-0.parquet", buf.getvalue().to_pybytes()
         if progress:
             progress(1)

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from asc_sizing.usage.params import UsageParams
-from asc_sizing.usage.sg import derivative_coefficients, savgol_at, savgol_derivative, window_samples
+from asc_sizing.usage.sg import savgol_at, savgol_derivative, window_samples
 
 CHANNELS = ("time", "speed", "steering_angle", "lateral_acceleration")
 """Input channels, in the order of the rows of a block (SI: s, m/s, rad, m/s^2)."""
@@ -100,16 +100,25 @@ class TripAccumulator:
     The samples are copied (and scaled to SI) once, into a buffer that holds one block and its
     context; a processed block leaves only the context behind."""
 
-    def __init__(self, key: str, params: UsageParams):
+    def __init__(self, key: str, params: UsageParams, compiled: bool = False):
         self.key = key
         self.p = params
+        # the fused block pass of asc_sizing.usage._kernel (the same numbers as the numpy block)
+        self.kernel = None
+        if compiled:
+            from asc_sizing.usage import _kernel
+
+            self.kernel = _kernel.compiled()
+        self.out: np.ndarray | None = None
         self.layout = Layout.of(params)
         self.vec = np.zeros(self.layout.size)
         self.buf = np.empty((4, params.chunk + 64))
         self.n_buf = 0
         self.h: int | None = None
         self.dt: float | None = None
-        self.coef: np.ndarray | None = None
+        self.coef: np.ndarray | None = None  # steering-rate derivative weights
+        self.jerk_coef: np.ndarray | None = None  # lateral-jerk derivative weights
+        self.steer = self.jerk = None  # their SGFilter
         self.open_event: list[float] | None = None  # [peak x, peak y, speed sum, samples]
         self.events: list[np.ndarray] = []
 
@@ -183,17 +192,33 @@ class TripAccumulator:
         if dt.size == 0:
             raise TripError(f"time does not increase anywhere in the first {min(self.n_buf, 4096):,} samples")
         self.dt = float(np.median(dt))
-        n = window_samples(self.p.sg_window, self.dt) if self.p.sg_window / self.dt < 2 * MAX_WINDOW_SAMPLES else 0
-        if not 0 < n <= MAX_WINDOW_SAMPLES:
-            from asc_sizing.io.work import WorkError
+        for option, window in (("--window", self.p.sg_window), ("--jerk-window", self.p.jerk_window)):
+            if window is not None and not window / self.dt < MAX_WINDOW_SAMPLES:
+                from asc_sizing.io.work import WorkError
 
-            raise WorkError(
-                f"trip {self.key}: the --window of {self.p.sg_window:g} s spans {self.p.sg_window / self.dt:,.0f} "
-                f"samples at the trip's time step of {self.dt:.3g} s, more than the cap of {MAX_WINDOW_SAMPLES:,}: "
-                "is the unit of the time column right?"
-            )
-        self.h = n // 2
-        self.coef = derivative_coefficients(n, self.p.sg_order)
+                raise WorkError(
+                    f"trip {self.key}: the {option} of {window:g} s spans {window / self.dt:,.0f} samples at the "
+                    f"trip's time step of {self.dt:.3g} s, more than the cap of {MAX_WINDOW_SAMPLES:,}: "
+                    "is the unit of the time column right?"
+                )
+        for option, window, order in (
+            ("--window", self.p.sg_window, self.p.sg_order),
+            ("--jerk-window", self.p.jerk_window, self.p.jerk_order),
+        ):
+            if window is not None and window_samples(window, self.dt) <= order:
+                from asc_sizing.io.problems import problem
+
+                raise problem(
+                    "command line",
+                    f"{window:g} s holds only {window_samples(window, self.dt)} samples at the time step of "
+                    f"{self.dt:.3g} s of trip {self.key}; a Savitzky-Golay fit of order {order} needs more than "
+                    f"{order}: give a longer {option}" + (" or a lower --order" if option == "--window" else ""),
+                    option,
+                )
+        self.steer = self.p.steering_filter(self.dt)
+        self.jerk = self.p.jerk_filter(self.dt)
+        self.coef, self.jerk_coef = self.steer.coefficients, self.jerk.coefficients
+        self.h = max(self.steer.samples, self.jerk.samples) // 2  # context for both derivatives
         while self.buf.shape[1] < self.n_buf + self.h:
             self._grow()
         self.buf[:, self.h : self.h + self.n_buf] = self.buf[:, : self.n_buf].copy()
@@ -203,6 +228,9 @@ class TripAccumulator:
     # ---------------------------------------------------------------- one block
     def _block(self, X: np.ndarray, final: bool = False) -> None:
         """Statistics of the centre samples ``X[:, h:-h]`` (the edges are context only)."""
+        if self.kernel is not None:
+            self._block_fused(X, final)
+            return
         p, L, h, dt = self.p, self.layout, self.h, self.dt
         n = X.shape[1] - 2 * h
         t = X[0]
@@ -224,16 +252,14 @@ class TripAccumulator:
             # a pair of neighbours breaks a derivative window if either is missing or a gap lies between
             broken = (steps > gap) | ~both
         if bad_order is not None and bad_order.any():
-            j = int(np.argmax(bad_order))
-            k = int(self.vec[L["samples"]]) + j + 1 - h  # 0-based index in the trip of the sample that goes back
-            what = "repeats" if t[j + 1] == t[j] else "goes back"
-            raise TripError(f"time {what} at sample {k + 1:,} of the trip (t = {t[j + 1]:.6g} s after {t[j]:.6g} s)")
+            raise self._time_error(t, int(np.argmax(bad_order)))
         m = n - 1 if final else n  # pairs starting in this block (not the one into the end padding)
         if broken is not None and broken.any():
             starts = broken[h - 1 : h - 1 + m] & fin[h - 1 : h - 1 + m]
             self.vec[L["gaps"]] += np.count_nonzero(starts)
             cb = np.concatenate(([0], np.cumsum(broken)))
-            deriv_ok = (cb[2 * h : 2 * h + n] - cb[:n]) == 0
+            hs = self.coef.size // 2  # the steering window's pairs around each centre sample
+            deriv_ok = (cb[h + hs : h + hs + n] - cb[h - hs : h - hs + n]) == 0
         else:
             deriv_ok = None
         c = slice(h, h + n)
@@ -246,7 +272,8 @@ class TripAccumulator:
         abs_a = np.abs(a[c])
         self.vec[L.a_hist] += np.bincount(p.lateral_bins.index(abs_a), weights=wu, minlength=L.na)
 
-        omega = savgol_derivative(d, dt, self.coef)
+        off = h - self.coef.size // 2  # the steering window may be shorter than the context
+        omega = savgol_derivative(d[off : d.size - off], dt, self.coef)
         abs_r = np.abs(omega)
         if deriv_ok is None:
             r_ok, wr = used, wu
@@ -255,17 +282,28 @@ class TripAccumulator:
             wr = np.where(r_ok, w, 0.0)
         self.vec[L.r_hist] += np.bincount(p.steering_bins.index(abs_r), weights=wr, minlength=L.nr)
 
-        # weighted sums by einsum's own loops rather than ``@``: a BLAS dot product may wake its
-        # thread pool for every block, which costs more than the sum itself on a busy machine
         v_ = self.vec
-        dot = np.einsum
         n_fin = n if clean else int(np.count_nonzero(fc))
         n_used = int(np.count_nonzero(used))
+        self._add_sums(n, n_fin, n_used, w, wu, abs_a, wr, abs_r)
+        if n_used:
+            v_[L["a_max"]] = max(v_[L["a_max"]], float((abs_a * used).max()))
+            v_[L["r_max"]] = max(v_[L["r_max"]], float((abs_r * r_ok).max()))
+        self._events(abs_r, a, vc, r_ok)
+
+    def _add_sums(self, n, n_fin, n_used, w, wu, abs_a, wr, abs_r) -> None:
+        """The block's sums into the summary: moments, counts, distances and durations.
+
+        ``wr`` is ``wu`` itself where every derivative of the block is valid. Weighted sums by
+        einsum's own loops rather than ``@``: a BLAS dot product may wake its thread pool for
+        every block, which costs more than the sum itself on a busy machine."""
+        L, v_, dt = self.layout, self.vec, self.dt
+        dot = np.einsum
         sum_wu = wu.sum()
         v_[L["a_w"]] += sum_wu
         v_[L["a_w1"]] += dot("i,i->", wu, abs_a)
         v_[L["a_w2"]] += dot("i,i,i->", wu, abs_a, abs_a)
-        v_[L["r_w"]] += wu.sum() if wr is wu else wr.sum()
+        v_[L["r_w"]] += wr.sum()
         v_[L["r_w1"]] += dot("i,i->", wr, abs_r)
         v_[L["r_w2"]] += dot("i,i,i->", wr, abs_r, abs_r)
         v_[L["samples"]] += n
@@ -275,10 +313,49 @@ class TripAccumulator:
         v_[L["duration"]] += n_fin * dt
         v_[L["distance_used"]] += sum_wu
         v_[L["duration_used"]] += n_used * dt
+
+    def _time_error(self, t: np.ndarray, j: int) -> TripError:
+        """The trip's time does not increase from ``t[j]`` to ``t[j + 1]`` (block indices, the
+        ``h`` context samples in front): the error names the sample in the trip and both times."""
+        k = int(self.vec[self.layout["samples"]]) + j + 1 - self.h  # 0-based index in the trip
+        what = "repeats" if t[j + 1] == t[j] else "goes back"
+        return TripError(f"time {what} at sample {k + 1:,} of the trip (t = {t[j + 1]:.6g} s after {t[j]:.6g} s)")
+
+    def _block_fused(self, X: np.ndarray, final: bool) -> None:
+        """:meth:`_block` with its per-sample work in one compiled pass
+        (:func:`asc_sizing.usage._kernel.block_pass`), the sums taken by numpy as there."""
+        from asc_sizing.usage import _kernel as K  # noqa: N812 (its result slots, K.I_BAD, ...)
+
+        p, L, h, dt = self.p, self.layout, self.h, self.dt
+        n = X.shape[1] - 2 * h
+        if self.out is None or self.out.shape[1] < n:
+            self.out = np.empty((7, -(-max(n, p.chunk + 2 * h) // 8) * 8))  # rows 64-byte aligned
+        out = self.out
+        hist_a, hist_r = np.zeros(L.na), np.zeros(L.nr)
+        iout = np.zeros(K.N_IOUT, dtype=np.int64)
+        fout = np.zeros(K.N_FOUT)
+        lo, hi = p.event_speed
+        self.kernel(
+            X[0], X[1], X[2], X[3], h, self.coef, dt, p.min_speed, p.gap_factor * dt, final,
+            1.0 / p.lateral_bins.width, L.na, 1.0 / p.steering_bins.width, L.nr, p.event_threshold, lo, hi,
+            out, hist_a, hist_r, iout, fout,
+        )  # fmt: skip
+        clean = bool(iout[K.I_CLEAN])
+        if iout[K.I_BAD] >= 0:
+            raise self._time_error(X[0], int(iout[K.I_BAD]))
+        v_ = self.vec
+        v_[L["gaps"]] += iout[K.I_GAPS]
+        v_[L.a_hist] += hist_a
+        v_[L.r_hist] += hist_r
+        abs_a, abs_r, w, wu, wr = out[0, :n], out[1, :n], out[2, :n], out[3, :n], out[4, :n]
+        n_fin, n_used = int(iout[K.I_FIN]), int(iout[K.I_USED])
+        self._add_sums(n, n_fin, n_used, w, wu, abs_a, wu if iout[K.I_DERIV_ALL_OK] else wr, abs_r)
         if n_used:
-            v_[L["a_max"]] = max(v_[L["a_max"]], float((abs_a * used).max()))
-            v_[L["r_max"]] = max(v_[L["r_max"]], float((abs_r * r_ok).max()))
-        self._events(abs_r, a, vc, r_ok)
+            v_[L["a_max"]] = max(v_[L["a_max"]], float(fout[K.F_AMAX]))
+            v_[L["r_max"]] = max(v_[L["r_max"]], float(fout[K.F_RMAX]))
+        idx = out[5, : iout[K.I_EVENTS]].astype(np.intp)
+        a = X[3] if clean else np.where(np.isfinite(X[0] + X[1] + X[2] + X[3]), X[3], 0.0)
+        self._event_runs(idx, abs_r, a, out[6, :n], n)
 
     def _events(self, x: np.ndarray, a: np.ndarray, v: np.ndarray, ok: np.ndarray) -> None:
         """Steering events: maximal runs with |omega| >= threshold, speed in the event band and a
@@ -288,7 +365,10 @@ class TripAccumulator:
         at the event samples."""
         lo, hi = self.p.event_speed
         m = ok & (x >= self.p.event_threshold) & (v >= lo) & (v <= hi)
-        idx = np.flatnonzero(m)
+        self._event_runs(np.flatnonzero(m), x, a, v, len(m))
+
+    def _event_runs(self, idx: np.ndarray, x: np.ndarray, a: np.ndarray, v: np.ndarray, n: int) -> None:
+        """The runs of the event samples ``idx`` (of the block's ``n`` centre samples)."""
         if idx.size == 0:
             self._close_event()
             return
@@ -296,11 +376,12 @@ class TripAccumulator:
         first = np.concatenate(([0], np.flatnonzero(np.diff(idx) > 1) + 1))
         lengths = np.diff(np.concatenate((first, [idx.size])))
         px = np.maximum.reduceat(x[idx], first)
-        py = np.maximum.reduceat(np.abs(savgol_at(a, self.dt, self.coef, idx)), first)
+        off = self.h - self.jerk_coef.size // 2
+        py = np.maximum.reduceat(np.abs(savgol_at(a, self.dt, self.jerk_coef, idx + off)), first)
         sv = np.add.reduceat(v[idx], first)  # speed sums over each run
         runs = np.column_stack([px, py, sv, lengths.astype(float)])  # [peak x, peak y, speed sum, samples]
         starts_at_0 = idx[0] == 0
-        ends_at_end = idx[-1] == len(m) - 1
+        ends_at_end = idx[-1] == n - 1
         if self.open_event is not None:
             if starts_at_0:  # the open event goes on into this block
                 o = self.open_event
