@@ -23,6 +23,18 @@ def test_a_long_drive_log_is_refused_with_its_estimate(run_cli, tmp_path):
     assert f"more than the cap of {DRIVE_STEPS:,}" in res.stderr and "MemoryError" not in res.stderr
 
 
+def test_a_csv_log_too_large_to_parse_within_the_memory_cap_is_refused_before_it_is_read(run_cli, tmp_path):
+    # 20,000 rows of about 30 bytes: 24 bytes of memory a byte estimate about 14 MB for its rows
+    log = write_log(tmp_path / "log.csv", 20_000, 0.001)
+    size = log.stat().st_size
+    res = run_cli(["--max-memory", "4MB", "drive", log, "--python"])
+    assert res.exit_code == 2, res.output
+    assert f"reading {log} ({size:,} bytes) as rows of text would take {size:,} bytes" in res.stderr
+    assert "more than the memory cap of 3.81 MiB" in res.stderr and "give the log as Parquet" in res.stderr
+    res = run_cli(["--max-memory", "4MB", "usage", log, "--bootstrap", "10"])
+    assert res.exit_code == 2 and "as rows of text" in res.stderr, res.output
+
+
 def test_a_log_in_the_wrong_time_unit_is_refused(run_cli, tmp_path):
     # seconds written under an hour header: 30 "h" = 108,000 s = 1.08e8 steps
     rows = [(t / 100, 0.5) for t in range(3001)]

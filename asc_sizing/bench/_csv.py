@@ -519,12 +519,19 @@ def read_table(
     raw: bytes | None = None,
     decimal: str | None = None,
     delimiter: str | None = None,
+    text_rows: bool = False,
 ) -> Table:
     """Parse a bench CSV file (see the module docstring). ``meta_keys`` are the metadata names to
     collect in ``Table.meta`` (normalised by :func:`meta_key`); ``decimal`` and ``delimiter``
-    override the detection. Raises :class:`InputError` on an empty file or a repeated metadata
-    key; row problems are raised when the rows are read."""
+    override the detection. ``text_rows``: the caller reads :attr:`Table.rows` (every cell as
+    text), whose memory is estimated against the run's cap before the file is read
+    (:func:`asc_sizing.io.inputs.record_memory`). Raises :class:`InputError` on an empty file or
+    a repeated metadata key; row problems are raised when the rows are read."""
     file = str(path)
+    if text_rows and raw is None:
+        from asc_sizing.io.inputs import TEXT_ROWS_MEMORY, record_memory
+
+        record_memory(path, TEXT_ROWS_MEMORY)
     raw = _normalised(read_bytes(path) if raw is None else raw)
     # the head: the first lines, where the metadata block and the header are
     head_end = 0

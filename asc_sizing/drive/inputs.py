@@ -111,7 +111,7 @@ def read_log(path: str | Path, dt: float, lateral_acceleration_at: str = "roll_a
         key = re.sub(r"[\s\-]+", "_", name.strip().lower())
         return _ALIASES.get(key, key)
 
-    table = read_table(path, frozenset())
+    table = read_table(path, frozenset(), text_rows=True)
     file = table.file
     columns, _ignored = channel_columns(table, LOG_CHANNELS, norm)
     problems: list[Problem] = []

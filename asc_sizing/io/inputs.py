@@ -37,6 +37,11 @@ RECORD_BYTES = 2_000_000_000
 Parquet file [bytes]; ten million rows of a fast-sampled trace fit well below it."""
 STREAMED_BYTES = 64 * 2**30
 """Largest fleet Parquet file, read in record batches (memory stays bounded) [bytes]."""
+TEXT_ROWS_MEMORY = 24.0
+"""Memory of a CSV record parsed into rows of text (a drive log, a fleet log in CSV) for each
+byte of the file [bytes/byte]: the normalised bytes, the decoded text, a
+Python string and list slot per cell (measured: 21-22 in peak resident memory on drive and
+fleet logs of 10^4 and 2*10^5 rows)."""
 
 
 def display_name(path) -> str:
@@ -214,3 +219,17 @@ def source_date_epoch() -> int | None:
     if len(digits) > 20 or value > LAST_EPOCH:
         raise problem("environment", f"{digits[:20]} is after the year 9999", "SOURCE_DATE_EPOCH")
     return value
+
+
+def record_memory(path, per_byte: float) -> None:
+    """Refuse, before it is read, a record whose parse would hold more than the run's memory cap
+    (:func:`asc_sizing.io.work.memory_cap`): ``per_byte`` bytes of memory for each byte of the
+    file. A file that cannot be stat'ed passes (its reader says why)."""
+    from asc_sizing.io.work import Estimate, bound
+
+    try:
+        size = os.stat(path).st_size
+    except (OSError, ValueError):
+        return
+    what = f"reading {display_name(path)} ({size:,} bytes) as rows of text"
+    bound(Estimate(what, size, "bytes", size * per_byte), fix="give the log as Parquet (read in batches)")

@@ -250,7 +250,7 @@ def _csv_blocks(path: str, mapping, tally=None):
     from asc_sizing.bench import number_problem, read_table
     from asc_sizing.io.columns import plain_kinds
 
-    table = read_table(path, frozenset())
+    table = read_table(path, frozenset(), text_rows=True)
     names = [c.text for c in table.header]
     try:
         cols = resolve_columns(names, path, mapping)
