@@ -173,3 +173,19 @@ def test_example_traces_pass_and_give_the_response_frequency(run_cli):
     slope = (lag[k] - lag[k - 1]) / math.log(f[k] / f[k - 1])  # [deg per unit of ln f]
     f45 = f[k - 1] * math.exp((45.0 - lag[k - 1]) / slope)
     assert resp["f_45_hz"] == pytest.approx(f45, rel=0.05 / slope)
+
+
+def test_current_plateau_level_is_not_raised_by_noise():
+    # a 40 A plateau with 0.1 A of white noise after a 0.2 s rise, 1 kHz: the highest moving mean
+    # of 15 samples is the largest of ~1000 averages with a 0.026 A standard error and reads about
+    # 3 of them high; the median of the plateau's 1300 samples has a standard error of
+    # 1.25 * 0.1 / sqrt(1300) = 0.0035 A, so 0.012 A is about 3.5 of them.
+    from asc_sizing.bench.model_check import plateau_level
+
+    rng = np.random.default_rng(7)
+    i = np.concatenate([np.linspace(0.0, 40.0, 200), np.full(1300, 40.0)]) + rng.normal(0.0, 0.1, 1500)
+    k = 15
+    c = np.concatenate([[0.0], np.cumsum(i)])
+    means = (c[k:] - c[:-k]) / k
+    assert float(np.max(means)) > 40.05  # the old estimate: biased high
+    assert plateau_level(i, means, k) == pytest.approx(40.0, abs=0.012)

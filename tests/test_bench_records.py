@@ -93,12 +93,23 @@ def test_step_without_limit_identifies_tau_b_and_eta_p(tmp_path, no_limit_pair, 
     (ident,) = doc["identification"]
     got = {v["name"]: v for v in ident["parameters"] if "fitted" in v["method"]}
     # Tolerances: the sensor noise, through the fit's stated standard error se (3 se), plus what
-    # the two models' different integrators and stick logic may shift the torque at rest by,
-    # taken as 1 N*m, which Eq. (28) at rest, T = n (eta_p K_t I - tau_b), turns into 1/n =
-    # 0.005 N*m of tau_b and 1/(n K_t I) = 0.0008 of eta_p (measured: 1.0428 N*m, 0.7293)
+    # the two models' different integration and stick logic shift the torque at rest by. That
+    # shift is measured here: both models with the truth's parameters and the 40 A limit, the
+    # package's at the fit's step (about 687 N*m against the independent model's 691 N*m).
+    # Eq. (28) at rest, T = n (eta_p K_t I - tau_b), turns dT into dT/n of tau_b or dT/(n K_t I)
+    # of eta_p; the fit trades the two against each other (the step without a limit pins one
+    # combination, the stall the other), so each may take up to twice its share.
+    from asc_sizing.bench.identify import MODEL_DT
+    from asc_sizing.model import ActuatorParams, simulate_step
+
+    spec = ActuatorParams.from_config(CFG, "front").replace(tau_b=truth.tau_b, eta_p=truth.eta_p, I_max=40.0)
+    T_pkg = float(simulate_step(spec, voltage=17.0, duration=1.1, dt=MODEL_DT).series.output_torque[-1])
+    T_ind = float(step(Truth(R=0.299, I_max=40.0), duration=1.2)[1][-1])
+    dT = abs(T_ind - T_pkg)
+    assert dT < 10.0  # the models agree to 1.5 % of the torque at rest
     tau_b, eta_p = got["tau_b"], got["eta_p"]
-    assert abs(tau_b["value"] - truth.tau_b) <= 3 * tau_b["se"] + 1.0 / 200.0
-    assert abs(eta_p["value"] - truth.eta_p) <= 3 * eta_p["se"] + 1.0 / (200.0 * 0.15 * 40.0)
+    assert abs(tau_b["value"] - truth.tau_b) <= 3 * tau_b["se"] + 2 * dT / 200.0
+    assert abs(eta_p["value"] - truth.eta_p) <= 3 * eta_p["se"] + 2 * dT / (200.0 * 0.15 * 40.0)
     assert any("without a current limit, as recorded" in n for n in ident["notes"])
 
 

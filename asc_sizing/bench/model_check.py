@@ -93,9 +93,10 @@ def record_current_limit(trace, spec_limit: float) -> tuple[float, str]:
 
     With a current channel, its peak (a moving mean over 1 % of the record, at least 5 samples,
     so that noise does not raise it) is compared with the stated limit (or the spec's): within
-    :data:`~asc_sizing.bench.extract.CURRENT_RTOL` the limit was active and the recorded level is
-    used; above it the limit was not active and the model runs without one; below it the limit
-    was not reached and the stated one is kept. Without a current channel the stated limit is used.
+    :data:`~asc_sizing.bench.extract.CURRENT_RTOL` the limit was active and the plateau's level
+    (:func:`plateau_level`) is used; above it the limit was not active and the model runs without
+    one; below it the limit was not reached and the stated one is kept. Without a current channel
+    the stated limit is used.
 
     Returns
     -------
@@ -109,15 +110,43 @@ def record_current_limit(trace, spec_limit: float) -> tuple[float, str]:
     if i.size < 2 * k:
         return stated, ""
     c = np.concatenate([[0.0], np.cumsum(i)])
-    peak = float(np.max((c[k:] - c[:-k]) / k))
+    means = (c[k:] - c[:-k]) / k
+    peak = float(np.max(means))
     if peak > (1.0 + extract.CURRENT_RTOL) * stated:
         return NO_LIMIT, (
             f"the recorded current reaches {peak:.4g} A, above the limit {stated:.4g} A: the model runs without "
             "a current limit, as recorded"
         )
     if peak >= (1.0 - extract.CURRENT_RTOL) * stated:
-        return peak, ""
+        return plateau_level(i, means, k), ""
     return stated, ""
+
+
+PLATEAU_BAND = 0.01  # windows whose mean is within 1 % of the highest belong to the plateau
+
+
+def plateau_level(i, means, k: int) -> float:
+    """The level of a current plateau [A]: the median of the samples under the windows whose
+    mean lies within :data:`PLATEAU_BAND` of the highest window mean.
+
+    The highest moving mean itself is the largest of many noisy averages and reads high by a few
+    standard errors (about 0.1 A on 40 A with 0.1 A of noise, enough to move an identified tau_b
+    by 2 %); the median of the plateau's samples is not biased by symmetric noise.
+
+    Parameters
+    ----------
+    i : ndarray
+        Current magnitude of each sample [A].
+    means : ndarray
+        Mean of each window of ``k`` samples, ``means[j] = mean(i[j:j + k])`` [A].
+    k : int
+        Samples per window.
+    """
+    top = np.flatnonzero(means >= (1.0 - PLATEAU_BAND) * float(np.max(means)))
+    covered = np.zeros(i.size + 1, dtype=np.int64)
+    np.add.at(covered, top, 1)
+    np.add.at(covered, top + k, -1)
+    return float(np.median(i[np.cumsum(covered[:-1]) > 0]))
 
 
 def step_records(traces, cfg, actuator: str):
