@@ -11,10 +11,10 @@ import pytest
 
 
 def test_drive_speed_takes_the_quantity_syntax(run_cli):
-    bare = run_cli(["drive", "-m", "iso7401", "--speed", "60", "-f", "json", "--python"])
+    # one drive: that "60" and "60 km/h" are the same value is the parser's test below
     with_unit = run_cli(["drive", "-m", "iso7401", "--speed", "60 km/h", "-f", "json", "--python"])
-    assert bare.exit_code == with_unit.exit_code == 0, with_unit.output  # was "string as a number"
-    assert json.loads(bare.stdout) == json.loads(with_unit.stdout)
+    assert with_unit.exit_code == 0, with_unit.output  # was "string as a number"
+    assert json.loads(with_unit.stdout)["manoeuvre"] == "iso7401"
 
 
 @pytest.mark.parametrize("text", ["60", "60km/h", "60 km/h", "16.666666666666668 m/s", "60000 m/h"])
