@@ -61,11 +61,27 @@ def test_help_keeps_the_units(run_cli, monkeypatch, command, option, unit):
     assert unit in line, line  # rich used to read "[km/h]" as markup and drop it
 
 
+def _command_names(group=None, prefix=()):
+    """Every command of the CLI, from typer's click tree (a command added later is in it)."""
+    import typer.main
+
+    from asc_sizing.cli import app
+
+    group = group or typer.main.get_command(app)
+    for name, cmd in sorted(group.commands.items()):
+        if hasattr(cmd, "commands"):
+            yield from _command_names(cmd, (*prefix, name))
+        else:
+            yield (*prefix, name)
+
+
 def test_help_metavars_and_choices_are_readable(run_cli, monkeypatch):
     monkeypatch.setenv("COLUMNS", "200")
-    text = _help(run_cli, "usage", "run") + _help(run_cli, "explore") + _help(run_cli, "tolerance")
-    for unreadable in ("<float>", "<list[str]>", "{logs}", "<path>", "<int>"):
-        assert unreadable not in text, unreadable
+    for name in _command_names():
+        text = _help(run_cli, *name)
+        for unreadable in ("<float", "<list[", "{logs}", "<path>", "<int", "<str>"):
+            assert unreadable not in text, (name, unreadable)  # --dpi showed "<float range> [20.0<=x<=1200.0]"
+    text = _help(run_cli, "usage", "run")
     assert re.search(r"Usage: asc usage run \[OPTIONS\] LOGS\.\.\.", text)
     sample = next(ln for ln in _help(run_cli, "explore").splitlines() if "--sample" in ln)
     assert "grid" in sample and "sobol" in sample and "TEXT" not in sample

@@ -44,7 +44,7 @@ def figures(
     fleet: list[Path] = input_option(
         "fleet", "--fleet", help="Fleet drive logs: adds Figs. 5, 9, 10 from data.", directories=True
     ),
-    beta: list[float] = typer.Option(None, "--beta", help=BETA_HELP),
+    beta: list[float] = typer.Option(None, "--beta", metavar="BETA", help=BETA_HELP),
     dpi: float = DPI_OPTION,
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."

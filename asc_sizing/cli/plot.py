@@ -16,6 +16,7 @@ DPI_OPTION = typer.Option(
     "--dpi",
     min=20.0,
     max=1200.0,
+    metavar="DPI",
     help="Resolution of PNG figures and of the rasterized parts of SVG and PDF [dots per inch]; 300 for print.",
 )
 

@@ -68,7 +68,7 @@ def report(
         help="Fleet drive logs (files or directories): their statistics and Figs. 5, 9, 10.",
         directories=True,
     ),
-    beta: list[float] = typer.Option(None, "--beta", help=BETA_HELP),
+    beta: list[float] = typer.Option(None, "--beta", metavar="BETA", help=BETA_HELP),
     dpi: float = DPI_OPTION,
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."

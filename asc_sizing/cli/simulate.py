@@ -24,7 +24,7 @@ from asc_sizing.cli.common import (
     usage_error,
     write_output,
 )
-from asc_sizing.cli.params import input_argument, output_option, quantity
+from asc_sizing.cli.params import input_argument, max_steps_option, output_option, quantity
 from asc_sizing.cli.plot import DPI_OPTION, PLOT_SUFFIXES, check_plot_path, save_items
 from asc_sizing.output import format_enum, render
 
@@ -125,12 +125,7 @@ def simulate(
         kind="plot",
         suffixes=PLOT_SUFFIXES,
     ),
-    max_steps: int = typer.Option(
-        MAX_STEPS,
-        "--max-steps",
-        min=1,
-        help="Refuse a run of more integration steps than this (estimated before it starts).",
-    ),
+    max_steps: int = max_steps_option(MAX_STEPS, "integration steps"),
     dpi: float = DPI_OPTION,
 ) -> None:
     """Simulate a bench scenario, print a summary and optionally write the time series (CSV).
