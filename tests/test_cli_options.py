@@ -154,3 +154,14 @@ def test_a_malformed_source_date_epoch_is_bad_input(run_cli, monkeypatch, tmp_pa
     assert res.exit_code == 2, res.output
     assert "SOURCE_DATE_EPOCH" in res.stderr
     assert not (tmp_path / "r.html").exists()
+
+
+@pytest.mark.parametrize("value", ["abc", "99999999999999"])
+def test_a_malformed_source_date_epoch_is_bad_input_in_usage_too(run_cli, monkeypatch, tmp_path, value):
+    # the fleet statistics' date: 99999999999999 used to reach datetime.fromtimestamp (exit 3)
+    from io_samples import write_log
+
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", value)
+    res = run_cli(["usage", write_log(tmp_path / "log.csv"), "--bootstrap", "10", "-t", tmp_path / "t.yaml"])
+    assert res.exit_code == 2, res.output
+    assert "environment: SOURCE_DATE_EPOCH:" in res.stderr and not (tmp_path / "t.yaml").exists()

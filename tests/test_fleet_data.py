@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import pytest
 from io_samples import LOG_COLUMNS, fleet_columns, write_log, write_parquet
@@ -63,6 +64,16 @@ def test_missing_samples_are_counted_and_never_become_nan_in_the_targets(run_cli
     n_missing = sum(1 for i in range(3000) if i % 7 == 0 or i % 11 == 0)
     assert f"{n_missing:,} of 3,000 samples have a missing channel" in res.stderr
     assert not targets.exists()
+
+
+def test_missing_samples_under_the_auto_window_are_exit_2_naming_its_length(run_cli, tmp_path):
+    # the default --window auto: the refusal names the window chosen (was a TypeError, exit 3)
+    cols = fleet_columns(3000)
+    cols[A] = [math.nan if i % 7 == 0 else a for i, a in enumerate(cols[A])]
+    res = run_cli(["usage", _fleet(tmp_path, cols), "--bootstrap", "10"])
+    assert res.exit_code == 2, res.output
+    refusal = r"no steering-rate sample: every Savitzky-Golay window of 0\.\d+ s holds a missing sample"
+    assert re.search(refusal, res.stderr), res.stderr
 
 
 def test_a_window_too_short_for_its_fit_is_exit_2_naming_the_option(run_cli, tmp_path):
