@@ -207,7 +207,7 @@ def test_report_with_the_model_shows_the_identified_gear(run_cli, tmp_path):
     # tolerances of the fit on such records (test_bench_identify: 0.02 N*m, 0.005)
     assert float(value["tau_b"]) == pytest.approx(0.5, abs=0.02)
     assert float(value["eta_p"]) == pytest.approx(0.70, abs=0.005)
-    assert "model, identified parameters" in _figures(page)["bench-front-step-17V"]
+    assert "model, identified parameters" in _figures(page)["bench-front-step-17v"]
 
 
 def test_bad_input_writes_nothing(run_cli, write_config, tmp_path):
