@@ -9,8 +9,8 @@ matrix runs on each, so a command added later is covered the day it is added.
   directory where a directory is taken), a missing output directory, an output directory that is
   a file: exit 2 before any work, inputs untouched, nothing read from the FIFO, nothing created;
 * hostile characters (``"<>&'``, a newline, ``..``) in the name of every input that can reach
-  Markdown, JUnit, JSON, HTML or SVG: escaped where they land (cheap commands here, every command
-  and format under ``-m slow``);
+  Markdown, JUnit, JSON, HTML or SVG: escaped where they land, on stdout and in every HTML, SVG
+  and XML file the run writes (cheap commands here, every command and format under ``-m slow``);
 * under ``-m slow``, a full run of every command with each output a symbolic link (written
   through) and an existing file (its mode kept), each output directory holding a file it replaces.
 """
@@ -333,6 +333,10 @@ def _hostile_run(run_cli, tmp_path, name, in_name, fmt):
     assert "Traceback" not in res.output
     if fmt and res.exit_code in (0, 1):
         _land_checks(fmt, res.stdout, path.stem)
+    for written in (tmp_path / "out").rglob("*"):  # the report, the figures, a JUnit file: the name as text
+        if written.suffix in (".html", ".htm", ".svg", ".xml") and written.is_file():
+            text = written.read_text(encoding="utf-8", errors="replace")
+            assert "<img src=x" not in text and "onerror=alert(1)>" not in text, written
     return res
 
 
