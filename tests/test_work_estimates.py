@@ -132,3 +132,18 @@ def test_a_tolerance_batch_is_estimated_before_it_is_drawn(run_cli, tmp_path):
 def test_an_exploration_is_estimated(run_cli):
     res = run_cli(["explore", "--vary", "vehicle.sprung_mass=1500:2000", "--points", "101", "--max-steps", "100"])
     assert res.exit_code == 2 and "would take 102 design points" in res.stderr
+
+
+def test_the_fleet_statistics_of_a_report_are_estimated_like_asc_usage(tmp_path):
+    # asc report --fleet and asc figures --fleet reach the bootstrap through fleet_statistics,
+    # which used to skip the estimate asc usage makes: 2,000 resamples need about 53 MB here
+    from asc_sizing.io.work import WorkError, set_memory_cap
+    from asc_sizing.usage.params import UsageParams
+    from asc_sizing.usage.run import fleet_statistics
+
+    set_memory_cap(1_000_000)
+    try:
+        with pytest.raises(WorkError, match="the bootstrap of 2,000 resamples over 1 trips would take"):
+            fleet_statistics([write_log(tmp_path / "log.csv")], UsageParams(bootstrap=2000))
+    finally:
+        set_memory_cap(None)

@@ -331,12 +331,16 @@ def data_date(sources) -> str:
 def fleet_statistics(logs, params: UsageParams, mapping=None, threads=None):
     """The statistics of the fleet drive logs at ``logs`` (files or directories) in this
     process: :class:`~asc_sizing.usage.stats.UsageResult`. Raises
-    :class:`~asc_sizing.schema.loader.InputError` on logs that cannot be read."""
+    :class:`~asc_sizing.schema.loader.InputError` on logs that cannot be read, and
+    :class:`~asc_sizing.io.work.WorkError` on a bootstrap above the run's memory cap (estimated
+    before any trip is read, as ``asc usage`` does)."""
     from asc_sizing import __version__
+    from asc_sizing.io.work import bound
     from asc_sizing.usage.sources import check_source, discover
-    from asc_sizing.usage.stats import merge
+    from asc_sizing.usage.stats import bootstrap_estimate, merge
 
     sources = discover(logs)
+    bound(bootstrap_estimate(len(sources), params), fix="give fewer fleet logs")
     check_source(sources[0], mapping)
     summaries = run(sources, params, mapping, threads=threads)
     return merge(
