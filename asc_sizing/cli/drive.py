@@ -19,7 +19,8 @@ DriveFormat = format_enum("drive", "DriveFormat")
 MAX_SPEED = 400 / 3.6  # [m/s] the fastest --speed taken (400 km/h)
 MAX_STEPS = 10_000_000  # control steps of one drive (2.8 h at 1 kHz) unless --max-steps says otherwise
 MAX_SWEEP_STEPS = 50_000_000  # control steps of an --vary sweep (all its drives) unless --max-steps says otherwise
-SECONDS_PER_STEP = {True: 1e-6, False: 150e-6}  # rough cost of a step, compiled and Python kernel [s]
+DRIVE_PYTHON_STEP_SECONDS = 150e-6  # CPU time of one step of the Python drive kernel (benchmarks/drive_bench.py)
+SECONDS_PER_STEP = {True: 1e-6, False: DRIVE_PYTHON_STEP_SECONDS}  # rough cost of a step, compiled and Python [s]
 
 
 class Manoeuvre(str, Enum):
@@ -27,9 +28,6 @@ class Manoeuvre(str, Enum):
     iso4138 = "iso4138"
     iso7401 = "iso7401"
     roads = "roads"
-
-
-DRIVE_PYTHON_STEP_SECONDS = 150e-6  # CPU time of one step of the Python drive kernel (benchmarks/drive_bench.py)
 
 
 @app.command("drive")
