@@ -59,7 +59,7 @@ def markdown_html(md: str, shift: int = 2) -> str:
     def heading(tokens, idx, options, env):
         tok = tokens[idx]
         level = min(6, int(tok.tag[1]) + shift)
-        return f"<h{level}>" if tok.nesting == 1 else f"</h{level}>\n"
+        return f"<h{level:d}>" if tok.nesting == 1 else f"</h{level:d}>\n"
 
     def code(tokens, idx, options, env):
         return f"<code>{breakable(tokens[idx].content)}</code>"

@@ -123,7 +123,8 @@ class _Lines:
         if not hits:
             return f"<code>{_e(field)}</code>"
         lines = sorted({i.line for i in hits if i.line is not None})
-        where = f"line {lines[0]}" if len(lines) == 1 else (f"lines {lines[0]}-{lines[-1]}" if lines else "default")
+        span = f"lines {lines[0]:d}-{lines[-1]:d}" if lines else "default"
+        where = f"line {lines[0]:d}" if len(lines) == 1 else span
         flag = " ASSUMED" if any(i.assumed for i in hits) else ""
         return f'<a href="#{_field_anchor(hits[0].field)}"><code>{_e(field)}</code></a> ({where}){_e(flag)}'
 
@@ -195,11 +196,12 @@ def summary_section(r: ReportInputs) -> str:
     s, ch = r.sheet, r.check
     out = ["<section id='summary' class='summary'><h2>Summary</h2>"]
     out.append(
-        f"<div class='verdict {s.verdict}'>Sheet verdict: {s.verdict.upper()}{' (strict)' if s.strict else ''}</div>"
+        f"<div class='verdict {_e(s.verdict)}'>Sheet verdict: {_e(s.verdict.upper())}"
+        f"{' (strict)' if s.strict else ''}</div>"
     )
     if ch is not None:
         out.append(
-            f"<div class='verdict {ch.verdict}'>Bench verdict: {ch.verdict.upper()} "
+            f"<div class='verdict {_e(ch.verdict)}'>Bench verdict: {_e(ch.verdict.upper())} "
             f"({len(ch.bench_files)} file(s))</div>"
         )
     rows = {(row.actuator, row.requirement.id): row for row in (ch.rows if ch is not None else ())}
@@ -246,10 +248,10 @@ def summary_section(r: ReportInputs) -> str:
     findings = []
     for a in s.actuators:
         for c in a.checks:
-            state = check_state(c, s.strict)
-            if state in ("fail", "warn"):
+            word = check_state(c, s.strict)
+            if word in ("fail", "warn"):
                 findings.append(
-                    f"<li>{_status(state)} <a href='#{_id('check', a.axle, c.id)}'><code>{_e(a.axle)}.{_e(c.id)}</code>"
+                    f"<li>{_status(word)} <a href='#{_id('check', a.axle, c.id)}'><code>{_e(a.axle)}.{_e(c.id)}</code>"
                     f"</a>: {_e(c.detail)}</li>"
                 )
     if ch is not None:
@@ -390,7 +392,7 @@ def bench_section(r: ReportInputs) -> str:
     ch = r.check
     out = [
         "<section id='bench'><h2>3. Bench verdict</h2>",
-        f"<p>Verdict: <span class='{ch.verdict}'>{ch.verdict.upper()}</span>; files: "
+        f"<p>Verdict: <span class='{_e(ch.verdict)}'>{_e(ch.verdict.upper())}</span>; files: "
         + ", ".join(f"<code>{_b(f)}</code>" for f in ch.bench_files)
         + "</p>",
         "<table><tr><th>Actuator</th><th>Requirement</th><th class='num'>Effective</th><th class='num'>Measured</th>"
@@ -448,7 +450,7 @@ def _fleet_line(r: ReportInputs) -> str:
     u = f.result
     t = r.cfg.targets
     return (
-        f"{_b(f.source)}: {u.trips} trips, {_q(u.distance_used / 1000, '', 4)} km used; normal use "
+        f"{_b(f.source)}: {u.trips:d} trips, {_q(u.distance_used / 1000, '', 4)} km used; normal use "
         f"p{u.params.normal_use_quantile:g} of |a_y| = {_q(u.normal_use_lateral_acceleration, 'm/s^2')} (spec "
         f"{_q(t.normal_use_lateral_acceleration, 'm/s^2')}); design steering rate p{u.params.design_quantile:g} = "
         f"{_q(u.design_steering_rate, 'deg/s')} (spec {_q(t.design_steering_rate * DEG_PER_RAD, 'deg/s')})"
@@ -458,7 +460,7 @@ def _fleet_line(r: ReportInputs) -> str:
 def fleet_section(r: ReportInputs, number: int) -> str:
     if r.fleet is None:
         return ""
-    out = [f"<section id='fleet'><h2>{number}. Fleet statistics</h2><p>{_fleet_line(r)}</p>"]
+    out = [f"<section id='fleet'><h2>{number:d}. Fleet statistics</h2><p>{_fleet_line(r)}</p>"]
     u = r.fleet.result
     if u is not None:
         j = u.jerk_relation
@@ -477,7 +479,8 @@ def fleet_section(r: ReportInputs, number: int) -> str:
         out.append("</table>")
         if math.isfinite(j.slope):
             out.append(
-                f"<p>Jerk relation (Fig. 10, {j.events} steering events): {_q(j.at_design_steering_rate, 'm/s^3')} at "
+                f"<p>Jerk relation (Fig. 10, {j.events:d} steering events): "
+                f"{_q(j.at_design_steering_rate, 'm/s^3')} at "
                 f"{_q(j.design_steering_rate, 'deg/s')}.</p>"
             )
     out.append("</section>")
@@ -502,11 +505,11 @@ def _svg_inline(data: bytes, name: str) -> str:
 
 def figures_section(figs, number: int = 4) -> str:
     """``figs``: :class:`~asc_sizing.output.figures.EncodedFigure` objects holding SVG."""
-    out = [f"<section id='figures'><h2>{number}. Figures</h2>"]
+    out = [f"<section id='figures'><h2>{number:d}. Figures</h2>"]
     for k, item in enumerate(figs, start=1):
         out.append(
             f"<figure id='{_id('fig', item.name)}' data-figure='{_e(item.name)}'>{_svg_inline(item.data, item.name)}"
-            f"<figcaption><b>Figure {k} ({_e(item.paper)}).</b> {_e(item.caption)}</figcaption></figure>"
+            f"<figcaption><b>Figure {k:d} ({_e(item.paper)}).</b> {_e(item.caption)}</figcaption></figure>"
         )
     out.append("</section>")
     return "\n".join(out)
@@ -516,7 +519,7 @@ def assumptions_section(r: ReportInputs, number: int) -> str:
     from asc_sizing.output.html.assumptions import model_assumptions
 
     items = "".join(f"<li>{_e(a)}</li>" for a in model_assumptions(r.cfg))
-    return f"<section id='assumptions'><h2>{number}. Model assumptions</h2><ul>{items}</ul></section>"
+    return f"<section id='assumptions'><h2>{number:d}. Model assumptions</h2><ul>{items}</ul></section>"
 
 
 def _section_of(field: str) -> tuple[str, str]:
@@ -543,9 +546,9 @@ def _input_rows(items, kinds) -> list[str]:
             val = _q(*display(i.value, unit, i.field), 4)
         else:
             val = _value_text(i.value)
-        where = "default" if i.line is None else (f"{_e(i.file)}:{i.line}" if i.file else str(i.line))
+        where = "default" if i.line is None else (f"{_e(i.file)}:{i.line:d}" if i.file else f"{i.line:d}")
         out.append(
-            f"<tr id='{_field_anchor(i.field)}' class='{cls}'><td class='field'><code>{_e(leaf)}</code></td>"
+            f"<tr id='{_field_anchor(i.field)}' class='{_e(cls)}'><td class='field'><code>{_e(leaf)}</code></td>"
             f"<td class='num'>{where}</td><td><code>{_e(i.written)}</code></td>"
             f"<td{' class=num' if number else ''}>{val}</td>"
             f"<td class='small'>{_e(i.comment or desc)}</td></tr>"
@@ -586,8 +589,9 @@ def inputs_appendix(r: ReportInputs) -> str:
     where = f"<code>{_b(r.path)}</code>"
     out = [
         "<section id='inputs'><h2>Appendix A. Inputs</h2>",
-        f"<p class='small'>The {len(given)} values {where} sets, with their lines and as written; {n_assumed} of them "
-        "are marked ASSUMED in the spec's comments. Values are shown in SI, angles in degrees and the "
+        f"<p class='small'>The {len(given)} values {where} sets, with their lines and as written; "
+        f"{n_assumed:d} of them are marked ASSUMED in the spec's comments. Values are shown in SI, angles in "
+        "degrees and the "
         f"actuator stiffness in N·m/deg. The {len(defaults)} fields the spec leaves out take their defaults "
         "(below, behind the toggle; the config reference in the README explains each).</p>",
         INPUTS_HEAD,
@@ -635,7 +639,7 @@ def render(r: ReportInputs, figs, command: str, date: str) -> str:
     body = "\n".join(
         (
             header(r, command, date),
-            "<nav>" + " · ".join(f"<a href='#{k}'>{_e(t)}</a>" for k, t in nav) + "</nav>",
+            "<nav>" + " · ".join(f"<a href='#{_e(k)}'>{_e(t)}</a>" for k, t in nav) + "</nav>",
             summary_section(r),
             sheet_section(r, _Lines(r.inputs)),
             checks_section(r),
