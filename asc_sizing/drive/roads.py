@@ -30,29 +30,36 @@ DS = 1.0  # distance grid [m]
 
 def gauss_markov(rng, n: int, sd: float, corr_length: float, ds: float = DS) -> np.ndarray:
     """Stationary first-order Gauss-Markov sequence: ``x[k+1] = a*x[k] + sd*sqrt(1 - a**2)*w[k]``,
-    ``a = exp(-ds/corr_length)``, ``x[0] ~ N(0, sd**2)``; autocorrelation ``exp(-|s|/corr_length)``."""
-    a = np.exp(-ds / corr_length)
-    w = rng.standard_normal(n)
-    x = np.empty(n)
-    b = sd * np.sqrt(1.0 - a * a)
+    ``a = exp(-ds/corr_length)``, ``x[0] ~ N(0, sd**2)``; autocorrelation ``exp(-|s|/corr_length)``.
+
+    The recursion runs on Python floats (the same operations as on numpy scalars, a fraction of
+    their cost)."""
+    a = float(np.exp(-ds / corr_length))
+    w = rng.standard_normal(n).tolist()
+    b = float(sd * np.sqrt(1.0 - a * a))
     prev = sd * w[0]
-    x[0] = prev
+    x = [prev] * n
     for k in range(1, n):
         prev = a * prev + b * w[k]
         x[k] = prev
-    return x
+    return np.array(x)
 
 
 def speed_profile(v_wish: np.ndarray, kappa: np.ndarray, a_lat: np.ndarray, a_acc: float, a_brake: float, ds=DS):
     """Speed along the grid [m/s]: wished speed limited by the curvature and the driver's
-    acceleration / braking limits."""
-    v2 = np.minimum(v_wish**2, a_lat / np.maximum(np.abs(kappa), 1e-12))
-    v2f = v2.copy()
-    for k in range(1, v2f.size):
-        v2f[k] = min(v2f[k], v2f[k - 1] + 2.0 * a_acc * ds)
-    for k in range(v2f.size - 2, -1, -1):
-        v2f[k] = min(v2f[k], v2f[k + 1] + 2.0 * a_brake * ds)
-    return np.sqrt(v2f)
+    acceleration / braking limits (forward and backward passes of ``v**2``, on Python floats)."""
+    v2f = np.minimum(v_wish**2, a_lat / np.maximum(np.abs(kappa), 1e-12)).tolist()
+    up = 2.0 * a_acc * ds
+    down = 2.0 * a_brake * ds
+    prev = v2f[0] if v2f else 0.0
+    for k in range(1, len(v2f)):
+        prev = min(v2f[k], prev + up)
+        v2f[k] = prev
+    prev = v2f[-1] if v2f else 0.0
+    for k in range(len(v2f) - 2, -1, -1):
+        prev = min(v2f[k], prev + down)
+        v2f[k] = prev
+    return np.sqrt(np.array(v2f))
 
 
 def road_mix(cfg, drive) -> DriveInputs:
