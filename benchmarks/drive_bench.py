@@ -114,7 +114,7 @@ def main() -> None:
 
     # 4. first call in a fresh process
     code = (
-        "import time; t=time.perf_counter(); from asc_sizing.drive import kernel; kernel.loop('drive_loop', True); "
+        "import time; t=time.perf_counter(); from asc_sizing.drive import kernel; kernel.loop('drive_steps', True); "
         "kernel.loop('lowpass', True); print(time.perf_counter()-t)"
     )
     t_first = min(

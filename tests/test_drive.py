@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from asc_sizing.drive import kernel, manoeuvres, roads, simulate, summary
+from asc_sizing.drive import batch, kernel, manoeuvres, roads, simulate, summary
 from asc_sizing.drive.inputs import DriveInputs, read_log
 from asc_sizing.schema.drive import DriveSpec, RoadMixSpec
 from asc_sizing.schema.loader import InputError, load_config
@@ -343,13 +343,9 @@ def test_clamped_body_reproduces_the_bench_integrator(cfg):
     shape = np.clip(t / 0.3, 0.0, 1.0) - np.clip((t - 0.8) / 0.3, 0.0, 1.0)  # up, hold, back down
     amp = np.array([200.0 * 400.0 / acts[0].k_out, 160.0 * 250.0 / acts[1].k_out])  # 400 / 250 N*m
     theta_ref = np.ascontiguousarray(shape[:n, None] * amp[None, :])
-    acc = np.zeros((1, 2, kernel.N_ACC))
-    rec = np.zeros((n, kernel.N_REC))
-    X = np.zeros((n + 1, 8))
-    U, S, MODE, STICK = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2), dtype=np.int64), np.zeros((n, 2))
-    kernel.loop("drive_loop", False)(
-        mats.T, P, theta_ref, np.zeros(n), np.zeros(n, dtype=np.int64), 0, 1, acc, rec, 1, X, U, S, MODE, STICK
-    )
+    sc = batch.Scenario(mats.T, P, np.zeros(n), np.zeros(n, dtype=np.int64), 1, theta_ref, False, True, 1)
+    (out,) = batch.run([sc], compiled=False, full=True)
+    X, U, MODE = out.full["X"], out.full["U"], out.full["MODE"]
     assert np.max(np.abs(X[:, 6])) < 1e-20  # the body did not roll
     pf = ActuatorParams.stack([ActuatorParams.from_config(c, axle) for axle in ("front", "rear")])
     fc = c.simulation.controller_bandwidth
@@ -389,3 +385,81 @@ def test_bad_drive_section_is_a_clear_input_error(tmp_path):
     err = res.stderr if hasattr(res, "stderr") else res.output
     assert res.exit_code == 2 and f"{bad}:{ref.count(chr(10)) + 3}:3: drive.roll_inertia: " in err
     assert "no stated axis" in err and "roll_inertia_cg" in err
+
+
+def _mixed_batch(cfg):
+    """Scenarios of one batch that differ in every way the kernel distinguishes: active with and
+    without reduction, passive, changed actuator data, a shorter drive with its own inputs, another
+    record step (the ISO 7401 step steer: both actuators move, hold and reduce)."""
+    c, d = _with(cfg, manoeuvres={"step_duration": 1.5})
+    inp = manoeuvres.iso7401(c, d)
+    short = DriveInputs("short", inp.dt, inp.a_y[: inp.n_steps // 2 + 7])
+    pr = simulate.prepare(c, inp, False)
+    pr_short = simulate.prepare(c, short, False)
+    (changed,) = simulate.run_variants(c, short, [{"front": {"eta_p": 0.6}, "rear": {"R": 0.35}}], compiled=False)
+    pr_changed = (*pr_short[:3], changed.mats, changed.P, *pr_short[5:])
+    return [
+        simulate.scenario(inp, pr, False, True, 1),
+        simulate.scenario(inp, pr, False, False, 3),
+        simulate.scenario(inp, pr, True, False, 7),
+        simulate.scenario(short, pr_short, False, True, 2),
+        simulate.scenario(short, pr_changed, False, True, 5),
+    ]
+
+
+def test_batch_equals_the_same_scenarios_run_alone_in_any_blocks(cfg, monkeypatch):
+    # Scenarios share nothing but their inputs: a batch gives each the numbers it gets alone, and
+    # the block length (where progress is reported) changes nothing either.
+    scens = _mixed_batch(cfg)
+    together = batch.run(scens, compiled=False)
+    done = []
+    monkeypatch.setattr(batch, "BLOCK_STEPS", 977)  # divides no drive's length
+    blocked = batch.run(scens, compiled=False, progress=done.append)
+    n_max = max(s.n_steps for s in scens)
+    assert done == [min(k + 977, n_max) for k in range(0, n_max, 977)]
+    for s, t, b in zip(scens, together, blocked):
+        (alone,) = batch.run([s], compiled=False)
+        assert t.rec.shape == (s.n_records, kernel.N_REC)
+        for o in (t, b):
+            assert np.array_equal(o.rec, alone.rec) and np.array_equal(o.acc, alone.acc)
+    assert together[0].acc[0, :, kernel.ACC_HELD].sum() > 0.1  # the hold logic took part
+    assert together[2].acc[0, :, kernel.ACC_E].sum() == 0.0  # passive: no electrical energy
+
+
+@pytest.mark.skipif(not HAS_NUMBA, reason="numba not installed")
+@pytest.mark.parametrize("tyres", [False, True], ids=["rigid tyres", "compliant tyres"])
+def test_batch_compiled_and_python_paths_agree_bit_for_bit(cfg, tyres):
+    # The compiled kernel and the same source in CPython do the same IEEE operations in the same
+    # order (no fast-math, no contraction): equal to the last bit, on threads or not, both state
+    # sizes (8 states; 10 with the axle rolls of compliant tyres).
+    from asc_sizing.schema.paths import apply
+
+    c = apply(cfg, {f"vehicle.{a}.tyre_vertical_stiffness": 200e3 for a in ("front", "rear")}) if tyres else cfg
+    scens = _mixed_batch(c)
+    assert {s.n_state for s in scens} == {10 if tyres else 8}
+    ref = batch.run(scens, compiled=False)
+    for threads in (1, 2):
+        fast = batch.run(scens, compiled=True, threads=threads)
+        for r, f in zip(ref, fast):
+            assert np.array_equal(r.rec, f.rec) and np.array_equal(r.acc, f.acc)
+
+
+def test_batch_keeps_only_the_channels_asked_for(cfg):
+    scens = _mixed_batch(cfg)[:2]
+    full = batch.run(scens, compiled=False)
+    roll = batch.run(scens, compiled=False, channels=batch.SUMMARY_CHANNELS)
+    for f, r in zip(full, roll):
+        assert r.rec.shape == (f.rec.shape[0], 1)
+        assert np.array_equal(r.rec[:, 0], f.rec[:, kernel.REC_PHI]) and np.array_equal(r.acc, f.acc)
+
+
+def test_variants_summarize_like_single_runs(cfg):
+    # run_variants keeps only the roll channel; the summary reads the rest from the accumulators
+    c, d = _with(cfg, manoeuvres={"step_duration": 1.5})
+    inp = manoeuvres.iso7401(c, d)
+    change = {"front": {"eta_n": 0.45}, "rear": {}}
+    base, var = simulate.run_variants(c, inp, [{}, change], compiled=False)
+    assert base.channels == batch.SUMMARY_CHANNELS
+    alone = simulate.run_drive(c, inp, compiled=False, rec_every=base.rec_every)
+    assert summary.summarize(base) == summary.summarize(alone)
+    assert summary.summarize(var) != summary.summarize(base)

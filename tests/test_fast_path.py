@@ -36,6 +36,11 @@ def test_a_long_drive_without_numba_says_so_once(run_cli, monkeypatch):
     import asc_sizing.drive.kernel as drive_kernel
 
     monkeypatch.setattr(drive_kernel, "numba_available", lambda: False)
+    from asc_sizing.drive import batch
+
+    # the 60 s of ISO 4138 cost about 1.5 s of CPU on the Python path, below the notice; priced at
+    # 100 us a step they stand for a drive of ten minutes (an hour's log: 90 s of CPU)
+    monkeypatch.setattr(batch, "PYTHON_STEP_SECONDS", 100e-6)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         run_cli(["drive", "-m", "iso4138", "-f", "json"])

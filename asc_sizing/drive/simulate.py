@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from asc_sizing.drive import kernel
+from asc_sizing.drive import batch, kernel
 from asc_sizing.drive.control import (
     controller_lateral_acceleration,
     feedforward_gain,
@@ -90,8 +90,10 @@ def parameter_table(cfg, drive: DriveSpec, acts) -> np.ndarray:
 class DriveRun:
     """What one run produced (SI).
 
-    ``rec`` is the decimated record (columns of :mod:`asc_sizing.drive.kernel`), ``acc`` the
-    accumulators per segment and axle; ``full`` the full state record when asked for.
+    ``rec`` is the decimated record, one column per channel of ``channels`` (the
+    ``kernel.REC_*`` channels; all of them in the kernel's order unless a batch kept fewer:
+    :meth:`channel` reads one by name), ``acc`` the accumulators per segment and axle; ``full``
+    the full state record when asked for.
     """
 
     cfg: object
@@ -111,13 +113,31 @@ class DriveRun:
     P: np.ndarray
     full: dict | None
     compiled: bool
+    channels: tuple[int, ...] = batch.ALL_CHANNELS
 
     @property
     def dt(self) -> float:
         return self.inputs.dt
 
+    def channel(self, c: int) -> np.ndarray:
+        """The recorded series of channel ``c`` (``kernel.REC_*``), one sample per ``rec_every`` steps."""
+        if c not in self.channels:
+            raise KeyError(f"record channel {c} was not kept in this run (kept: {self.channels})")
+        return self.rec[:, self.channels.index(c)]
 
-def prepare(cfg, inputs: DriveInputs, compiled: bool | None = None):
+
+def choose_compiled(compiled: bool | None, scenario_steps: int, what: str = "asc drive") -> bool:
+    """The kernel path of a run of ``scenario_steps`` steps (summed over its scenarios): ``compiled``
+    when given, else compiled when numba is installed and the run pays for its import
+    (:func:`asc_sizing._fast.use_compiled`, which also says once when a long run goes without it)."""
+    if compiled is not None:
+        return bool(compiled)
+    from asc_sizing import _fast
+
+    return _fast.use_compiled(scenario_steps * (batch.PYTHON_STEP_SECONDS - batch.COMPILED_STEP_SECONDS), what)
+
+
+def prepare(cfg, inputs: DriveInputs, compiled: bool | None = None, what: str = "asc drive"):
     """Everything a run needs that does not depend on the passive / reduction switches."""
     drive = drive_spec(cfg)
     if abs(inputs.dt - drive.control_dt) > 1e-12 * drive.control_dt:
@@ -126,7 +146,7 @@ def prepare(cfg, inputs: DriveInputs, compiled: bool | None = None):
     body = RollPlane.from_config(cfg, drive, inputs.lateral_acceleration_at)
     mats = step_matrices(acts, body, drive.control_dt)
     P = parameter_table(cfg, drive, acts)
-    use = kernel.numba_available() if compiled is None else compiled
+    use = choose_compiled(compiled, inputs.n_steps, what)
     a_steer = None
     if inputs.steering is not None and inputs.speed is not None:
         a_steer = steering_lateral_acceleration(cfg, drive, inputs.speed, inputs.steering)
@@ -138,6 +158,49 @@ def prepare(cfg, inputs: DriveInputs, compiled: bool | None = None):
     return drive, acts, body, mats, P, a_ctrl, phi_t, np.ascontiguousarray(theta_ref), use
 
 
+def scenario(inputs: DriveInputs, prepared, passive: bool, reduction: bool, rec_every: int) -> batch.Scenario:
+    """The kernel's scenario of a prepared run (:func:`prepare`)."""
+    _drive, _acts, _body, mats, P, _a_ctrl, _phi_t, theta_ref, _use = prepared
+    return batch.Scenario(
+        T=mats.T,
+        P=P,
+        a_y=inputs.a_y,
+        segment=inputs.segment,
+        n_segments=len(inputs.segments),
+        theta_ref=theta_ref,
+        passive=bool(passive),
+        reduction=bool(reduction),
+        rec_every=int(rec_every),
+    )
+
+
+def collect(
+    cfg, inputs: DriveInputs, prepared, passive, reduction, rec_every, out: batch.Outcome, channels
+) -> DriveRun:
+    """The :class:`DriveRun` of a scenario's outcome."""
+    drive, acts, body, mats, P, a_ctrl, phi_t, theta_ref, use = prepared
+    return DriveRun(
+        cfg=cfg,
+        drive=drive,
+        inputs=inputs,
+        passive=bool(passive),
+        reduction=bool(reduction),
+        a_ctrl=a_ctrl,
+        phi_target=phi_t,
+        theta_ref=theta_ref,
+        rec=out.rec,
+        rec_every=int(rec_every),
+        acc=out.acc,
+        acts=acts,
+        body=body,
+        mats=mats,
+        P=P,
+        full=out.full,
+        compiled=bool(use),
+        channels=tuple(channels),
+    )
+
+
 def run_drive(
     cfg,
     inputs: DriveInputs,
@@ -147,6 +210,8 @@ def run_drive(
     rec_every: int = 1,
     full: bool = False,
     prepared=None,
+    progress=None,
+    what: str = "asc drive",
 ) -> DriveRun:
     """Drive ``inputs`` with the spec's vehicle and actuators.
 
@@ -156,55 +221,18 @@ def run_drive(
     inputs : manoeuvre, road mix or log, sampled at the control step
     passive : actuators held (normal stabilizers)
     reduction : holding-current reduction on (Sec. 3.5)
-    compiled : numba kernel (True), Python reference (False), or numba when installed (None)
+    compiled : numba kernel (True), Python reference (False), or numba when installed and the run
+        is long enough to pay for its import (None; :func:`choose_compiled`)
     rec_every : keep every ``rec_every``-th step in the record
     full : keep the full state record (energy balance; memory ~ 80 bytes per step)
     prepared : the result of :func:`prepare` for the same ``cfg`` and ``inputs`` (reuse)
+    progress : ``progress(steps_done)`` after each block of steps (:func:`asc_sizing.drive.batch.run`)
+    what : the command named by the notice of a long run without numba
     """
-    drive, acts, body, mats, P, a_ctrl, phi_t, theta_ref, use = prepared or prepare(cfg, inputs, compiled)
-    n = inputs.n_steps
-    rec = np.zeros(((n + rec_every - 1) // rec_every, kernel.N_REC))
-    acc = np.zeros((len(inputs.segments), 2, kernel.N_ACC))
-    m = n if full else 0
-    X = np.zeros((m + 1 if full else 0, body.n_state))
-    U, S, MODE, STICK = np.zeros((m, 2)), np.zeros((m, 2)), np.zeros((m, 2), dtype=np.int64), np.zeros((m, 2))
-    fn = kernel.loop("drive_loop", use)
-    fn(
-        mats.T,
-        P,
-        theta_ref,
-        inputs.a_y,
-        inputs.segment,
-        int(passive),
-        int(reduction),
-        acc,
-        rec,
-        int(rec_every),
-        X,
-        U,
-        S,
-        MODE,
-        STICK,
-    )
-    return DriveRun(
-        cfg=cfg,
-        drive=drive,
-        inputs=inputs,
-        passive=passive,
-        reduction=reduction,
-        a_ctrl=a_ctrl,
-        phi_target=phi_t,
-        theta_ref=theta_ref,
-        rec=rec,
-        rec_every=rec_every,
-        acc=acc,
-        acts=acts,
-        body=body,
-        mats=mats,
-        P=P,
-        full={"X": X, "U": U, "S": S, "MODE": MODE, "STICK": STICK} if full else None,
-        compiled=bool(use),
-    )
+    prepared = prepared or prepare(cfg, inputs, compiled, what)
+    sc = scenario(inputs, prepared, passive, reduction, rec_every)
+    (out,) = batch.run([sc], prepared[-1], batch.ALL_CHANNELS, full=full, progress=progress)
+    return collect(cfg, inputs, prepared, passive, reduction, rec_every, out, batch.ALL_CHANNELS)
 
 
 def energy_balance(run: DriveRun) -> dict[str, float]:
@@ -288,23 +316,33 @@ TARGET_FIELDS = frozenset({"n", "k_out", "gamma"})  # actuator data the target a
 
 
 def run_variants(
-    cfg, inputs: DriveInputs, changes, passive=False, reduction=True, compiled=None, rec_every=None, workers=None
+    cfg,
+    inputs: DriveInputs,
+    changes,
+    passive=False,
+    reduction=True,
+    compiled=None,
+    rec_every=None,
+    workers=None,
+    channels=batch.SUMMARY_CHANNELS,
+    progress=None,
 ):
-    """Drive ``inputs`` once per parameter variant; the targets are computed once.
+    """Drive ``inputs`` once per parameter variant, all variants in one batch of the kernel; the
+    targets are computed once.
 
     ``changes`` is a sequence of ``{"front": {field: value}, "rear": {...}}`` over the fields of
     :class:`~asc_sizing.drive.discrete.ActuatorData` other than ``n``, ``k_out``, ``gamma``
-    (those change the target angles: give a changed spec instead). The compiled kernel releases
-    the GIL, so variants run on ``workers`` threads (default: the machine's cores); the Python
-    path runs them one after the other. Records are kept at 100 Hz unless ``rec_every`` says
-    otherwise. Returns one :class:`DriveRun` per variant, in order.
+    (those change the target angles: give a changed spec instead). The compiled kernel runs the
+    batch on ``workers`` threads (default: the machine's cores). Records are kept at 100 Hz unless
+    ``rec_every`` says otherwise, and only the ``channels`` the summary reads (the roll angle;
+    every channel for :func:`~asc_sizing.drive.summary.series_csv`: ``batch.ALL_CHANNELS``).
+    Returns one :class:`DriveRun` per variant, in order.
     """
     import dataclasses
-    import os
-    from concurrent.futures import ThreadPoolExecutor
 
-    drive, acts, body, _mats, _P, a_ctrl, phi_t, theta_ref, use = prepare(cfg, inputs, compiled)
-    # a batch keeps every run: record at 100 Hz by default (10 bytes per step and variant)
+    use = choose_compiled(compiled, inputs.n_steps * max(1, len(changes)))
+    drive, acts, body, _mats, _P, a_ctrl, phi_t, theta_ref, use = prepare(cfg, inputs, use)
+    # a batch keeps every run: record at 100 Hz by default
     step = max(record_step(inputs), int(round(0.01 / inputs.dt))) if rec_every is None else rec_every
     jobs = []
     for ch in changes:
@@ -315,12 +353,6 @@ def run_variants(
         mats = step_matrices(new, body, drive.control_dt)
         P = parameter_table(cfg, drive, new)
         jobs.append((drive, new, body, mats, P, a_ctrl, phi_t, theta_ref, use))
-
-    def one(prepared):
-        return run_drive(cfg, inputs, passive, reduction, rec_every=step, prepared=prepared)
-
-    n_workers = (os.cpu_count() or 1) if workers is None else int(workers)
-    if not use or n_workers <= 1 or len(jobs) <= 1:
-        return [one(j) for j in jobs]
-    with ThreadPoolExecutor(max_workers=n_workers) as pool:
-        return list(pool.map(one, jobs))
+    scens = [scenario(inputs, j, passive, reduction, step) for j in jobs]
+    outs = batch.run(scens, use, channels, threads=workers, progress=progress)
+    return [collect(cfg, inputs, j, passive, reduction, step, o, channels) for j, o in zip(jobs, outs)]

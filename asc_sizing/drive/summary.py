@@ -111,7 +111,7 @@ def summarize(run: DriveRun) -> dict:
     cfg, drive, inp = run.cfg, run.drive, run.inputs
     idx = np.arange(0, inp.n_steps, run.rec_every)
     a_y = inp.a_y[idx]
-    phi = run.rec[:, kernel.REC_PHI]
+    phi = run.channel(kernel.REC_PHI)
     a_abs, phi_f = folded(a_y, phi)
     duration = inp.n_steps * inp.dt
     target_a = cfg.targets.roll_angle_at
@@ -131,7 +131,7 @@ def summarize(run: DriveRun) -> dict:
             "peak_current": _num(float(acc[:, a, kernel.ACC_IPEAK].max())),
             "rms_current": _num(math.sqrt(float(acc[:, a, kernel.ACC_I2].sum()) / t_tot)),
             "holding_share": _num(float(acc[:, a, kernel.ACC_HELD].sum()) / t_tot),
-            "peak_torque": _num(float(np.max(np.abs(run.rec[:, kernel.REC_T0 + a])))),
+            "peak_torque": _num(float(acc[:, a, kernel.ACC_TPEAK].max())),
         }
     out = {
         "manoeuvre": inp.name,
@@ -211,24 +211,24 @@ CSV_COLUMNS = (
 
 
 def series_csv(run: DriveRun) -> str:
-    """The recorded series as CSV (actuator angles are output angles)."""
+    """The recorded series as CSV (actuator angles are output angles; a run that kept every record channel)."""
     inp = run.inputs
     idx = np.arange(0, inp.n_steps, run.rec_every)
-    rec = run.rec
+    ch = run.channel
     cols = [
         idx * inp.dt,
         inp.a_y[idx],
         run.phi_target[idx] * DEG_PER_RAD,
-        rec[:, kernel.REC_PHI] * DEG_PER_RAD,
+        ch(kernel.REC_PHI) * DEG_PER_RAD,
     ]
     for a in range(2):
         n = run.acts[a].n
         cols += [
             run.theta_ref[idx, a] / n * DEG_PER_RAD,
-            rec[:, kernel.REC_TH0 + a] * DEG_PER_RAD,
-            rec[:, kernel.REC_T0 + a],
-            rec[:, kernel.REC_I0 + a],
-            rec[:, kernel.REC_P0 + a],
+            ch(kernel.REC_TH0 + a) * DEG_PER_RAD,
+            ch(kernel.REC_T0 + a),
+            ch(kernel.REC_I0 + a),
+            ch(kernel.REC_P0 + a),
         ]
     data = np.column_stack(cols)
     lines = [",".join(f"{name} [{unit}]" for name, unit in CSV_COLUMNS)]
