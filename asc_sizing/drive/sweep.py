@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asc_sizing.drive import kernel
+
 ROW_KEYS = (
     ("roll_at_target_deg", "deg"),
     ("hysteresis_width_deg", "deg"),
@@ -125,14 +127,12 @@ def active_moment_lag(run, max_lag: float = 0.3) -> float | None:
     float or None
         Lag [s]
     """
-    from asc_sizing.drive import kernel
-
     if run.passive:
         return None
     dt = run.dt * run.rec_every
     idx = np.arange(0, run.inputs.n_steps, run.rec_every)
     a = run.inputs.a_y[idx] - np.mean(run.inputs.a_y[idx])
-    M = sum(p.k_out * run.rec[:, kernel.REC_TH0 + j] / p.gamma for j, p in enumerate(run.acts))
+    M = sum(p.k_out * run.channel(kernel.REC_TH0 + j) / p.gamma for j, p in enumerate(run.acts))
     M = M - np.mean(M)
     m = min(int(max_lag / dt), a.size - 1)
     lags = np.arange(-m, m + 1)
@@ -202,6 +202,9 @@ def sweep_steps(cfg, path: str, lo: float, hi: float, points: int, inputs: Calla
     return n * (points + (0 if passive else 1))
 
 
+SWEEP_BATCH_STEPS = 1 << 22  # control steps of the points driven together (their inputs and records held at once)
+
+
 def run_sweep(
     cfg,
     path: str,
@@ -214,9 +217,14 @@ def run_sweep(
     reduction: bool = True,
     compiled: bool | None = None,
     config_path: str = "",
+    progress=None,
 ) -> DriveSweep:
     """Drive ``inputs(cfg, drive)`` once per value of ``path`` on ``points`` values from ``lo`` to
     ``hi`` [SI] (ends included), and once passive on the base spec's inputs.
+
+    The points (and the passive reference) run as scenarios of one batch of the kernel
+    (:func:`asc_sizing.drive.batch.run`), in groups of up to :data:`SWEEP_BATCH_STEPS` control
+    steps; consecutive points whose inputs are equal share them.
 
     Parameters
     ----------
@@ -234,38 +242,93 @@ def run_sweep(
         As in :func:`asc_sizing.drive.simulate.run_drive`.
     config_path : str
         The spec as shown.
+    progress : callable, optional
+        ``progress(runs_done, runs)`` after each group of runs.
 
     Returns
     -------
     DriveSweep
     """
-    from asc_sizing.drive.simulate import drive_spec, record_step, run_drive
+    from asc_sizing.drive import batch
+    from asc_sizing.drive.simulate import choose_compiled, collect, drive_spec, prepare, record_step, scenario
 
     values = tuple(float(x) for x in np.linspace(lo, hi, points))
-    rows = []
-    name = mode = ""
-    for x in values:
-        c = variant(cfg, path, x)
-        inp = inputs(c, drive_spec(c))
-        run = run_drive(c, inp, passive=passive, reduction=reduction, compiled=compiled, rec_every=record_step(inp))
-        rows.append(_row(run))
-        name, mode = inp.name, "passive" if passive else ("active" if reduction else "active, no reduction")
-    ref = None
+    runs = [(variant(cfg, path, x), passive) for x in values]
     if not passive:
-        base = with_drive(cfg)
-        inp = inputs(base, drive_spec(base))
-        ref = _row(run_drive(base, inp, passive=True, compiled=compiled, rec_every=record_step(inp)))
+        runs.append((with_drive(cfg), True))
+    channels = (kernel.REC_PHI, kernel.REC_TH0, kernel.REC_TH1)  # the rows' figures and the moment lag
+    rows: list[dict] = []
+    group: list = []
+    last = [None]  # the inputs of the previous run, shared when the next one's are equal
+    use = None
+
+    def make(c):
+        inp = inputs(c, drive_spec(c))
+        if last[0] is not None and _same_inputs(inp, last[0]):
+            return last[0]
+        last[0] = inp
+        return inp
+
+    def flush():
+        preps = [prepare(c, inp, use) for c, _, inp in group]
+        scens = [scenario(inp, pr, p, reduction or p, record_step(inp)) for (_, p, inp), pr in zip(group, preps)]
+        by_ns: dict[int, list[int]] = {}
+        for j, sc in enumerate(scens):
+            by_ns.setdefault(sc.n_state, []).append(j)
+        outs: list = [None] * len(scens)
+        for idx in by_ns.values():
+            for j, o in zip(idx, batch.run([scens[j] for j in idx], use, channels)):
+                outs[j] = o
+        for (c, p, inp), pr, o in zip(group, preps, outs):
+            rows.append(_row(collect(c, inp, pr, p, reduction or p, record_step(inp), o, channels)))
+        group.clear()
+        if progress is not None:
+            progress(len(rows), len(runs))
+
+    steps = 0
+    name = ""
+    for c, p in runs:
+        inp = make(c)
+        if use is None:  # the path of the whole sweep, from its first point's length
+            use = choose_compiled(compiled, inp.n_steps * len(runs), "asc drive --vary")
+        if group and steps + inp.n_steps > SWEEP_BATCH_STEPS:
+            flush()
+            steps = 0
+        group.append((c, p, inp))
+        steps += inp.n_steps
+        name = name or inp.name
+    flush()
+    mode = "passive" if passive else ("active" if reduction else "active, no reduction")
     return DriveSweep(
         path=path,
         unit=unit,
         manoeuvre=name,
         mode=mode,
         values=values,
-        rows=tuple(rows),
-        passive=ref,
+        rows=tuple(rows[:points]),
+        passive=None if passive else rows[points],
         spec_value=spec_value(cfg, path),
         config_path=config_path,
     )
+
+
+def _same_inputs(a, b) -> bool:
+    """Whether two drives' inputs are equal (their arrays and settings)."""
+    if a is b:
+        return True
+    if (a.name, a.dt, a.segments, a.lateral_acceleration_at, a.n_steps) != (
+        b.name,
+        b.dt,
+        b.segments,
+        b.lateral_acceleration_at,
+        b.n_steps,
+    ):
+        return False
+    pairs = ((a.a_y, b.a_y), (a.segment, b.segment), (a.speed, b.speed), (a.steering, b.steering))
+    for x, y in pairs:
+        if (x is None) != (y is None) or (x is not None and not np.array_equal(x, y)):
+            return False
+    return a.meta == b.meta
 
 
 def sweep_csv(s: DriveSweep) -> str:
