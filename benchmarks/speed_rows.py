@@ -15,6 +15,15 @@ One run measures every row (benchmarks/README.md, "Speed rows" states goal, anch
    model, and ``--no-model`` beside it. Goal <= 5 x (with the model).
 5. ``usage``: the fleet statistics in this process (per-trip summaries and the merge, one thread)
    against a bare pyarrow read of the same four columns, CPU, best of ``--repeat``. Goal >= 0.6.
+7. ``drive-variants``: ``run_variants`` of 100 actuator variants (gear efficiencies and winding
+   resistance scattered by 5 %) over ten minutes of the road mix at 1 kHz, set-up and summaries
+   included: M scenario-steps per second of CPU (all threads) and of wall time, the kernel's share,
+   and the peak of traced memory per scenario-step. Beside it, the same variants driven one by one
+   with every record channel (the structure before the batch kernel). Goal >= 150 M/s.
+8. ``drive-hour-python``: ``asc drive LOG`` of a one-hour log (100 Hz CSV) on the Python path
+   (``ASC_KERNEL=numpy``, what a machine without numba runs) and compiled: CPU of the whole commands,
+   their ratio, and what the Python run printed on stderr (the notice and the progress). Goal: a
+   clear hint and progress.
 6. ``usage-workers``: ``asc usage --workers 2`` against the in-process run, whole commands, wall
    time (the point of workers), and the Dask path itself (a local cluster of two workers, started
    inside the clock and kept for a second run) against the in-process run. Goal >= 1.6 x at fleet
@@ -221,6 +230,163 @@ def usage_rows(fleet: Path, repeat: int, runs: int, skip) -> None:
         )
 
 
+def _drive_log(n_variants: int = 100, minutes: float = 10.0):
+    """The reference spec with a road mix of about ``minutes``, its inputs and the variants."""
+    from asc_sizing.drive import roads
+    from asc_sizing.drive.inputs import DriveInputs
+    from asc_sizing.schema.drive import DriveSpec, RoadMixSpec
+    from asc_sizing.schema.loader import load_config
+
+    cfg = load_config(None)[0]
+    drive = DriveSpec().model_copy(update={"roads": RoadMixSpec(distance=15.75 * 60.0 * minutes)})
+    c = cfg.model_copy(update={"drive": drive})
+    mix = roads.road_mix(c, drive)
+    n = min(mix.n_steps, int(round(60.0 * minutes / mix.dt)))
+    log = DriveInputs("log", mix.dt, mix.a_y[:n], mix.speed[:n], mix.steering[:n])
+    rng = np.random.default_rng(0)
+    scatter = {"eta_p": 0.73, "eta_n": 0.51, "R": 0.299}
+    changes = [
+        {a: {k: float(v * (1 + 0.05 * rng.standard_normal())) for k, v in scatter.items()} for a in ("front", "rear")}
+        for _ in range(n_variants)
+    ]
+    return c, log, changes
+
+
+def drive_variants(repeat: int) -> None:
+    from asc_sizing.drive import batch, simulate, summary
+
+    c, log, changes = _drive_log()
+    steps = len(changes) * log.n_steps
+    simulate.run_variants(c, type(log)("warm", log.dt, log.a_y[:2000]), changes[:2], compiled=True)
+    kernel_cpu: list[float] = []
+    run = batch.run
+
+    def timed_run(*a, **k):
+        t = time.process_time()
+        out = run(*a, **k)
+        kernel_cpu.append(time.process_time() - t)
+        return out
+
+    def whole():
+        return [summary.summarize(r)["mean_power"] for r in simulate.run_variants(c, log, changes, compiled=True)]
+
+    batch.run = timed_run
+    try:
+        wall, cpu = [], []
+        for _ in range(repeat):
+            t, p = time.perf_counter(), time.process_time()
+            powers = whole()
+            wall.append(time.perf_counter() - t)
+            cpu.append(time.process_time() - p)
+    finally:
+        batch.run = run
+    tracemalloc.start()
+    simulate.run_variants(c, log, changes, compiled=True)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    print(
+        f"  {len(changes)} variants x {log.n_steps} steps, set-up and summaries included: "
+        f"{steps / min(cpu) / 1e6:.1f} M scenario-steps/s of CPU ({min(cpu):.2f} s), "
+        f"{steps / min(wall) / 1e6:.1f} M/s of wall ({min(wall):.2f} s); the kernel {min(kernel_cpu):.2f} s CPU "
+        f"({steps / min(kernel_cpu) / 1e6:.1f} M/s); peak traced memory {peak / steps:.2f} B/scenario-step; "
+        f"mean power {min(powers):.3g} .. {max(powers):.3g} W"
+    )
+    sub = changes[:10]  # one by one with every channel, on one thread: the structure before the batch kernel
+    prepared = simulate.prepare(c, log, True)
+    t_one, _ = cpu_best(
+        lambda: [simulate.run_drive(c, log, rec_every=1, prepared=prepared) for _ in sub], max(1, repeat // 2)
+    )
+    t_bat, _ = cpu_best(lambda: simulate.run_variants(c, log, sub, compiled=True, rec_every=1, workers=1), repeat)
+    n_sub = len(sub) * log.n_steps
+    print(
+        f"  10 of them, every channel at every step, one thread: one run each {n_sub / t_one / 1e6:.1f} M/s, "
+        f"one batch {n_sub / t_bat / 1e6:.1f} M/s of CPU ({t_one / t_bat:.2f} x)"
+    )
+
+
+def drive_floor(repeat: int) -> None:
+    """The arithmetic floor of a drive step: the step-matrix product alone (10 rows x 13 columns
+    of one mode pair, no mode logic, controller, stops or accumulators), over 16 scenarios, with
+    the scenarios outermost as in the kernel and innermost (the layout a SIMD loop needs)."""
+    from asc_sizing import _fast
+
+    numba = _fast.import_numba()
+
+    @numba.njit(nogil=True, error_model="numpy")
+    def outer(T, X, ay, K, y):
+        for k in range(K):
+            for s in range(X.shape[0]):
+                x, Tm = X[s], T[s, k % 9]
+                for r in range(10):
+                    acc = Tm[10, r] * 0.1 + Tm[11, r] * 0.2 + Tm[12, r] * ay[k]
+                    for j in range(8):
+                        acc += Tm[j, r] * x[j]
+                    y[r] = acc
+                for j in range(8):
+                    x[j] = y[j]
+
+    @numba.njit(nogil=True, error_model="numpy")
+    def inner(T, X, ay, K, y):
+        for k in range(K):
+            Tm = T[k % 9]
+            for r in range(10):
+                for s in range(X.shape[1]):
+                    acc = Tm[10, r, s] * 0.1 + Tm[11, r, s] * 0.2 + Tm[12, r, s] * ay[k]
+                    for j in range(8):
+                        acc += Tm[j, r, s] * X[j, s]
+                    y[r, s] = acc
+            for j in range(8):
+                for s in range(X.shape[1]):
+                    X[j, s] = y[j, s]
+
+    S, K = 16, 200_000
+    rng = np.random.default_rng(0)
+    T = rng.random((S, 9, 13, 10)) * 0.08
+    ay = rng.random(K)
+    T2 = np.ascontiguousarray(T.transpose(1, 2, 3, 0))
+    outer(T, np.zeros((S, 10)), ay, 10, np.zeros(10))
+    inner(T2, np.zeros((10, S)), ay, 10, np.zeros((10, S)))
+    t_o, _ = cpu_best(lambda: outer(T, np.zeros((S, 10)), ay, K, np.zeros(10)), repeat)
+    t_i, _ = cpu_best(lambda: inner(T2, np.zeros((10, S)), ay, K, np.zeros((10, S))), repeat)
+    print(
+        f"  floor, the step-matrix product alone, one thread: {t_o / (S * K) * 1e9:.0f} ns/scenario-step "
+        f"scenarios outermost ({S * K / t_o / 1e6:.0f} M/s), {t_i / (S * K) * 1e9:.0f} ns innermost "
+        f"({S * K / t_i / 1e6:.0f} M/s)"
+    )
+
+
+def drive_hour_python(runs: int) -> None:
+    from asc_sizing.drive import roads
+
+    c, _log, _ = _drive_log(0, 60.0)
+    mix = roads.road_mix(c, c.drive)
+    every = int(round(0.01 / mix.dt))
+    idx = np.arange(0, mix.n_steps, every)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "hour.csv"
+        rows = np.column_stack([idx * mix.dt, mix.a_y[idx], mix.speed[idx] * 3.6])
+        head = "time [s],lateral_acceleration [m/s^2],speed [km/h]"
+        np.savetxt(path, rows, delimiter=",", header=head, comments="", fmt="%.6f")
+        cmd = [ASC, "drive", str(path), "-f", "json"]
+        env_py = dict(os.environ, ASC_KERNEL="numpy")
+        env_nb = dict(os.environ, ASC_KERNEL="numba")
+        child(cmd, env_nb)  # warm: byte code, numba's cached kernel
+        t_py, t_nb, w_py = [], [], []
+        for _ in range(runs):
+            c_py, wall = child(cmd, env_py)
+            t_py.append(c_py)
+            w_py.append(wall)
+            t_nb.append(child(cmd, env_nb)[0])
+        shown = subprocess.run(cmd, env=env_py, capture_output=True, text=True).stderr if runs else ""
+    print(
+        f"  {idx.size * 0.01 / 3600:.2f} h log: Python path {statistics.median(t_py):.1f} s CPU "
+        f"({statistics.median(w_py):.1f} s wall), compiled {statistics.median(t_nb):.2f} s: "
+        f"{statistics.median(t_py) / statistics.median(t_nb):.0f} x"
+    )
+    for line in shown.strip().splitlines()[-6:]:
+        print(f"  stderr | {line.strip()[:160]}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5, help="interleaved pairs of whole commands")
@@ -230,7 +396,16 @@ def main() -> None:
         "--skip",
         nargs="*",
         default=[],
-        choices=["model-1", "model-batch", "check-examples", "check-1e6", "usage", "usage-workers"],
+        choices=[
+            "model-1",
+            "model-batch",
+            "check-examples",
+            "check-1e6",
+            "usage",
+            "usage-workers",
+            "drive-variants",
+            "drive-hour-python",
+        ],
     )
     a = ap.parse_args()
     subprocess.run([PY, "-m", "compileall", "-q", str(ROOT / "asc_sizing")], check=True)
@@ -252,6 +427,13 @@ def main() -> None:
             fleet = write_fleet(Path(os.environ.get("TMPDIR", "/tmp")) / "asc-usage-bench", 2e7)
         print(f"fleet statistics ({fleet})")
         usage_rows(fleet, a.repeat, a.runs, a.skip)
+    if "drive-variants" not in a.skip:
+        print("asc drive variants (goal >= 150 M scenario-steps/s)")
+        drive_variants(a.repeat)
+        drive_floor(a.repeat)
+    if "drive-hour-python" not in a.skip:
+        print("asc drive of a one-hour log without numba (goal: a clear hint and progress)")
+        drive_hour_python(max(1, a.runs // 5))
     print(load())
 
 
