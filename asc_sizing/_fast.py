@@ -17,7 +17,7 @@ import sys
 import warnings
 
 IMPORT_COST = 0.6  # s of CPU: importing numba (0.25-0.35 s) and loading the cached kernels (0.25 s)
-INSTALL_HINT = "pip install 'asc-sizing[fast]'"  # numba: an optional extra (benchmarks/README.md)
+INSTALL_HINT = "pip install -e '.[fast]'"  # numba: an optional extra (benchmarks/README.md)
 
 
 class Notice(UserWarning):
@@ -70,7 +70,8 @@ def use_compiled(numpy_seconds: float, what: str, notice: bool = True) -> bool:
         warnings.warn(
             SlowPathWarning(
                 f"{what}: numba is not installed, so this run takes the numpy path (about {numpy_seconds:.0f} s "
-                f"of CPU); `{INSTALL_HINT}` (numba) runs it compiled, with the same results, several times faster"
+                f"of CPU); `{INSTALL_HINT}` in a clone of the tool (numba) runs it compiled, with the same results, "
+                "several times faster"
             ),
             stacklevel=2,
         )

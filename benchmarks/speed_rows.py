@@ -15,19 +15,24 @@ One run measures every row (benchmarks/README.md, "Speed rows" states goal, anch
    model, and ``--no-model`` beside it. Goal <= 5 x (with the model).
 5. ``usage``: the fleet statistics in this process (per-trip summaries and the merge, one thread)
    against a bare pyarrow read of the same four columns, CPU, best of ``--repeat``. Goal >= 0.6.
-7. ``drive-variants``: ``run_variants`` of 100 actuator variants (gear efficiencies and winding
-   resistance scattered by 5 %) over ten minutes of the road mix at 1 kHz, set-up and summaries
-   included: M scenario-steps per second of CPU (all threads) and of wall time, the kernel's share,
-   and the peak of traced memory per scenario-step. Beside it, the same variants driven one by one
-   with every record channel (the structure before the batch kernel). Goal >= 150 M/s.
-8. ``drive-hour-python``: ``asc drive LOG`` of a one-hour log (100 Hz CSV) on the Python path
-   (``ASC_KERNEL=numpy``, what a machine without numba runs) and compiled: CPU of the whole commands,
-   their ratio, and what the Python run printed on stderr (the notice and the progress). Goal: a
-   clear hint and progress.
 6. ``usage-workers``: ``asc usage --workers 2`` against the in-process run, whole commands, wall
    time (the point of workers), and the Dask path itself (a local cluster of two workers, started
    inside the clock and kept for a second run) against the in-process run. Goal >= 1.6 x at fleet
    scale, never slower at 2e7 samples.
+7. ``size``: ``asc size --no-cache`` (table on a pipe, and JSON) and ``asc size`` with the sheet
+   cache warm, against the bare import, CPU of the child, interleaved pairs. Goal <= 1.6 x without
+   the cache; the cache hit stays at about 1 x and never imports numba.
+8. ``report``: ``asc report -o r.html`` of the reference spec against the bare import plus
+   ``matplotlib.pyplot``, CPU of the command and its two figure workers. Goal <= 4 x.
+9. ``drive-variants``: ``run_variants`` of 100 actuator variants (gear efficiencies and winding
+    resistance scattered by 5 %) over ten minutes of the road mix at 1 kHz, set-up and summaries
+    included: M scenario-steps per second of CPU (all threads) and of wall time, the kernel's share,
+    and the peak of traced memory per scenario-step. Beside it, the same variants driven one by one
+    with every record channel (the structure before the batch kernel). Goal >= 150 M/s.
+10. ``drive-hour-python``: ``asc drive LOG`` of a one-hour log (100 Hz CSV) on the Python path
+    (``ASC_KERNEL=numpy``, what a machine without numba runs) and compiled: CPU of the whole commands,
+    their ratio, and what the Python run printed on stderr (the notice and the progress). Goal: a
+    clear hint and progress.
 
 Run: ``.venv/bin/python benchmarks/speed_rows.py [--runs 5] [--repeat 3] [--fleet DIR] [--skip ROW ...]``.
 The machine is shared: the load average is printed before and after, and CPU time is the figure.
@@ -54,6 +59,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 PY = sys.executable
 ASC = str(Path(PY).with_name("asc"))
 BARE = [PY, "-c", "import numpy, pydantic, typer, rich, yaml"]
+BARE_PLOT = [PY, "-c", "import numpy, pydantic, typer, rich, yaml, matplotlib.pyplot"]
 print = functools.partial(print, flush=True)  # noqa: A001 (progress lines of a long run)
 
 
@@ -175,6 +181,25 @@ def check_rows(runs: int, skip) -> None:
             print(f"  asc check 10^6-row trace, with the model: {a:.2f} s CPU vs {b:.2f} s: {r:.2f} x (goal <= 5)")
             a2, b2, r2 = paired(cmd + ["--no-model"], BARE, runs, env)
             print(f"  the same, --no-model: {a2:.2f} s CPU: {r2:.2f} x; the model's share {a - a2:.2f} s")
+
+
+def size_rows(runs: int) -> None:
+    env = dict(os.environ, XDG_CACHE_HOME=tempfile.mkdtemp(prefix="asc-bench-cache-"))
+    for label, args in (
+        ("asc size --no-cache (table, on a pipe)", ["size", "--no-cache"]),
+        ("asc size --no-cache -f json", ["size", "--no-cache", "-f", "json"]),
+        ("asc size (cache hit)", ["size"]),
+    ):
+        a, b, r = paired([ASC, *args], BARE, runs, env)
+        print(f"  {label}: {a:.3f} s CPU vs bare import {b:.3f} s: {r:.2f} x (goal <= 1.6)")
+
+
+def report_row(runs: int) -> None:
+    env = dict(os.environ, XDG_CACHE_HOME=tempfile.mkdtemp(prefix="asc-bench-cache-"))
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [ASC, "report", "-o", str(Path(tmp) / "r.html")]
+        a, b, r = paired(cmd, BARE_PLOT, runs, env)
+        print(f"  asc report -o r.html: {a:.2f} s CPU vs bare import + matplotlib {b:.2f} s: {r:.2f} x (goal <= 4)")
 
 
 def usage_rows(fleet: Path, repeat: int, runs: int, skip) -> None:
@@ -403,6 +428,8 @@ def main() -> None:
             "check-1e6",
             "usage",
             "usage-workers",
+            "size",
+            "report",
             "drive-variants",
             "drive-hour-python",
         ],
@@ -419,6 +446,12 @@ def main() -> None:
     if {"check-examples", "check-1e6"} - set(a.skip):
         print("asc check against the bare import")
         check_rows(a.runs, a.skip)
+    if "size" not in a.skip:
+        print("asc size against the bare import")
+        size_rows(a.runs)
+    if "report" not in a.skip:
+        print("asc report against the bare import + matplotlib")
+        report_row(a.runs)
     if {"usage", "usage-workers"} - set(a.skip):
         fleet = a.fleet
         if fleet is None:

@@ -138,7 +138,8 @@ def _warnings(run_cli, path, axle="front", code=0) -> dict:
 
 # (id, substitutions, check id, value, limit); a spec whose required checks fail is marked
 # FAILS: its exit code is 1 with or without the warning
-FAILS = {"light_vehicle", "large_roll_target"}  # the rear motor no longer fits (and holds)
+# the rear motor no longer fits (and holds); a lever ratio of 3 fails the total stiffness check
+FAILS = {"light_vehicle", "large_roll_target", "lever_ratio_slip"}
 WARNED = [
     ("tiny_resistance", {"resistance: 0.204 ohm": "resistance: 1e-9 ohm"}, "plausible_resistance", 1e-9, 1e-3),
     ("many_pole_pairs", {"pole_pairs: 4": "pole_pairs: 40"}, "plausible_pole_pairs", 40, 24),
@@ -162,6 +163,14 @@ WARNED = [
         None,
         None,
         None,
+    ),
+    # a lever ratio of 3 (the usual 0.15-0.6): 2*14760*3^2 = 265680 N*m/rad, not the 49 N*m/deg of the spec
+    (
+        "lever_ratio_slip",
+        {"transmission_ratio: 0.301": "transmission_ratio: 3.0"},
+        "plausible_transmission_ratio",
+        3.0,
+        1.5,
     ),
     # the front actuator gives n*(eta_p*K_t*I_max - tau_b) = 200*0.73*0.15*40 = 876 N*m
     ("hold_beyond_the_actuator", {"hold_torque: 500 N*m": "hold_torque: 900 N*m"}, "plausible_hold_torque", 900, 876),

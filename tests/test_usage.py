@@ -25,6 +25,8 @@ from asc_sizing.usage.trip import TripAccumulator
 
 pytestmark = needs("pyarrow")  # the fleet logs are Parquet files
 
+from conftest import FLEET_FIGURES  # noqa: E402
+
 PARAMS = UsageParams(bootstrap=300, chunk=4096)
 COLS = ["time [s]", "speed [km/h]", "steering_angle [deg]", "lateral_acceleration [m/s^2]"]
 
@@ -405,24 +407,34 @@ def test_cli_json_and_targets_overlay(fleet, tmp_path, run_cli):
 @needs("matplotlib")
 def test_figures_5_9_10_draw_the_fleet_statistics(merged):
     """Each figure draws the result's numbers: the distance shares as bars (in %), the quantile
-    used as the requirement as a vertical line, the jerk relation's events and line, with the
-    quantities' units on the axes."""
+    used as the requirement as a vertical line, the jerk relation's events and line (jerk in
+    g0/s, as the sheet states it), with the quantities' units on the axes."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from asc_sizing.output.figures.usage import figure_5, figure_9, figure_10
+    from asc_sizing.constants import G0
+    from asc_sizing.output.figures.usage import figure_5, figure_9, figure_10, fleet_stamp
 
     res = merged
-    fig, (a5, a9, a10) = plt.subplots(1, 3)
-    figure_5(res, a5)
-    figure_9(res, a9)
-    figure_10(res, a10)
-    for ax, dist, mark, label in (
-        (a5, res.lateral_acceleration, res.normal_use_lateral_acceleration, "|lateral acceleration| [m/s^2]"),
-        (a9, res.steering_rate, res.design_steering_rate, "|steering angular velocity| [deg/s]"),
+    stamp = fleet_stamp(res, b"{}")
+    for fn, dist, mark, label in (
+        (
+            figure_5,
+            res.lateral_acceleration,
+            res.normal_use_lateral_acceleration,
+            "|lateral acceleration| $|a_y|$ [m/s²]",
+        ),
+        (
+            figure_9,
+            res.steering_rate,
+            res.design_steering_rate,
+            r"|steering angular velocity| $|\dot\delta_H|$ [deg/s]",
+        ),
     ):
+        fig = fn(res, stamp)
+        ax = fig.axes[0]
         assert (ax.get_xlabel(), ax.get_ylabel()) == (label, "share of distance [%]")
         heights = [p.get_height() for p in ax.patches]
         share = 100.0 * np.array(dist.distance_share)
@@ -430,14 +442,20 @@ def test_figures_5_9_10_draw_the_fleet_statistics(merged):
         assert share[len(heights) :].sum() == 0.0  # every occupied bin is drawn
         (line,) = ax.get_lines()
         assert line.get_xdata()[0] == mark
-    assert a10.get_xlabel() == "peak |steering angular velocity| [deg/s]"
-    assert a10.get_ylabel() == "peak |lateral jerk| [m/s^3]"
+        plt.close(fig)
+    fig = figure_10(res, stamp)
+    a10 = fig.axes[0]
+    assert a10.get_xlabel() == r"peak |steering angular velocity| $|\dot\delta_H|$ [deg/s]"
+    assert a10.get_ylabel() == "peak |lateral jerk| [g0/s]"
     events, fit, design = a10.get_lines()
     j = res.jerk_relation
     assert len(events.get_xdata()) == j.events
     x = np.asarray(fit.get_xdata())
-    assert np.allclose(fit.get_ydata(), j.intercept + j.slope * x, rtol=1e-12, atol=1e-12)
-    assert (design.get_xdata()[0], design.get_ydata()[0]) == (j.design_steering_rate, j.at_design_steering_rate)
+    assert np.allclose(fit.get_ydata(), (j.intercept + j.slope * x) / G0, rtol=1e-12, atol=1e-12)
+    assert (design.get_xdata()[0], design.get_ydata()[0]) == (
+        j.design_steering_rate,
+        pytest.approx(j.at_design_steering_rate / G0, rel=1e-15),
+    )
     plt.close(fig)
 
 
@@ -448,13 +466,47 @@ def test_cli_figures_writes_three_pngs(fleet, tmp_path, run_cli):
     figs = tmp_path / "figs"
     r = run_cli(["usage", out, "-f", "json", "--bootstrap", "20", "--figures", figs])
     assert r.exit_code == 0, r.output
-    assert sorted(p.name for p in figs.iterdir()) == ["fig10.png", "fig5.png", "fig9.png"]
-    for p in figs.iterdir():  # PNG signature, then the IHDR size: 6.4 x 4.2 in at 110 dpi
+    assert sorted(p.name for p in figs.iterdir()) == sorted(f"{n}.png" for n in FLEET_FIGURES)
+    for p in figs.iterdir():  # PNG signature, then the IHDR size: 6.6 x 4.4 in at the default 150 dpi
         png = p.read_bytes()
         assert png[:8] == b"\x89PNG\r\n\x1a\n"
-        assert (int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")) == (704, 462)
+        assert (int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")) == (990, 660)
 
 
 def test_params_replace_keeps_defaults():
     p = replace(PARAMS, min_speed=20 * KMH)
     assert p.sg_window is None and p.sg_order == 5 and p.jerk_window == 0.25 and p.lateral_bins.width == 0.05
+
+
+@pytest.mark.slow
+def test_report_shows_the_fleet_of_its_logs_or_of_a_targets_fragment(fleet, tmp_path, run_cli):
+    """Figs. 5, 9, 10 and the fleet's statistics in the design report, from ``--fleet`` logs or
+    from the logs a targets fragment's provenance names; a fragment whose logs are gone says so."""
+    pytest.importorskip("matplotlib")
+    from asc_sizing.cli._figures import figure_groups, fleet_items
+    from asc_sizing.output.figures import encode_figures
+    from asc_sizing.output.html.report import render
+    from asc_sizing.report.inputs import load_inputs
+
+    out, _ = fleet
+    frag = tmp_path / "targets.yaml"
+    assert run_cli(["usage", out, "--bootstrap", "20", "-t", frag, "-f", "json"]).exit_code == 0
+    by_frag = load_inputs(None, None, targets=frag)
+    assert by_frag.fleet.result is not None and by_frag.fleet.result.trips == 24
+    assert str(out) in by_frag.fleet.source
+    # the fragment's targets are the sheet's (its normal-use a_y is the fleet's p99.9)
+    normal = by_frag.fleet.result.normal_use_lateral_acceleration
+    assert by_frag.cfg.targets.normal_use_lateral_acceleration == pytest.approx(normal, rel=1e-4)
+    assert any(fn is fleet_items for fn, _ in figure_groups(by_frag))
+    figs = encode_figures([(fleet_items, (by_frag.fleet.result,))], "svg", jobs=1)
+    assert sorted(f.name for f in figs) == sorted(FLEET_FIGURES)
+    page = render(by_frag, figs, "asc report --targets targets.yaml", "2024-01-01 00:00 UTC")
+    assert "<section id='fleet'><h2>5. Fleet statistics</h2>" in page
+    assert all(f"data-figure='{n}'" in page for n in FLEET_FIGURES)
+    assert f"{frag}:" in page  # the targets the fragment sets are listed with its file and line
+
+    gone = tmp_path / "gone.yaml"
+    gone.write_text(frag.read_text(encoding="utf-8").replace(str(out), str(tmp_path / "nowhere")), encoding="utf-8")
+    missing = load_inputs(None, None, targets=gone)
+    assert missing.fleet.result is None and "not found" in missing.fleet.note
+    assert not any(fn is fleet_items for fn, _ in figure_groups(missing))

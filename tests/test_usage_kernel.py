@@ -123,7 +123,7 @@ def test_a_small_fleet_given_workers_stays_in_process_with_the_same_result(fleet
     sources = discover([fleet])
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        local = usage_run.run(sources, PARAMS, workers=2, show_progress=False)
+        local = usage_run.run(sources, PARAMS, workers=2)
     assert any(issubclass(w.category, usage_run.InProcessNotice) for w in caught)
     on_dask = usage_run.run_dask(sources, PARAMS, workers=2, processes=False)
     assert to_dict(merge(local, PARAMS)) == to_dict(merge(on_dask, PARAMS))  # the JSON document

@@ -163,13 +163,33 @@ def baseline(t, x, i_step: int) -> tuple[float, float, int]:
     return float(sel.mean()), float(sel.std(ddof=1) / math.sqrt(sel.size)), int(sel.size)
 
 
+def _cumsum0(v):
+    """``[0, v0, v0 + v1, ...]``: the cumulative sum after a zero, written in place (a long record
+    needs no second copy)."""
+    out = np.empty(v.size + 1)
+    out[0] = 0.0
+    np.cumsum(v, out=out[1:])
+    return out
+
+
 def _prefix_sums(t, x):
     """Prefix sums of t, t^2, x and t*x (each shifted to its first sample for accuracy), so the
     least-squares sums over any sample range [i, j) are differences of two entries."""
+    return (*_time_sums(t), *_value_sums(t, x))
+
+
+def _time_sums(t):
+    """The prefix sums of t and t^2 of :func:`_prefix_sums` (shared by every signal of a record)."""
     tc = t - t[0]
+    return _cumsum0(tc), _cumsum0(tc * tc)
+
+
+def _value_sums(t, x):
+    """The prefix sums of x and t*x of :func:`_prefix_sums`."""
     xc = x - x[0]
-    z = np.zeros(1)
-    return tuple(np.concatenate([z, np.cumsum(v)]) for v in (tc, tc * tc, xc, tc * xc))
+    Sx = _cumsum0(xc)
+    xc *= t - t[0]  # now tc*xc (a long record holds one array of it at a time)
+    return Sx, _cumsum0(xc)
 
 
 def _window_sums(t, x, w, stride: int = 1, sums=None):
@@ -199,23 +219,30 @@ def local_slope(t, x, w: float):
     Parameters
     ----------
     t : array  sample times, strictly increasing [s]
-    x : array  samples [any unit]
+    x : array  samples [any unit], shape (n,); or several signals sampled at ``t``, shape (k, n),
+        which share the windows
     w : float  window width [s]
 
     Returns
     -------
-    slope : array  [unit of x per s], NaN where the window holds fewer than three samples
+    slope : array  [unit of x per s], the shape of ``x``; NaN where the window holds fewer than
+        three samples
     """
     t = np.asarray(t, dtype=float)
     x = np.asarray(x, dtype=float)
-    St, Stt, Sx, Stx = _prefix_sums(t, x)
+    St, Stt = _time_sums(t)
     lo = np.searchsorted(t, t - w / 2, side="left")
     hi = np.searchsorted(t, t + w / 2, side="right")
     m = (hi - lo).astype(float)
-    st, stt, sx, stx = St[hi] - St[lo], Stt[hi] - Stt[lo], Sx[hi] - Sx[lo], Stx[hi] - Stx[lo]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        slope = (stx - st * sx / m) / (stt - st * st / m)
-    return np.where(m >= 3, slope, np.nan)
+    st, stt = St[hi] - St[lo], Stt[hi] - Stt[lo]
+    del St, Stt
+    out = np.empty(x.shape)
+    for xi, slope in zip(x.reshape(-1, t.size), out.reshape(-1, t.size)):
+        Sx, Stx = _value_sums(t, xi)
+        sx, stx = Sx[hi] - Sx[lo], Stx[hi] - Stx[lo]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            slope[...] = np.where(m >= 3, (stx - st * sx / m) / (stt - st * st / m), np.nan)
+    return out
 
 
 def _steepest(t, y, w, i0, fs, sums=None):
@@ -271,7 +298,8 @@ def torque_rate_max(t, torque, voltage=None) -> Extracted:
     ys = _moving_mean(y, k_smooth)
     ext = int(np.argmax(np.abs(ys[i0:]))) + i0
     sign = 1.0 if ys[ext] >= 0 else -1.0
-    y, ys = sign * y, sign * ys
+    y *= sign  # both arrays are this function's own
+    ys *= sign
     amp = float(ys[ext])
     if not amp > 0:
         return _fail("the torque does not change: no step in the record", noise=sigma)
@@ -280,9 +308,9 @@ def torque_rate_max(t, torque, voltage=None) -> Extracted:
             f"too noisy: the torque changes by {amp:.3g} N*m, only {amp / sigma:.1f} times its noise ({sigma:.3g} N*m)",
             noise=sigma,
         )
-    after = np.arange(i0, y.size)
-    i10 = int(after[np.argmax(ys[i0:] >= 0.1 * amp)])
-    i90 = int(after[np.argmax(ys[i0:] >= 0.9 * amp)])
+    i10 = i0 + int(np.argmax(ys[i0:] >= 0.1 * amp))
+    i90 = i0 + int(np.argmax(ys[i0:] >= 0.9 * amp))
+    del ys  # the smoothed copy is not needed below: freed before the prefix sums of a long record
     rise = float(t[i90] - t[i10])
     n_rise = i90 - i10
     if n_rise < MIN_RISE_SAMPLES or rise <= 0:
@@ -321,11 +349,12 @@ def torque_rate_max(t, torque, voltage=None) -> Extracted:
 def _moving_mean(y, k: int):
     """Centred moving mean over ``k`` samples (cumulative sums: cost linear in the length); the
     first and last ``k//2`` samples are kept as they are."""
-    c = np.concatenate([[0.0], np.cumsum(y)])
+    c = _cumsum0(y)
     out = y.copy()
     h = k // 2
-    m = (c[k:] - c[:-k]) / k
-    out[h : h + m.size] = m
+    m = out[h : h + c.size - k]
+    np.subtract(c[k:], c[:-k], out=m)
+    m /= k
     return out
 
 

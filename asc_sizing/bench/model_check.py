@@ -93,9 +93,10 @@ def record_current_limit(trace, spec_limit: float) -> tuple[float, str]:
 
     With a current channel, its peak (a moving mean over 1 % of the record, at least 5 samples,
     so that noise does not raise it) is compared with the stated limit (or the spec's): within
-    :data:`~asc_sizing.bench.extract.CURRENT_RTOL` the limit was active and the recorded level is
-    used; above it the limit was not active and the model runs without one; below it the limit
-    was not reached and the stated one is kept. Without a current channel the stated limit is used.
+    :data:`~asc_sizing.bench.extract.CURRENT_RTOL` the limit was active and the plateau's level
+    (:func:`plateau_level`) is used; above it the limit was not active and the model runs without
+    one; below it the limit was not reached and the stated one is kept. Without a current channel
+    the stated limit is used.
 
     Returns
     -------
@@ -109,15 +110,43 @@ def record_current_limit(trace, spec_limit: float) -> tuple[float, str]:
     if i.size < 2 * k:
         return stated, ""
     c = np.concatenate([[0.0], np.cumsum(i)])
-    peak = float(np.max((c[k:] - c[:-k]) / k))
+    means = (c[k:] - c[:-k]) / k
+    peak = float(np.max(means))
     if peak > (1.0 + extract.CURRENT_RTOL) * stated:
         return NO_LIMIT, (
             f"the recorded current reaches {peak:.4g} A, above the limit {stated:.4g} A: the model runs without "
             "a current limit, as recorded"
         )
     if peak >= (1.0 - extract.CURRENT_RTOL) * stated:
-        return peak, ""
+        return plateau_level(i, means, k), ""
     return stated, ""
+
+
+PLATEAU_BAND = 0.01  # windows whose mean is within 1 % of the highest belong to the plateau
+
+
+def plateau_level(i, means, k: int) -> float:
+    """The level of a current plateau [A]: the median of the samples under the windows whose
+    mean lies within :data:`PLATEAU_BAND` of the highest window mean.
+
+    The highest moving mean itself is the largest of many noisy averages and reads high by a few
+    standard errors (about 0.1 A on 40 A with 0.1 A of noise, enough to move an identified tau_b
+    by 2 %); the median of the plateau's samples is not biased by symmetric noise.
+
+    Parameters
+    ----------
+    i : ndarray
+        Current magnitude of each sample [A].
+    means : ndarray
+        Mean of each window of ``k`` samples, ``means[j] = mean(i[j:j + k])`` [A].
+    k : int
+        Samples per window.
+    """
+    top = np.flatnonzero(means >= (1.0 - PLATEAU_BAND) * float(np.max(means)))
+    covered = np.zeros(i.size + 1, dtype=np.int64)
+    np.add.at(covered, top, 1)
+    np.add.at(covered, top + k, -1)
+    return float(np.median(i[np.cumsum(covered[:-1]) > 0]))
 
 
 def step_records(traces, cfg, actuator: str):
@@ -151,8 +180,8 @@ def electrical_fit(trace, params, w: float = 0.01):
     t = trace.t
     i = trace.channels["current"]
     u = trace.channels["voltage"]
-    omega = float(params.n) * extract.local_slope(t, trace.channels["angle"], w)
-    di = extract.local_slope(t, i, w)
+    d_angle, di = extract.local_slope(t, np.stack([trace.channels["angle"], i]), w)  # the same windows
+    omega = float(params.n) * d_angle
     i0 = extract.step_index(t, trace.channels["torque"], u)
     I_max = float(trace.conditions.get("current_limit", params.I_max))
     sel = (
@@ -195,7 +224,7 @@ def _step_comparisons(records, traces_by_file, reports_by_file, p_spec, p_fit, f
         offs = [rec.offset, fit.values["offset"][k] if fit else None]
         rms, curves = [None, None], [None, None]
         for j in range(len(sets)):
-            m, _ = identify.predict_torque(t_sim, T_sim[j, k], rec, t0s[j], offs[j])
+            m, _ = identify.predict_torque(t_sim, T_sim[j, k], rec, t0s[j], offs[j], derivative=False)
             rms[j] = _rms(rec.torque - m)
             curves[j] = m
         meas = reports_by_file[rec.label].measurements[0]
@@ -383,15 +412,23 @@ def identify_actuator(cfg, actuator: str, bench) -> IdentificationReport | None:
 
 def identify_all(cfg, bench) -> tuple[IdentificationReport, ...]:
     """:func:`identify_actuator` for every actuator that has bench data."""
+    from asc_sizing import progress
+
     out = []
-    for actuator in sorted({m.actuator for m in bench.measurements} | {t.actuator for t in bench.traces}):
-        try:
-            with np.errstate(all="ignore"):
-                rep = identify_actuator(cfg, actuator, bench)
-        except (np.linalg.LinAlgError, FloatingPointError, OverflowError, ZeroDivisionError, ValueError) as exc:
-            # information only: a numerical failure is reported, it never replaces the verdict
-            why = f"identification failed ({type(exc).__name__}: {exc})"[:300]
-            rep = IdentificationReport(actuator, (), (), (why,))
-        if rep is not None:
-            out.append(rep)
-    return tuple(out)
+    actuators = sorted({m.actuator for m in bench.measurements} | {t.actuator for t in bench.traces})
+    with progress.task("identifying the actuators from the bench records", len(actuators)) as bar:
+        for actuator in actuators:
+            out.append(_identified(cfg, actuator, bench))
+            bar.advance()
+    return tuple(rep for rep in out if rep is not None)
+
+
+def _identified(cfg, actuator: str, bench) -> IdentificationReport | None:
+    """:func:`identify_actuator`, a numerical failure reported as a note."""
+    try:
+        with np.errstate(all="ignore"):
+            return identify_actuator(cfg, actuator, bench)
+    except (np.linalg.LinAlgError, FloatingPointError, OverflowError, ZeroDivisionError, ValueError) as exc:
+        # information only: a numerical failure is reported, it never replaces the verdict
+        why = f"identification failed ({type(exc).__name__}: {exc})"[:300]
+        return IdentificationReport(actuator, (), (), (why,))

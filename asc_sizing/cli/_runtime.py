@@ -27,12 +27,10 @@ DEBUG_ENV = "ASC_DEBUG"
 _PASS_THROUGH: tuple[type[BaseException], ...] = (typer.Exit, typer.Abort, KeyboardInterrupt)
 if hasattr(typer, "TyperException"):
     _PASS_THROUGH += (typer.TyperException,)
-try:  # older typer releases use click itself
+if typer.Exit.__module__.partition(".")[0] == "click":  # older typer releases use click itself
     import click
 
     _PASS_THROUGH += (click.exceptions.ClickException, click.exceptions.Exit, click.exceptions.Abort)
-except ImportError:
-    pass
 
 # ASCII spellings of the non-ASCII symbols the tool prints
 ASCII_FALLBACK = {
@@ -78,10 +76,16 @@ ASCII_FALLBACK = {
 ERRORS_HANDLER = "asc-ascii"
 
 
+SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-"))  # an exponent (10⁻³) is written 10^-3
+ASCII_FALLBACK.update({c: "^" + d for c, d in SUPERSCRIPTS.items() if c not in ASCII_FALLBACK})
+
+
 def _ascii_replace(exc: UnicodeError) -> tuple[str, int]:
     if not isinstance(exc, UnicodeEncodeError):
         raise exc
     bad = exc.object[exc.start : exc.end]
+    if len(bad) > 1 and all(c in SUPERSCRIPTS for c in bad):
+        return "^" + "".join(SUPERSCRIPTS[c] for c in bad), exc.end
     return "".join(ASCII_FALLBACK.get(c, "?") for c in bad), exc.end
 
 

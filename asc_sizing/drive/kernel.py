@@ -9,7 +9,7 @@ reference path runs that same source in CPython on lists of Python floats
 (:mod:`asc_sizing.drive.batch` converts), where each element costs a list look-up instead of a
 numpy scalar; the sequences are indexed one level at a time (``T[s][pair][j][r]``), which both
 numba and CPython do fast. Both paths do the same operations in the same order, and a test holds them
-together bit for bit. numba is an optional extra (``pip install 'asc-sizing[fast]'``), imported
+together bit for bit. numba is an optional extra (``fast``: ``pip install -e '.[fast]'`` in a clone), imported
 only here.
 
 Scenarios are the inner loop (blocks of :data:`BLOCK`, whose step matrices stay in the cache,

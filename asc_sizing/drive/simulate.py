@@ -229,9 +229,23 @@ def run_drive(
     progress : ``progress(steps_done)`` after each block of steps (:func:`asc_sizing.drive.batch.run`)
     what : the command named by the notice of a long run without numba
     """
+    from asc_sizing import progress as _progress
+
     prepared = prepared or prepare(cfg, inputs, compiled, what)
+    use = prepared[-1]
     sc = scenario(inputs, prepared, passive, reduction, rec_every)
-    (out,) = batch.run([sc], prepared[-1], batch.ALL_CHANNELS, full=full, progress=progress)
+    n = inputs.n_steps
+    mode = "passive" if passive else "active"
+    where = "" if use else ", Python reference kernel"
+    with _progress.task(f"vehicle in the loop: {inputs.name}, {mode}, {n * inputs.dt:.4g} s driven{where}", n) as t:
+
+        def advanced(k: int) -> None:
+            t.to(k)
+            if progress is not None:
+                progress(k)
+
+        # compiled on the first use of a machine, then cached
+        (out,) = batch.run([sc], use, batch.ALL_CHANNELS, full=full, progress=advanced)
     return collect(cfg, inputs, prepared, passive, reduction, rec_every, out, batch.ALL_CHANNELS)
 
 

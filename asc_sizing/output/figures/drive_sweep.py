@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from asc_sizing.output.figures._backend import Stamp, new_figure, save_figure
+from asc_sizing.output.figures._backend import DPI, Stamp, new_figure, save_figure
 
 
 def sweep_figure(sweeps, stamp: Stamp, target: tuple[float, float] | None = None, marks=()):
@@ -56,7 +56,8 @@ def sweep_figure(sweeps, stamp: Stamp, target: tuple[float, float] | None = None
     return fig
 
 
-def save_sweep_plot(s, path, stamp: Stamp, target=None) -> None:
-    """Draw one sweep (:func:`sweep_figure`, the spec's value marked) into ``path`` (.png, .svg, .pdf)."""
+def save_sweep_plot(s, path, stamp: Stamp, target=None, dpi: float = DPI) -> None:
+    """Draw one sweep (:func:`sweep_figure`, the spec's value marked) into ``path`` (.png, .svg, .pdf)
+    at ``dpi`` (raster formats)."""
     marks = () if s.spec_value is None else (("spec", s.spec_value),)
-    save_figure(sweep_figure([("drive", s)], stamp, target, marks), path)
+    save_figure(sweep_figure([("drive", s)], stamp, target, marks), path, dpi=dpi)

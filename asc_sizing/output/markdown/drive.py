@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from asc_sizing.output.markdown import cell as cell_md
-from asc_sizing.output.wording.drive import AXLE_ROWS, ROWS, cell, model_rows, title
+from asc_sizing.output.wording.drive import AXLE_ROWS, ROAD_COLUMNS, ROWS, cell, model_rows, title
 
 
 def render(s: dict) -> str:
@@ -12,8 +12,8 @@ def render(s: dict) -> str:
         if s.get(key) is not None:
             lines.append(f"| {label} | {cell(s[key])} | {unit} |")
     lines += ["", "| per axle | front | rear | unit |", "| --- | ---: | ---: | --- |"]
-    for key, unit in AXLE_ROWS:
-        lines.append(f"| {key} | {cell(s['axles']['front'][key])} | {cell(s['axles']['rear'][key])} | {unit} |")
+    for key, label, unit in AXLE_ROWS:
+        lines.append(f"| {label} | {cell(s['axles']['front'][key])} | {cell(s['axles']['rear'][key])} | {unit} |")
     rows = model_rows(s)
     if rows:
         lines += ["", "| model value | value | unit | source |", "| --- | ---: | --- | --- |"]
@@ -21,12 +21,9 @@ def render(s: dict) -> str:
     if "roads" in s:
         lines += [
             "",
-            "| road | distance [m] | duration [s] | mean power [W] | peak a_y [m/s^2] |",
-            "| --- | ---: | ---: | ---: | ---: |",
+            "| " + " | ".join(header for _, header in ROAD_COLUMNS) + " |",
+            "| --- |" + " ---: |" * (len(ROAD_COLUMNS) - 1),
         ]
         for r in s["roads"]:
-            lines.append(
-                f"| {r['name']} | {cell(r['distance'])} | {cell(r['duration'])} | {cell(r['mean_power'])} | "
-                f"{cell(r['peak_lateral_acceleration'])} |"
-            )
+            lines.append("| " + " | ".join(cell(r[key]) for key, _ in ROAD_COLUMNS) + " |")
     return "\n".join(lines) + "\n"
