@@ -187,3 +187,38 @@ def test_a_long_run_on_a_terminal_shows_a_bar_and_quiet_silences_it():
     assert shown.rstrip().endswith("\x1b[?25h")  # erased at the end, the cursor shown again
     quiet = _on_a_terminal(["-q", "drive", "-m", "iso7401", "--python"])
     assert quiet == ""
+
+
+def test_a_drive_and_a_sweep_advance_their_bars_block_by_block(monkeypatch):
+    # a long drive reports every block of steps (an hour's log on the Python path is minutes of
+    # work: its bar must move), and a --vary sweep its scenario-steps across its batches
+    from asc_sizing.drive import batch, manoeuvres, simulate, sweep
+    from asc_sizing.schema.loader import load_config
+
+    cfg, _, _ = load_config(None)
+    d = simulate.drive_spec(cfg)
+    inp = manoeuvres.iso7401(cfg, d)
+    monkeypatch.setattr(batch, "BLOCK_STEPS", 1000)
+    rec = Recorder()
+    with progress.reporting(rec):
+        simulate.run_drive(cfg, inp, compiled=False)
+    (label,) = [k for k in rec.tasks() if k.startswith("vehicle in the loop")]
+    assert "Python reference kernel" in label
+    n = inp.n_steps
+    handle = [c for c in rec.calls if c[0] == "start" and c[1] == label][0]
+    updates = [c[2] for c in rec.calls if c[0] == "update"]
+    assert handle[2] == n and updates == [float(min(k + 1000, n)) for k in range(0, n, 1000)]
+
+    rec = Recorder()
+    monkeypatch.setattr(sweep, "SWEEP_BATCH_STEPS", 2 * n)  # three points and the passive run: two batches
+    with progress.reporting(rec):
+        sweep.run_sweep(
+            cfg, "drive.feedforward_gain", "-", 0.0, 1.0, 3, lambda c, s: manoeuvres.iso7401(c, s), compiled=False
+        )
+    ((label, (total, done, finished)),) = [(k, v) for k, v in rec.tasks().items() if k.startswith("sweep of")]
+    assert total == 4 * n and done == 4 * n and finished
+    # two batches of two scenarios, each reported after each of its blocks of 1000 steps
+    blocks = -(-n // 1000)
+    steps = [c[2] for c in rec.calls if c[0] == "update"]
+    assert steps == [float(2 * min(k + 1000, n) + b * 2 * n) for b in range(2) for k in range(0, n, 1000)]
+    assert len(steps) == 2 * blocks

@@ -249,6 +249,7 @@ def run_sweep(
     -------
     DriveSweep
     """
+    from asc_sizing import progress as _progress
     from asc_sizing.drive import batch
     from asc_sizing.drive.simulate import choose_compiled, collect, drive_spec, prepare, record_step, scenario
 
@@ -261,6 +262,7 @@ def run_sweep(
     group: list = []
     last = [None]  # the inputs of the previous run, shared when the next one's are equal
     use = None
+    bar = [None, 0]  # the progress task (begun with the first point's length), scenario-steps done
 
     def make(c):
         inp = inputs(c, drive_spec(c))
@@ -277,8 +279,14 @@ def run_sweep(
             by_ns.setdefault(sc.n_state, []).append(j)
         outs: list = [None] * len(scens)
         for idx in by_ns.values():
-            for j, o in zip(idx, batch.run([scens[j] for j in idx], use, channels)):
+            part = [scens[j] for j in idx]
+
+            def advanced(k, part=part):
+                bar[0].to(bar[1] + sum(min(k, sc.n_steps) for sc in part))
+
+            for j, o in zip(idx, batch.run(part, use, channels, progress=advanced)):
                 outs[j] = o
+            bar[1] += batch.steps_of(part)
         for (c, p, inp), pr, o in zip(group, preps, outs):
             rows.append(_row(collect(c, inp, pr, p, reduction or p, record_step(inp), o, channels)))
         group.clear()
@@ -287,17 +295,24 @@ def run_sweep(
 
     steps = 0
     name = ""
-    for c, p in runs:
-        inp = make(c)
-        if use is None:  # the path of the whole sweep, from its first point's length
-            use = choose_compiled(compiled, inp.n_steps * len(runs), "asc drive --vary")
-        if group and steps + inp.n_steps > SWEEP_BATCH_STEPS:
-            flush()
-            steps = 0
-        group.append((c, p, inp))
-        steps += inp.n_steps
-        name = name or inp.name
-    flush()
+    try:
+        for c, p in runs:
+            inp = make(c)
+            if use is None:  # the path of the whole sweep, from its first point's length
+                use = choose_compiled(compiled, inp.n_steps * len(runs), "asc drive --vary")
+                where = "" if use else ", Python reference kernel"
+                label = f"sweep of {path}: {len(runs)} drives of {inp.name}{where}"
+                bar[0] = _progress.task(label, inp.n_steps * len(runs))
+            if group and steps + inp.n_steps > SWEEP_BATCH_STEPS:
+                flush()
+                steps = 0
+            group.append((c, p, inp))
+            steps += inp.n_steps
+            name = name or inp.name
+        flush()
+    finally:
+        if bar[0] is not None:
+            bar[0].close()
     mode = "passive" if passive else ("active" if reduction else "active, no reduction")
     return DriveSweep(
         path=path,
