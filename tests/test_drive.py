@@ -228,6 +228,29 @@ def test_drive_log_units_and_errors(tmp_path):
         read_log(unitless, 0.001)
 
 
+CELLS = ["1.5", " 2.5 ", ".5", "5.", "+.5e-3", "-7E+2", "0", "1_0", "nan", "-inf", "Infinity", "1e999", '"1.5"', "1,5"]
+CELLS += ["", "0x10", "1e", "\u0661\u0662", "1.5\u00a0", "--1", "1.2.3"]
+
+
+@pytest.mark.parametrize("cell", CELLS)
+def test_a_log_column_is_read_in_one_pass_only_when_each_cell_would_pass(cell):
+    # the one-pass reading of a log column against the cell-by-cell check of the readers' grammar
+    # (bench._csv.number_problem, written apart): it never takes a column that check refuses, takes
+    # it with the same values, and leaves only quoted cells and non-ASCII blanks, which the check
+    # accepts, to the cell-by-cell reading
+    from asc_sizing.bench._csv import number_problem
+    from asc_sizing.drive.inputs import _plain_column
+
+    rows = [["0.25", cell], ["1", "3.75"]]
+    got = _plain_column(rows, 1)
+    passes = number_problem(cell.strip()) is None
+    if got is not None:
+        assert passes and got.tolist() == [float(cell.strip()), 3.75]
+    else:
+        assert not passes or cell in ('"1.5"', "1.5\u00a0")
+    assert _plain_column(rows, 0).tolist() == [0.25, 1.0]
+
+
 def test_cli_drive_json_and_csv(tmp_path):
     from typer.testing import CliRunner
 

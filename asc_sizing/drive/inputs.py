@@ -75,6 +75,25 @@ def resample(t: np.ndarray, values: np.ndarray, dt: float) -> np.ndarray:
     return np.interp(t[0] + np.arange(n) * dt, t, values)
 
 
+def _plain_column(rows, j: int) -> np.ndarray | None:
+    """Column ``j`` of ``rows`` as floats when every cell is a plain finite number, else None (the
+    caller then checks cell by cell, for the messages).
+
+    ``float`` of an ASCII text without underscores is finite exactly when the text is a number of
+    the readers' grammar (sign, digits, point, exponent; surrounding blanks): one pass of ``float``
+    over the column, the same values the check of each cell would give, at a fraction of its cost.
+    """
+    texts = [row[j] for row in rows]
+    joined = "".join(texts)
+    if not joined.isascii() or "_" in joined:
+        return None
+    try:
+        vals = np.fromiter(map(float, texts), float, len(texts))
+    except ValueError:
+        return None
+    return vals if np.isfinite(vals).all() else None
+
+
 def read_log(path: str | Path, dt: float, lateral_acceleration_at: str = "roll_axis") -> DriveInputs:
     """Read a drive log (CSV) and resample it to the control step ``dt`` [s]; its lateral
     acceleration was measured at ``lateral_acceleration_at`` (``drive.log_lateral_acceleration_at``).
@@ -105,6 +124,10 @@ def read_log(path: str | Path, dt: float, lateral_acceleration_at: str = "roll_a
         raise InputError(problems)
     data = {}
     for name, (j, factor) in columns.items():
+        vals = _plain_column(table.rows, j)
+        if vals is not None:
+            data[name] = vals * factor
+            continue
         vals = np.empty(len(table.rows))
         for r, row in enumerate(table.rows):
             text = row[j].strip()
