@@ -113,7 +113,6 @@ def drive_steps(k0, k1, s0, s1, ns, T, P, sc, a_y, segment, theta, st, acc, rec,
         no rows when not kept.
     """
     keep_full = X.shape[0] > 0
-    nr = ns + 2  # rows of the step matrices the loop uses: the states and the two charges
     for b0 in range(s0, s1, BLOCK):
         b1 = min(s1, b0 + BLOCK)
         for k in range(k0, k1):
@@ -162,7 +161,7 @@ def drive_steps(k0, k1, s0, s1, ns, T, P, sc, a_y, segment, theta, st, acc, rec,
                 x0, x1, x2, x3, x4, x5, x6, x7 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]
                 tc0, tc1, tay = Tm[ns + 2], Tm[ns + 3], Tm[ns + 4]
                 if ns == 8:
-                    for r in range(nr):
+                    for r in range(10):
                         y[r] = (
                             tc0[r] * c0
                             + tc1[r] * c1
@@ -179,7 +178,7 @@ def drive_steps(k0, k1, s0, s1, ns, T, P, sc, a_y, segment, theta, st, acc, rec,
                 else:
                     t8, t9 = Tm[8], Tm[9]
                     x8, x9 = x[8], x[9]
-                    for r in range(nr):
+                    for r in range(12):
                         y[r] = (
                             tc0[r] * c0
                             + tc1[r] * c1
@@ -247,8 +246,12 @@ def drive_steps(k0, k1, s0, s1, ns, T, P, sc, a_y, segment, theta, st, acc, rec,
                 v0, v1 = Ps[0][V], Ps[1][V]
                 u0 = min(max((cmd0 - y[0]) / tu0[0], -v0), v0)
                 u1 = min(max((cmd1 - y[3]) / tu1[3], -v1), v1)
-                for r in range(nr):
-                    y[r] += tu0[r] * u0 + tu1[r] * u1
+                if ns == 8:  # constant trip counts: unrolled by the compiler
+                    for r in range(10):
+                        y[r] += tu0[r] * u0 + tu1[r] * u1
+                else:
+                    for r in range(12):
+                        y[r] += tu0[r] * u0 + tu1[r] * u1
                 # 3. stops, integral action, accumulators
                 acc_s = acc[s][seg]
                 for a in range(2):
