@@ -29,10 +29,10 @@ One run measures every row (benchmarks/README.md, "Speed rows" states goal, anch
     included: M scenario-steps per second of CPU (all threads) and of wall time, the kernel's share,
     and the peak of traced memory per scenario-step. Beside it, the same variants driven one by one
     with every record channel (the structure before the batch kernel). Goal >= 150 M/s.
-10. ``drive-hour-python``: ``asc drive LOG`` of a one-hour log (100 Hz CSV) on the Python path
-    (``ASC_KERNEL=numpy``, what a machine without numba runs) and compiled: CPU of the whole commands,
-    their ratio, and what the Python run printed on stderr (the notice and the progress). Goal: a
-    clear hint and progress.
+10. ``drive-hour-python``: ``asc drive LOG`` of a one-hour log (100 Hz CSV) with numba hidden from
+    the import system (what a machine without it runs: the Python path) and with numba: CPU of the
+    whole commands, their ratio, and what the run without numba printed on stderr (the notice; the
+    progress bar is drawn on a terminal only). Goal: a clear hint and progress.
 
 Run: ``.venv/bin/python benchmarks/speed_rows.py [--runs 5] [--repeat 3] [--fleet DIR] [--skip ROW ...]``.
 The machine is shared: the load average is printed before and after, and CPU time is the figure.
@@ -380,6 +380,21 @@ def drive_floor(repeat: int) -> None:
     )
 
 
+NO_NUMBA = "import sys; sys.modules['numba'] = None; sys.argv[0] = 'asc'; from asc_sizing.cli import main; main()"
+
+
+def _child_stderr(cmd, env=None) -> tuple[float, float, str]:
+    """CPU time, wall time and standard error of one child process."""
+    with tempfile.TemporaryFile(mode="w+") as err:
+        t = time.perf_counter()
+        p = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=err)
+        _, status, usage = os.wait4(p.pid, 0)
+        p.returncode = os.waitstatus_to_exitcode(status)
+        wall = time.perf_counter() - t
+        err.seek(0)
+        return usage.ru_utime + usage.ru_stime, wall, err.read()
+
+
 def drive_hour_python(runs: int) -> None:
     from asc_sizing.drive import roads
 
@@ -392,24 +407,23 @@ def drive_hour_python(runs: int) -> None:
         rows = np.column_stack([idx * mix.dt, mix.a_y[idx], mix.speed[idx] * 3.6])
         head = "time [s],lateral_acceleration [m/s^2],speed [km/h]"
         np.savetxt(path, rows, delimiter=",", header=head, comments="", fmt="%.6f")
-        cmd = [ASC, "drive", str(path), "-f", "json"]
-        env_py = dict(os.environ, ASC_KERNEL="numpy")
-        env_nb = dict(os.environ, ASC_KERNEL="numba")
-        child(cmd, env_nb)  # warm: byte code, numba's cached kernel
+        args = ["drive", str(path), "-f", "json"]
+        env = {k: v for k, v in os.environ.items() if k != "ASC_KERNEL"}
+        child([ASC, *args], env)  # warm: byte code, numba's cached kernel
         t_py, t_nb, w_py = [], [], []
-        for _ in range(runs):
-            c_py, wall = child(cmd, env_py)
+        shown = ""
+        for _ in range(runs):  # without numba (hidden from the import system), then with it
+            c_py, wall, shown = _child_stderr([PY, "-c", NO_NUMBA, *args], env)
             t_py.append(c_py)
             w_py.append(wall)
-            t_nb.append(child(cmd, env_nb)[0])
-        shown = subprocess.run(cmd, env=env_py, capture_output=True, text=True).stderr if runs else ""
+            t_nb.append(child([ASC, *args], env)[0])
     print(
-        f"  {idx.size * 0.01 / 3600:.2f} h log: Python path {statistics.median(t_py):.1f} s CPU "
-        f"({statistics.median(w_py):.1f} s wall), compiled {statistics.median(t_nb):.2f} s: "
+        f"  {idx.size * 0.01 / 3600:.2f} h log: without numba {statistics.median(t_py):.1f} s CPU "
+        f"({statistics.median(w_py):.1f} s wall), with numba {statistics.median(t_nb):.2f} s: "
         f"{statistics.median(t_py) / statistics.median(t_nb):.0f} x"
     )
     for line in shown.strip().splitlines()[-6:]:
-        print(f"  stderr | {line.strip()[:160]}")
+        print(f"  stderr | {line.strip()[:200]}")
 
 
 def main() -> None:
