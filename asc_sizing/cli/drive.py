@@ -26,9 +26,6 @@ class Manoeuvre(str, Enum):
     roads = "roads"
 
 
-DRIVE_PYTHON_STEP_SECONDS = 150e-6  # CPU time of one step of the Python drive kernel (benchmarks/drive_bench.py)
-
-
 @app.command("drive")
 def drive(
     log: Path = typer.Argument(
@@ -142,11 +139,7 @@ def drive(
         inputs = make_inputs(cfg, spec)
     except InputError as err:
         input_error(err)
-    if not python:  # a long drive without numba takes the Python kernel: say so once, with the fix
-        from asc_sizing import _fast
-
-        _fast.use_compiled(inputs.n_steps * DRIVE_PYTHON_STEP_SECONDS, "asc drive")
-    compiled = False if python else None
+    compiled = False if python else None  # None: a long drive without numba says so once (prepare)
     step = simulate.record_step(inputs)
     try:
         prepared = simulate.prepare(cfg, inputs, compiled)

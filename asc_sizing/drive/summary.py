@@ -113,7 +113,7 @@ def summarize(run: DriveRun) -> dict:
     cfg, drive, inp = run.cfg, run.drive, run.inputs
     idx = np.arange(0, inp.n_steps, run.rec_every)
     a_y = inp.a_y[idx]
-    phi = run.rec[:, kernel.REC_PHI]
+    phi = run.channel(kernel.REC_PHI)
     a_abs, phi_f = folded(a_y, phi)
     duration = inp.n_steps * inp.dt
     target_a = cfg.targets.roll_angle_at
@@ -133,7 +133,7 @@ def summarize(run: DriveRun) -> dict:
             "peak_current": _num(float(acc[:, a, kernel.ACC_IPEAK].max())),
             "rms_current": _num(math.sqrt(float(acc[:, a, kernel.ACC_I2].sum()) / t_tot)),
             "holding_share": _num(float(acc[:, a, kernel.ACC_HELD].sum()) / t_tot),
-            "peak_torque": _num(float(np.max(np.abs(run.rec[:, kernel.REC_T0 + a])))),
+            "peak_torque": _num(float(acc[:, a, kernel.ACC_TPEAK].max())),
         }
     out = {
         "manoeuvre": inp.name,
@@ -278,20 +278,18 @@ def series(run: DriveRun) -> DriveSeries:
     """The recorded series of ``run`` (actuator angles are output angles)."""
     inp = run.inputs
     idx = np.arange(0, inp.n_steps, run.rec_every)
-    rec = run.rec
+    ch = run.channel  # a run that kept every record channel
     axles = {}
     for a, axle in enumerate(AXLES):
         axles[axle] = AxleSeries(
             target_angle=run.theta_ref[idx, a] / run.acts[a].n,
-            angle=rec[:, kernel.REC_TH0 + a],
-            torque=rec[:, kernel.REC_T0 + a],
-            current=rec[:, kernel.REC_I0 + a],
-            power=rec[:, kernel.REC_P0 + a],
-            held=rec[:, kernel.REC_H0 + a] > 0.5,
+            angle=ch(kernel.REC_TH0 + a),
+            torque=ch(kernel.REC_T0 + a),
+            current=ch(kernel.REC_I0 + a),
+            power=ch(kernel.REC_P0 + a),
+            held=ch(kernel.REC_H0 + a) > 0.5,
         )
-    return DriveSeries(
-        inp.name, _mode(run), idx * inp.dt, inp.a_y[idx], run.phi_target[idx], rec[:, kernel.REC_PHI], axles
-    )
+    return DriveSeries(inp.name, _mode(run), idx * inp.dt, inp.a_y[idx], run.phi_target[idx], ch(kernel.REC_PHI), axles)
 
 
 @dataclass(frozen=True)
