@@ -19,7 +19,7 @@ def test_a_long_drive_log_is_refused_with_its_estimate(run_cli, tmp_path):
     # two rows 10^6 s apart at the 1 ms control step: 10^9 + 1 steps
     res = run_cli(["drive", _log(tmp_path / "long.csv", [(0, 1), (1e6, 2)])])
     assert res.exit_code == 2, res.output
-    assert "would take 1,000,000,001 control steps (about 1,000 s of computing, about 186 GiB of memory)" in res.stderr
+    assert "would take 1,000,000,001 control steps (about 60 s of computing, about 186 GiB of memory)" in res.stderr
     assert f"more than the cap of {DRIVE_STEPS:,}" in res.stderr and "MemoryError" not in res.stderr
 
 

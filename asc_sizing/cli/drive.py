@@ -19,8 +19,6 @@ DriveFormat = format_enum("drive", "DriveFormat")
 MAX_SPEED = 400 / 3.6  # [m/s] the fastest --speed taken (400 km/h)
 MAX_STEPS = 10_000_000  # control steps of one drive (2.8 h at 1 kHz) unless --max-steps says otherwise
 MAX_SWEEP_STEPS = 50_000_000  # control steps of an --vary sweep (all its drives) unless --max-steps says otherwise
-DRIVE_PYTHON_STEP_SECONDS = 150e-6  # CPU time of one step of the Python drive kernel (benchmarks/drive_bench.py)
-SECONDS_PER_STEP = {True: 1e-6, False: DRIVE_PYTHON_STEP_SECONDS}  # rough cost of a step, compiled and Python [s]
 
 
 class Manoeuvre(str, Enum):
@@ -115,7 +113,7 @@ def drive(
         why = f"asc drive needs both actuators (the vehicle-in-the-loop model); the spec has only {cfg.axles[0]}"
         input_error(spec_error([("actuators", why)], _raw, _path))
 
-    from asc_sizing.drive import kernel, simulate, summary
+    from asc_sizing.drive import batch, kernel, simulate, summary
     from asc_sizing.io.work import Estimate, bound
 
     cap = max_steps if max_steps is not None else (MAX_SWEEP_STEPS if vary is not None else MAX_STEPS)
@@ -126,7 +124,8 @@ def drive(
     def limit(steps: int, bytes_per_step: float, unit: str) -> None:
         """Refuse a drive above the cap of steps or memory before its inputs are made."""
         steps *= runs if unit == "control steps" else 1
-        per_step = SECONDS_PER_STEP[bool(estimated_compiled)] if unit == "control steps" else None
+        per_step = batch.COMPILED_STEP_SECONDS if estimated_compiled else batch.PYTHON_STEP_SECONDS
+        per_step = per_step if unit == "control steps" else None
         est = Estimate(what, steps, unit, steps * bytes_per_step, None if per_step is None else steps * per_step)
         fix = "shorten the log" if log is not None else "shorten the manoeuvre in the spec's drive section"
         bound(est, cap, fix=fix)
@@ -172,11 +171,7 @@ def drive(
         inputs = make_inputs(cfg, spec)
     except InputError as err:
         input_error(err)
-    if not python:  # a long drive without numba takes the Python kernel: say so once, with the fix
-        from asc_sizing import _fast
-
-        _fast.use_compiled(inputs.n_steps * DRIVE_PYTHON_STEP_SECONDS, "asc drive")
-    compiled = False if python else None
+    compiled = False if python else None  # None: a long drive without numba says so once (prepare)
     step = simulate.record_step(inputs)
     try:
         prepared = simulate.prepare(cfg, inputs, compiled)
