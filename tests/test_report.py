@@ -11,6 +11,8 @@ from pathlib import Path
 import pytest
 from conftest import REFERENCE_YAML, REPORT_FIGURES, ROOT, line_of, needs
 
+from asc_sizing.output.escape import slug  # element ids are slugs
+
 pytestmark = needs("matplotlib")
 
 FIGURES = REPORT_FIGURES
@@ -59,14 +61,14 @@ def test_summary_first_then_sheet_checks_figures_and_the_inputs_as_appendix(page
 
 def test_summary_gives_each_requirement_computed_effective_design_measured_and_margin(page, sheet):
     summary = _section(page, "summary")
-    rows = re.findall(r"<tr><td><a href='#req-(\w+)-(\w+)'>(.*?)</tr>", summary, flags=re.S)
-    assert {(a, q) for a, q, _ in rows} == {(a.axle, q.id) for a in sheet.actuators for q in a.requirements}
+    rows = re.findall(r"<tr><td><a href='#req-([a-z]+)-([a-z0-9-]+)'>(.*?)</tr>", summary, flags=re.S)
+    assert {(a, q) for a, q, _ in rows} == {(a.axle, slug(q.id)) for a in sheet.actuators for q in a.requirements}
     front = {q: body for a, q, body in rows if a == "front"}
     torque = front["torque"]
     # computed 650.9 N*m, effective min. 585 N*m (Table 2's override), design: the transient model's
     # stalled torque; measured 763.5 N*m on the example record: margin 763.5 - 585 = 178.5 N*m = +30.5 %
     assert "650.9 N·m" in torque and "min. <span class='q'>585 N·m</span> ⚑" in torque
-    assert "#check-front-torque_model" in torque and "763.5 N·m" in torque
+    assert "#check-front-torque-model" in torque and "763.5 N·m" in torque
     assert (
         "<span class='q'>178.5 N·m</span> <span class='q'>(+30.5 %)</span> <span class='small'>bench</span>" in torque
     )
@@ -80,7 +82,7 @@ def test_summary_gives_each_requirement_computed_effective_design_measured_and_m
 def test_sheet_rows_with_computed_effective_and_override(page, sheet):
     for a in sheet.actuators:
         for q in a.requirements:
-            row = re.search(rf"<tr id='req-{a.axle}-{q.id}'>(.*?)</tr>", page, flags=re.S).group(1)
+            row = re.search(rf"<tr id='{slug('req-' + a.axle + '-' + q.id)}'>(.*?)</tr>", page, flags=re.S).group(1)
             assert escape(q.source) in row
             if q.override_reason:
                 assert escape(q.override_reason, quote=True) in row
@@ -96,7 +98,7 @@ def test_sheet_rows_with_computed_effective_and_override(page, sheet):
 def test_every_check_shows_its_structured_terms(page, sheet):
     for a in sheet.actuators:
         for c in a.checks:
-            row = re.search(rf"<tr id='check-{a.axle}-{c.id}'>(.*?)</tr>", page, flags=re.S)
+            row = re.search(rf"<tr id='{slug('check-' + a.axle + '-' + c.id)}'>(.*?)</tr>", page, flags=re.S)
             assert row, (a.axle, c.id)
             row = row.group(1)
             if c.eq:
@@ -105,7 +107,7 @@ def test_every_check_shows_its_structured_terms(page, sheet):
                 assert escape(c.expression) in row
             for t in c.terms:
                 assert f"<code>{escape(t.sym)}</code> = " in row, (c.id, t.sym)
-    hold = re.search(r"<tr id='check-front-holding_torque'>(.*?)</tr>", page, flags=re.S).group(1)
+    hold = re.search(r"<tr id='check-front-holding-torque'>(.*?)</tr>", page, flags=re.S).group(1)
     # Eq. (19) by hand: 0.73 * 0.51 * 1223 N*m = 455 N*m against the 585 N*m requirement
     assert "<span class='q'>585 N·m</span> ≥ <span class='q'>455.2 N·m</span>" in hold
     assert "+<span class='q'>129.8 N·m</span> <span class='q'>(+28.5 %)</span>" in hold
@@ -115,19 +117,19 @@ def test_inputs_appendix_shows_what_the_spec_sets_and_hides_the_defaults(page, r
     inputs = _section(page, "inputs")
     given, _, defaults = inputs.partition("<details id='defaults'>")
     n = line_of(reference_text, "sprung_mass: 1762 kg")
-    row = re.search(r"<tr id='in-vehicle.sprung_mass' class=''>(.*?)</tr>", given, flags=re.S).group(1)
+    row = re.search(r"<tr id='in-vehicle-sprung-mass' class=''>(.*?)</tr>", given, flags=re.S).group(1)
     assert f">{n}<" in row and "1762 kg" in row and "W_s (Table 1)" in row
-    assumed = re.search(r"<tr id='in-vehicle.rear.coil_roll_rate' class='([^']*)'>", given).group(1)
+    assumed = re.search(r"<tr id='in-vehicle-rear-coil-roll-rate' class='([^']*)'>", given).group(1)
     assert assumed == "assumed"
-    rear_gear = re.search(r"<tr id='in-actuators.rear.gear.ratio' class='([^']*)'>", given).group(1)
+    rear_gear = re.search(r"<tr id='in-actuators-rear-gear-ratio' class='([^']*)'>", given).group(1)
     assert rear_gear == "assumed"  # the section comment "ASSUMED: the paper specifies the front actuator only"
-    default = re.search(r"<tr id='in-simulation.step_duration' class='([^']*)'>(.*?)</tr>", defaults, flags=re.S)
+    default = re.search(r"<tr id='in-simulation-step-duration' class='([^']*)'>(.*?)</tr>", defaults, flags=re.S)
     assert default.group(1) == "default" and "not set (derived)" in default.group(2)
     assert "class='default'" not in given and "class='assumed default'" not in given
     # 0.5 mm as written, in engineering notation with its unit (not 5.00000e-04)
-    airgap = re.search(r"<tr id='in-actuators.front.motor_design.airgap'[^>]*>(.*?)</tr>", given, flags=re.S)
+    airgap = re.search(r"<tr id='in-actuators-front-motor-design-airgap'[^>]*>(.*?)</tr>", given, flags=re.S)
     assert "<code>0.5 mm</code>" in airgap.group(1) and "500 µm" in airgap.group(1)
-    stiffness = re.search(r"<tr id='in-actuators.front.stiffness.total'[^>]*>(.*?)</tr>", given, flags=re.S)
+    stiffness = re.search(r"<tr id='in-actuators-front-stiffness-total'[^>]*>(.*?)</tr>", given, flags=re.S)
     assert "49 N·m/deg" in stiffness.group(1)  # the sheet's unit, not 2807 N*m/rad
     # every requirement input links to its row
     for target in re.findall(r"<a href=\"#(in-[^\"]+)\">", page):
@@ -157,7 +159,8 @@ def test_every_figure_embedded_stamped_and_captioned(page):
         assert not re.match(r"<svg[^>]*\swidth=", body), name  # sized by the column, not in pt
         assert re.search(r"<figcaption><b>Figure \d+ \(Figs?\. [\d-]+\)\.</b>", body), name
     bench = [n for n in figs if n.startswith("bench-")]
-    assert {"bench-front-step-17V", "bench-front-stall-40A", "bench-front-sine", "bench-front-stiffness"} <= set(bench)
+    # one slug per record, [a-z0-9-] (front-step-17V.csv -> bench-front-step-17v)
+    assert {"bench-front-step-17v", "bench-front-stall-40a", "bench-front-sine", "bench-front-stiffness"} <= set(bench)
     ids = re.findall(r' id="([^"]+)"', page)
     assert len(ids) == len(set(ids)), "element ids repeat between inline figures"
 
@@ -184,7 +187,7 @@ def test_second_spec_reads_on_its_own(run_cli, tmp_path):
     assert r.exit_code == 1, r.output  # the example's rear torque rate falls short
     page = out.read_text(encoding="utf-8")
     assert "Sheet verdict: FAIL" in page and "not the reference vehicle" in page
-    row = re.search(r"<tr id='check-rear-torque_rate_model'>(.*?)</tr>", page, flags=re.S).group(1)
+    row = re.search(r"<tr id='check-rear-torque-rate-model'>(.*?)</tr>", page, flags=re.S).group(1)
     assert 'class="fail"' in row
     summary = _section(page, "summary")  # the failing check and its hints on the first page
     assert "rear.torque_rate_model" in summary and "Hints: one input at a time" in summary
@@ -204,7 +207,7 @@ def test_report_with_the_model_shows_the_identified_gear(run_cli, tmp_path):
     # tolerances of the fit on such records (test_bench_identify: 0.02 N*m, 0.005)
     assert float(value["tau_b"]) == pytest.approx(0.5, abs=0.02)
     assert float(value["eta_p"]) == pytest.approx(0.70, abs=0.005)
-    assert "model, identified parameters" in _figures(page)["bench-front-step-17V"]
+    assert "model, identified parameters" in _figures(page)["bench-front-step-17v"]
 
 
 def test_bad_input_writes_nothing(run_cli, write_config, tmp_path):
@@ -233,3 +236,32 @@ def test_paper_reproduction_ships_with_the_package():
 
     assert reproduction_markdown() == (ROOT / "docs" / "paper-reproduction.md").read_text(encoding="utf-8")
     assert Path(ROOT / "asc_sizing" / "data" / "paper-reproduction.md").resolve().name == "paper-reproduction.md"
+
+
+HOSTILE_NAMES = [
+    'x"><img src=x onerror=alert(1)><a href=https:evil.example>CLICK<',
+    'x"><meta http-equiv=refresh content="0;url=pwned.html">',
+    "a&b 'quoted' \n<new line>/../..",
+]
+
+
+@pytest.mark.parametrize("name", HOSTILE_NAMES)
+def test_a_hostile_figure_name_puts_no_markup_into_the_page(name):
+    # the name reaches the page as the figure's id, its data attribute and the prefix of every id
+    # inside its SVG: the prefix used to be pasted in as it came
+    from asc_sizing.output.figures import EncodedFigure
+    from asc_sizing.output.html.report import figures_section
+
+    svg = b'<?xml version="1.0"?>\n<svg xmlns="http://www.w3.org/2000/svg"><g id="p1"><use href="#p1"/></g></svg>'
+    html = figures_section([EncodedFigure(f"bench-{name}", "Table 4", f"Bench record {name}.csv", svg)])
+    assert "<img" not in html and "<meta" not in html and "<a " not in html
+    ids = re.findall(r"""\bid=['"]([^'"]*)['"]""", html)
+    assert ids and all(re.fullmatch(r"[a-z0-9-]+", i) for i in ids), ids
+    assert escape(f"Bench record {name}.csv") in html
+
+
+def test_a_hostile_bench_file_name_gives_a_slug_figure_name(tmp_path):
+    from asc_sizing.output.escape import unique_slugs
+
+    names = unique_slugs([f"{tmp_path}/{n}.csv" for n in HOSTILE_NAMES])
+    assert all(re.fullmatch(r"[a-z0-9-]+", n) for n in names) and len(set(names)) == len(names)

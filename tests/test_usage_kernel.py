@@ -101,7 +101,8 @@ def test_fused_pass_reports_time_going_backwards_as_the_numpy_block(tmp_path):
     path = _log(tmp_path / "back.parquet", t, np.full(n, 50.0), np.zeros(n), np.zeros(n))
     (src,) = discover([path])
     a, b = summarise_trip(src, PARAMS, compiled=False), summarise_trip(src, PARAMS, compiled=True)
-    assert a.vector is None and "time does not increase" in a.notes[0]
+    assert a.vector is None
+    assert "time goes back at sample 25,001 of the trip (t = 499.96 s after 499.98 s)" in a.notes[0]
     _same(a, b)
 
 

@@ -25,10 +25,11 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from asc_sizing.io.inputs import RECORD_BYTES
 from asc_sizing.schema import loader
 from asc_sizing.schema.loader import InputError, Problem
 
-MAX_BYTES = 2_000_000_000  # ten million rows of a fast-sampled trace fit well below this
+MAX_BYTES = RECORD_BYTES  # ten million rows of a fast-sampled trace fit well below this
 MAX_PROBLEMS = 10  # report at most this many bad cells of one file (and say how many there were)
 CHUNK_BYTES = 1 << 20  # a file that fails the one-pass read is read again in blocks of this size
 HEAD_LINES = 400  # the header is looked for among the first lines of the file
@@ -518,12 +519,19 @@ def read_table(
     raw: bytes | None = None,
     decimal: str | None = None,
     delimiter: str | None = None,
+    text_rows: bool = False,
 ) -> Table:
     """Parse a bench CSV file (see the module docstring). ``meta_keys`` are the metadata names to
     collect in ``Table.meta`` (normalised by :func:`meta_key`); ``decimal`` and ``delimiter``
-    override the detection. Raises :class:`InputError` on an empty file or a repeated metadata
-    key; row problems are raised when the rows are read."""
+    override the detection. ``text_rows``: the caller reads :attr:`Table.rows` (every cell as
+    text), whose memory is estimated against the run's cap before the file is read
+    (:func:`asc_sizing.io.inputs.record_memory`). Raises :class:`InputError` on an empty file or
+    a repeated metadata key; row problems are raised when the rows are read."""
     file = str(path)
+    if text_rows and raw is None:
+        from asc_sizing.io.inputs import TEXT_ROWS_MEMORY, record_memory
+
+        record_memory(path, TEXT_ROWS_MEMORY)
     raw = _normalised(read_bytes(path) if raw is None else raw)
     # the head: the first lines, where the metadata block and the header are
     head_end = 0

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from enum import Enum
 from pathlib import Path
 
@@ -11,12 +10,15 @@ import typer
 from asc_sizing import progress
 from asc_sizing.cli.app import app
 from asc_sizing.cli.common import EXIT_PASS, emit, input_error, usage_error, write_output
-from asc_sizing.cli.plot import DPI_OPTION, check_plot_path, plot_errors, save_items
+from asc_sizing.cli.params import input_argument, input_option, output_option, quantity
+from asc_sizing.cli.plot import DPI_OPTION, PLOT_SUFFIXES, check_plot_path, plot_errors, save_items
 from asc_sizing.output import format_enum
 from asc_sizing.schema.loader import InputError
 
 DriveFormat = format_enum("drive", "DriveFormat")
-MAX_SWEEP_STEPS = 50_000_000  # control steps of an --vary sweep unless --max-steps says otherwise
+MAX_SPEED = 400 / 3.6  # [m/s] the fastest --speed taken (400 km/h)
+MAX_STEPS = 10_000_000  # control steps of one drive (2.8 h at 1 kHz) unless --max-steps says otherwise
+MAX_SWEEP_STEPS = 50_000_000  # control steps of an --vary sweep (all its drives) unless --max-steps says otherwise
 
 
 class Manoeuvre(str, Enum):
@@ -28,19 +30,32 @@ class Manoeuvre(str, Enum):
 
 @app.command("drive")
 def drive(
-    log: Path = typer.Argument(
-        None,
-        help="Drive log CSV: 'time [s]', 'lateral_acceleration [m/s^2]', optional 'speed [km/h]', "
-        "'steering_angle [deg]'.",
-        show_default=False,
+    log: Path = input_argument(
+        "log",
+        "Drive log CSV: 'time [s]', 'lateral_acceleration [m/s^2]', optional 'speed [km/h]', 'steering_angle [deg]'.",
     ),
-    config: Path = typer.Option(None, "--config", "-c", help="Spec YAML. Omitted: the embedded reference vehicle."),
+    config: Path = input_option(
+        "spec",
+        "--config",
+        "-c",
+        help="Spec YAML ('-': standard input). Omitted: the embedded reference vehicle.",
+        stdin=True,
+    ),
     manoeuvre: Manoeuvre = typer.Option(None, "--manoeuvre", "-m", help="Built-in manoeuvre (instead of a log)."),
-    speed: float = typer.Option(None, "--speed", help="iso3888-1 / iso7401: speed [km/h]."),
+    speed: float = quantity(
+        None,
+        "--speed",
+        unit="km/h",
+        help="iso3888-1 / iso7401: speed, e.g. 60 or '60 km/h' (at most 400 km/h)",
+        high=MAX_SPEED,
+        metavar="SPEED",
+    ),
     passive: bool = typer.Option(False, "--passive", help="Actuators held: normal stabilizers."),
     no_reduction: bool = typer.Option(False, "--no-reduction", help="Holding-current reduction off."),
     fmt: DriveFormat = typer.Option(DriveFormat.table, "--format", "-f", help="Summary format."),
-    output: Path = typer.Option(None, "-o", "--output", help="Write the time series as CSV to FILE."),
+    output: Path = output_option(
+        "-o", "--output", help="Write the time series as CSV to FILE.", kind="csv", suffixes=(".csv",)
+    ),
     python: bool = typer.Option(
         False, "--python", help="Run the Python reference kernel even where numba is installed."
     ),
@@ -52,14 +67,21 @@ def drive(
     ),
     points: int = typer.Option(11, "--points", help="--vary: values from LO to HI, ends included."),
     max_steps: int = typer.Option(
-        MAX_SWEEP_STEPS, "--max-steps", help="--vary: refuse a sweep of more control steps than this."
-    ),
-    plot: Path = typer.Option(
         None,
+        "--max-steps",
+        min=1,
+        metavar="N",
+        show_default=False,
+        help=f"Refuse a run of more control steps than N, estimated before it starts (default {MAX_STEPS:,} "
+        f"for one drive; with --vary all the sweep's drives together, default {MAX_SWEEP_STEPS:,}).",
+    ),
+    plot: Path = output_option(
         "--plot",
         help="Also draw Fig. 22 (roll against a_y, this run and the same drive with the other stabilizers), "
         "Fig. 23 (current and power, holding phases) and, on the road mix, Fig. 24 into FILE (.png, .svg, .pdf); "
         "with --vary, roll at target and hysteresis against the value.",
+        kind="plot",
+        suffixes=PLOT_SUFFIXES,
     ),
     dpi: float = DPI_OPTION,
 ) -> None:
@@ -73,13 +95,10 @@ def drive(
     if (log is None) == (manoeuvre is None):
         usage_error("give either a drive LOG or --manoeuvre (iso3888-1, iso4138, iso7401, roads)")
     if speed is not None:
-        if not (math.isfinite(speed) and speed > 0):
-            usage_error(f"--speed must be a positive number, got {speed:g}")
         if manoeuvre not in (Manoeuvre.iso3888_1, Manoeuvre.iso7401):
             usage_error("--speed applies to --manoeuvre iso3888-1 and iso7401 only")
     if output is not None and str(output) == "-":
         usage_error("-o needs a file name (the summary goes to stdout)")
-    check_plot_path(plot)
 
     from asc_sizing.schema.loader import load_config
 
@@ -94,27 +113,40 @@ def drive(
         why = f"asc drive needs both actuators (the vehicle-in-the-loop model); the spec has only {cfg.axles[0]}"
         input_error(spec_error([("actuators", why)], _raw, _path))
 
-    from asc_sizing.drive import simulate, summary
+    from asc_sizing.drive import batch, kernel, simulate, summary
+    from asc_sizing.io.work import Estimate, bound
+
+    cap = max_steps if max_steps is not None else (MAX_SWEEP_STEPS if vary is not None else MAX_STEPS)
+    estimated_compiled = False if python else kernel.numba_available()
+    what = f"the drive of {log}" if log is not None else f"the {manoeuvre.value} drive"
+    runs = 2 if plot is not None and vary is None else 1  # --plot: the same drive with the other stabilizers too
+
+    def limit(steps: int, bytes_per_step: float, unit: str) -> None:
+        """Refuse a drive above the cap of steps or memory before its inputs are made."""
+        steps *= runs if unit == "control steps" else 1
+        per_step = batch.COMPILED_STEP_SECONDS if estimated_compiled else batch.PYTHON_STEP_SECONDS
+        per_step = per_step if unit == "control steps" else None
+        est = Estimate(what, steps, unit, steps * bytes_per_step, None if per_step is None else steps * per_step)
+        fix = "shorten the log" if log is not None else "shorten the manoeuvre in the spec's drive section"
+        bound(est, cap, fix=fix)
 
     def make_inputs(c, spec):
-        """The drive's inputs for spec ``c`` with its drive section ``spec``."""
+        """The drive's inputs for spec ``c`` with its drive section ``spec``, judged by ``limit``."""
         from asc_sizing.drive import manoeuvres, roads
 
         if log is not None:
             from asc_sizing.drive.inputs import read_log
 
-            return read_log(log, spec.control_dt, spec.log_lateral_acceleration_at)
+            return read_log(log, spec.control_dt, spec.log_lateral_acceleration_at, limit)
         if manoeuvre is Manoeuvre.roads:
-            return roads.road_mix(c, spec)
+            return roads.road_mix(c, spec, limit)
         if manoeuvre is Manoeuvre.iso3888_1:
-            return manoeuvres.iso3888(c, spec, None if speed is None else speed / 3.6)
+            return manoeuvres.iso3888(c, spec, speed, limit)
         if manoeuvre is Manoeuvre.iso7401:
             if speed is not None:
-                spec = spec.model_copy(
-                    update={"manoeuvres": spec.manoeuvres.model_copy(update={"step_speed": speed / 3.6})}
-                )
-            return manoeuvres.iso7401(c, spec)
-        return manoeuvres.iso4138(c, spec)
+                spec = spec.model_copy(update={"manoeuvres": spec.manoeuvres.model_copy(update={"step_speed": speed})})
+            return manoeuvres.iso7401(c, spec, limit)
+        return manoeuvres.iso4138(c, spec, limit)
 
     if vary is not None:
         with umbrella:
@@ -124,7 +156,7 @@ def drive(
                 _raw,
                 vary,
                 points,
-                max_steps,
+                cap,
                 make_inputs,
                 passive,
                 no_reduction,
@@ -173,12 +205,10 @@ def _sweep(cfg, path, raw, vary, points, max_steps, make_inputs, passive, no_red
         usage_error(str(exc))
     except InputError as err:
         input_error(err)
-    if steps > max_steps:
-        usage_error(
-            f"the sweep would take {steps:,} control steps ({points} points"
-            f"{'' if passive else ' and the passive reference'}), more than the cap of {max_steps:,} "
-            "(--max-steps raises it)"
-        )
+    from asc_sizing.io.work import Estimate, bound
+
+    runs = f"{points} points" + ("" if passive else " and the passive reference")
+    bound(Estimate(f"the sweep of {vary} ({runs})", steps, "control steps"), max_steps, fix="use fewer --points")
     try:
         result = sweep.run_sweep(
             cfg,

@@ -8,7 +8,8 @@ from pathlib import Path
 import typer
 
 from asc_sizing.cli.app import app
-from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, input_error, usage_error, write_output
+from asc_sizing.cli.common import EXIT_FAIL, EXIT_PASS, input_error, source_date_epoch, usage_error, write_output
+from asc_sizing.cli.params import input_argument, input_option, output_option
 from asc_sizing.cli.plot import DPI_OPTION, plot_errors
 from asc_sizing.schema.loader import InputError
 
@@ -16,12 +17,11 @@ BETA_HELP = "Load-transfer share of Fig. 7 (repeatable) [-]. Default: alpha, the
 
 
 def report_date() -> str:
-    """UTC now, or ``SOURCE_DATE_EPOCH`` when set (reproducible reports)."""
-    import os
+    """UTC now, or ``SOURCE_DATE_EPOCH`` when set (reproducible reports; a malformed one is exit 2)."""
     from datetime import datetime, timezone
 
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    when = datetime.fromtimestamp(int(epoch), timezone.utc) if epoch else datetime.now(timezone.utc)
+    epoch = source_date_epoch()
+    when = datetime.fromtimestamp(epoch, timezone.utc) if epoch is not None else datetime.now(timezone.utc)
     return when.strftime("%Y-%m-%d %H:%M UTC")
 
 
@@ -37,24 +37,38 @@ def check_betas(betas) -> tuple[float, ...] | None:
 
 @app.command("report")
 def report(
-    config: Path = typer.Argument(
-        None, help="Spec YAML. Omitted: the paper's reference vehicle shipped with the tool.", show_default=False
+    config: Path = input_argument(
+        "spec",
+        "Spec YAML ('-': standard input). Omitted: the paper's reference vehicle shipped with the tool.",
+        stdin=True,
     ),
-    bench: list[Path] = typer.Option(None, "--bench", "-b", help="Bench files or directories (verdict, overlays)."),
-    output: Path = typer.Option(..., "-o", "--output", help="report.html (or report.pdf: the figure pages)."),
+    bench: list[Path] = input_option(
+        "bench", "--bench", "-b", help="Bench files or directories (verdict, overlays).", directories=True
+    ),
+    output: Path = output_option(
+        "-o",
+        "--output",
+        help="report.html (or report.pdf: the figure pages).",
+        kind="report",
+        suffixes=(".html", ".htm", ".pdf"),
+        required=True,
+    ),
     model: bool = typer.Option(
         True, "--model/--no-model", help="With --bench: identify the gear and overlay the model."
     ),
-    targets: Path = typer.Option(
-        None,
+    targets: Path = input_option(
+        "fragment",
         "--targets",
         help="Targets fragment (from `asc usage --targets-out`) laid over the spec's targets; the fleet logs its "
         "provenance names add Figs. 5, 9, 10.",
     ),
-    fleet: list[Path] = typer.Option(
-        None, "--fleet", help="Fleet drive logs (files or directories): their statistics and Figs. 5, 9, 10."
+    fleet: list[Path] = input_option(
+        "fleet",
+        "--fleet",
+        help="Fleet drive logs (files or directories): their statistics and Figs. 5, 9, 10.",
+        directories=True,
     ),
-    beta: list[float] = typer.Option(None, "--beta", help=BETA_HELP),
+    beta: list[float] = typer.Option(None, "--beta", metavar="BETA", help=BETA_HELP),
     dpi: float = DPI_OPTION,
     no_cache: bool = typer.Option(
         False, "--no-cache", help="Compute the sheet even when the cache holds it for this spec and tool version."
@@ -66,6 +80,7 @@ def report(
     suffix = output.suffix.lower()
     if suffix not in (".html", ".htm", ".pdf"):
         usage_error(f"-o takes a .html or .pdf file name, got {str(output)!r}")
+    date = report_date()  # a malformed SOURCE_DATE_EPOCH is refused before any work
     betas = check_betas(beta)
     from asc_sizing import progress
     from asc_sizing.report.inputs import load_inputs
@@ -93,18 +108,12 @@ def report(
                 from asc_sizing.cli._figures import figure_items
                 from asc_sizing.output.pdf.report import render as pdf_report
 
-                document = pdf_report(inputs, figure_items(inputs, fig7_betas=betas), command, report_date(), dpi=dpi)
+                document = pdf_report(inputs, figure_items(inputs, fig7_betas=betas), command, date, dpi=dpi)
             else:
                 from asc_sizing.output.html.report import render as html_report
 
                 figures = encode_figures(figure_groups(inputs, fig7_betas=betas), "svg", dpi=dpi)
-                document = html_report(inputs, figures, command, report_date())
-    with plot_errors():
-        if suffix == ".pdf":
-            from asc_sizing.output.figures import write_bytes
-
-            write_bytes(output, document)
-        else:
-            write_output(document, output)
+                document = html_report(inputs, figures, command, date)
+    write_output(document, output)
     passed = inputs.sheet.passed and (inputs.check is None or inputs.check.passed)
     raise typer.Exit(EXIT_PASS if passed else EXIT_FAIL)

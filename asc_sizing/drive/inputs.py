@@ -8,6 +8,7 @@ unit of the same dimension may replace. Problems name file, line and column.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -20,6 +21,22 @@ LOG_CHANNELS = {
     "steering_angle": "rad",
 }
 _ALIASES = {"t": "time", "a_y": "lateral_acceleration", "ay": "lateral_acceleration", "steering": "steering_angle"}
+STEP_BYTES = 200.0
+"""Memory of one control step of a drive: the inputs, the controller's and the kernel's arrays,
+the record [bytes] (measured: about 75 bytes a step on long drives, 150 on drives recorded at
+every step)."""
+
+
+def check_steps(
+    n: float, limit=None, bytes_per_step: float = STEP_BYTES, unit: str = "control steps", rounding=round
+) -> int:
+    """``rounding(n)`` steps as an int, after ``limit(steps, bytes_per_step, unit)`` has judged them
+    (it raises when the run is too long); an ``n`` that is no finite number is judged as the
+    largest."""
+    steps = int(rounding(n)) if np.isfinite(n) and 0 <= n < 2**62 else 2**62
+    if limit is not None:
+        limit(steps, bytes_per_step, unit)
+    return steps
 
 
 @dataclass
@@ -94,23 +111,26 @@ def _plain_column(rows, j: int) -> np.ndarray | None:
     return vals if np.isfinite(vals).all() else None
 
 
-def read_log(path: str | Path, dt: float, lateral_acceleration_at: str = "roll_axis") -> DriveInputs:
+def read_log(path: str | Path, dt: float, lateral_acceleration_at: str = "roll_axis", limit=None) -> DriveInputs:
     """Read a drive log (CSV) and resample it to the control step ``dt`` [s]; its lateral
-    acceleration was measured at ``lateral_acceleration_at`` (``drive.log_lateral_acceleration_at``).
+    acceleration was measured at ``lateral_acceleration_at`` (``drive.log_lateral_acceleration_at``);
+    ``limit`` judges the number of control steps before they are made (:func:`check_steps`).
 
     Raises :class:`~asc_sizing.schema.loader.InputError` on a missing file, a missing or
-    unit-less column, a bad number, or a time column that does not increase.
+    unit-less column, a bad number, a value beyond its channel's plausible range
+    (:data:`asc_sizing.io.columns.LIMITS`), or a time column that does not increase.
     """
     import re
 
     from asc_sizing.bench import MAX_PROBLEMS, channel_columns, number_problem, read_table
+    from asc_sizing.io.columns import ColumnKind
     from asc_sizing.schema.loader import InputError, Problem
 
     def norm(name: str) -> str:
         key = re.sub(r"[\s\-]+", "_", name.strip().lower())
         return _ALIASES.get(key, key)
 
-    table = read_table(path, frozenset())
+    table = read_table(path, frozenset(), text_rows=True)
     file = table.file
     columns, _ignored = channel_columns(table, LOG_CHANNELS, norm)
     problems: list[Problem] = []
@@ -125,19 +145,20 @@ def read_log(path: str | Path, dt: float, lateral_acceleration_at: str = "roll_a
     data = {}
     for name, (j, factor) in columns.items():
         vals = _plain_column(table.rows, j)
-        if vals is not None:
-            data[name] = vals * factor
-            continue
-        vals = np.empty(len(table.rows))
-        for r, row in enumerate(table.rows):
-            text = row[j].strip()
-            why = number_problem(text)
-            if why:
-                if len(problems) < MAX_PROBLEMS:
-                    problems.append(table.problem(r, j, why))
-                continue
-            vals[r] = float(text) * factor
-        data[name] = vals
+        if vals is None:  # a cell that is no plain number: checked cell by cell, for the messages
+            vals = np.empty(len(table.rows))
+            for r, row in enumerate(table.rows):
+                text = row[j].strip()
+                why = number_problem(text)
+                if why:
+                    if len(problems) < MAX_PROBLEMS:
+                        problems.append(table.problem(r, j, why))
+                    continue
+                vals[r] = float(text)
+        if not problems:  # the plausible range holds on both paths
+            where = lambda i, why, j=j: table.problem(i, j, why)  # noqa: E731
+            ColumnKind(name, table.header[j].text, factor, file_name=file).checked(vals, where=where)
+        data[name] = vals * factor
     if problems:
         raise InputError(problems)
     t = data["time"]
@@ -147,6 +168,7 @@ def read_log(path: str | Path, dt: float, lateral_acceleration_at: str = "roll_a
     if bad.size:
         r = int(bad[0]) + 1
         raise InputError([table.problem(r, columns["time"][0], "time must increase from row to row")])
+    check_steps((t[-1] - t[0]) / dt + 1, limit, rounding=math.floor)
     out = {k: resample(t, v, dt) for k, v in data.items() if k != "time"}
     return DriveInputs(
         name=Path(path).name,

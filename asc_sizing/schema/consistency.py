@@ -84,9 +84,17 @@ def cold_efficiency_message(T_min: float, T_ref: float) -> str:
     )
 
 
-def refusals(cfg: Config) -> list[tuple[str, str]]:
-    """``(field path, message)`` for every rule the spec breaks; empty when it is usable."""
-    out: list[tuple[str, str]] = []
+def refusals(cfg: Config) -> list[tuple[str | tuple, str]]:
+    """``(field path, message)`` for every rule the spec breaks; empty when it is usable. A
+    ``tolerances`` entry is named by the tuple ``("tolerances", key)`` (its key holds dots)."""
+    out: list[tuple[str | tuple, str]] = []
+    if cfg.tolerances:
+        from asc_sizing.schema.paths import PathError, resolve_tolerances
+
+        try:
+            resolve_tolerances(cfg)
+        except PathError as exc:  # at the entry's own line, not the document's first
+            out.append((("tolerances", exc.key), exc.message) if exc.key else ("tolerances", str(exc)))
     v, t, s = cfg.vehicle, cfg.targets, cfg.simulation
 
     # with compliant tyres the series roll stiffness must still hold the body up (the schema checks

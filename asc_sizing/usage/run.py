@@ -37,14 +37,51 @@ def summarise_trip(
 ) -> TripSummary:
     """Stream one trip through a :class:`TripAccumulator` (``compiled``: with the fused block
     pass, the same numbers). A trip that cannot be used comes back with ``vector=None`` and the
-    reason as its note; a file with missing channels or wrong units raises :class:`InputError`."""
+    reason, naming its file, as its note; a file with missing channels, wrong units or column
+    types, or implausible values raises :class:`InputError`."""
     acc = TripAccumulator(src.key, params, compiled)
+    tally: list = []
     try:
-        for columns, factors in iter_blocks(src, mapping):
+        for columns, factors in iter_blocks(src, mapping, tally):
             acc.feed(columns, factors)
-        return acc.finish()
+        summary = acc.finish()
     except TripError as exc:
-        return TripSummary(src.key, None, notes=(f"trip {src.key} skipped: {exc}",))
+        return TripSummary(src.key, None, notes=(f"trip {src.key} ({_files(src)}) skipped: {exc}",))
+    missing = tuple(f"trip {src.key}: {n}" for n in (k.missing_note() for k in tally) if n)
+    if missing:
+        summary.notes = missing + summary.notes
+    return summary
+
+
+def _files(src: TripSource) -> str:
+    return src.files[0] + (f" and {len(src.files) - 1} more file(s)" if len(src.files) > 1 else "")
+
+
+SCHEDULER_SCHEMES = ("tcp", "tls", "ws", "wss", "ucx", "inproc")
+CONNECT_TIMEOUT = "5s"  # the longest wait for a Dask scheduler that does not answer
+
+
+def check_scheduler(address: str) -> None:
+    """Refuse a ``--scheduler`` that is no Dask address (``tcp://HOST:PORT``) before anything
+    runs: an empty one, an unknown scheme (``http://``), a port that is no number."""
+    import re
+
+    def refuse(why: str):
+        raise InputError([Problem("command line", None, None, "--scheduler", why)])
+
+    text = address.strip()
+    if not text:
+        refuse("needs the address of a Dask scheduler, e.g. tcp://10.0.0.5:8786")
+    m = re.fullmatch(r"(?:([a-z]+)://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9._-]+)(?::([0-9]+))?", text)
+    if not m:
+        refuse(f"{address!r} is not a Dask address; expected tcp://HOST:PORT")
+    scheme, _, port = m.groups()
+    if scheme is not None and scheme not in SCHEDULER_SCHEMES:
+        refuse(f"{address!r}: the scheme {scheme}:// is not a Dask protocol ({', '.join(SCHEDULER_SCHEMES)})")
+    if port is not None and not 0 < int(port) < 65536:
+        refuse(f"{address!r}: the port must lie in 1..65535")
+    if scheme != "inproc" and port is None:
+        refuse(f"{address!r} needs its port, e.g. tcp://HOST:8786")
 
 
 def summarise_partition(
@@ -187,11 +224,19 @@ def run_dask(
         raise InputError(
             [Problem(where, None, None, "", "needs Dask, the fleet extra: pip install -e '.[fleet]' in a clone")]
         ) from None
-    if scheduler:
+    if scheduler is not None:
+        check_scheduler(scheduler)
         try:
-            client = Client(scheduler, timeout="10s")
-        except (OSError, TimeoutError) as exc:
-            raise InputError([Problem(scheduler, None, None, "", f"cannot reach the Dask scheduler: {exc}")]) from None
+            client = Client(scheduler, timeout=CONNECT_TIMEOUT)
+        except Exception as exc:  # noqa: BLE001 - distributed raises OSError, TimeoutError, ValueError, CommClosedError...
+            why = str(exc).splitlines()[0][:200] if str(exc) else type(exc).__name__
+            raise InputError(
+                [
+                    Problem(
+                        "command line", None, None, "--scheduler", f"cannot reach the Dask scheduler {scheduler}: {why}"
+                    )
+                ]
+            ) from None
         try:
             return _map_partitions(client, sources, params, mapping, progress, per_worker)
         finally:
@@ -252,7 +297,7 @@ def run(sources, params, mapping=None, workers=None, scheduler=None, threads=Non
     from asc_sizing import progress
 
     with progress.task("trips summarised", total=len(sources)) as bar:
-        if workers and not scheduler:
+        if workers and scheduler is None:
             samples = estimated_samples(list(sources))
             if samples < LOCAL_CLUSTER_MIN_SAMPLES:
                 warnings.warn(
@@ -264,7 +309,7 @@ def run(sources, params, mapping=None, workers=None, scheduler=None, threads=Non
                     stacklevel=2,
                 )
                 return run_local(sources, params, mapping, progress=bar.advance, threads=workers)
-        if workers or scheduler:
+        if workers or scheduler is not None:
             return run_dask(sources, params, mapping, workers=workers, scheduler=scheduler, progress=bar.advance)
         n = default_threads() if threads is None else threads
         return run_local(sources, params, mapping, progress=bar.advance, threads=n)
@@ -275,10 +320,10 @@ def data_date(sources) -> str:
     modification time of the logs (UTC date)."""
     import datetime as dt
 
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    if epoch and epoch.strip().isdigit():
-        stamp = int(epoch)
-    else:
+    from asc_sizing.io.inputs import source_date_epoch
+
+    stamp = source_date_epoch()  # a malformed value is an InputError
+    if stamp is None:
         stamp = max(int(os.stat(f).st_mtime) for s in sources for f in s.files)
     return dt.datetime.fromtimestamp(stamp, tz=dt.timezone.utc).strftime("%Y-%m-%d")
 
@@ -286,12 +331,16 @@ def data_date(sources) -> str:
 def fleet_statistics(logs, params: UsageParams, mapping=None, threads=None):
     """The statistics of the fleet drive logs at ``logs`` (files or directories) in this
     process: :class:`~asc_sizing.usage.stats.UsageResult`. Raises
-    :class:`~asc_sizing.schema.loader.InputError` on logs that cannot be read."""
+    :class:`~asc_sizing.schema.loader.InputError` on logs that cannot be read, and
+    :class:`~asc_sizing.io.work.WorkError` on a bootstrap above the run's memory cap (estimated
+    before any trip is read, as ``asc usage`` does)."""
     from asc_sizing import __version__
+    from asc_sizing.io.work import bound
     from asc_sizing.usage.sources import check_source, discover
-    from asc_sizing.usage.stats import merge
+    from asc_sizing.usage.stats import bootstrap_estimate, merge
 
     sources = discover(logs)
+    bound(bootstrap_estimate(len(sources), params), fix="give fewer fleet logs")
     check_source(sources[0], mapping)
     summaries = run(sources, params, mapping, threads=threads)
     return merge(

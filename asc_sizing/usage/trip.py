@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from asc_sizing.usage.params import UsageParams
-from asc_sizing.usage.sg import savgol_at, savgol_derivative
+from asc_sizing.usage.sg import savgol_at, savgol_derivative, window_samples
 
 CHANNELS = ("time", "speed", "steering_angle", "lateral_acceleration")
 """Input channels, in the order of the rows of a block (SI: s, m/s, rad, m/s^2)."""
@@ -75,6 +75,11 @@ class Layout:
 
 class TripError(Exception):
     """The trip cannot be used (the run goes on without it; the reason becomes a note)."""
+
+
+MAX_WINDOW_SAMPLES = 100_001
+"""Most samples in one Savitzky-Golay window (10 s at 10 kHz). A window of more says that the
+trip's time step is implausibly small, most often a time column in the wrong unit."""
 
 
 @dataclass
@@ -162,7 +167,8 @@ class TripAccumulator:
     def finish(self) -> TripSummary:
         if self.h is None:
             if self.n_buf < 8:
-                raise TripError(f"only {self.n_buf} samples")
+                got = "no samples" if self.n_buf == 0 else f"only {self.n_buf} sample{'s' * (self.n_buf > 1)}"
+                raise TripError(f"{got}; a trip needs at least 8")
             self._start()
         h = self.h
         while self.buf.shape[1] < self.n_buf + h:
@@ -184,8 +190,31 @@ class TripAccumulator:
         dt = np.diff(self.buf[0, : min(self.n_buf, 4096)])
         dt = dt[np.isfinite(dt) & (dt > 0)]
         if dt.size == 0:
-            raise TripError("no increasing time stamps at the start of the trip")
+            raise TripError(f"time does not increase anywhere in the first {min(self.n_buf, 4096):,} samples")
         self.dt = float(np.median(dt))
+        for option, window in (("--window", self.p.sg_window), ("--jerk-window", self.p.jerk_window)):
+            if window is not None and not window / self.dt < MAX_WINDOW_SAMPLES:
+                from asc_sizing.io.work import WorkError
+
+                raise WorkError(
+                    f"trip {self.key}: the {option} of {window:g} s spans {window / self.dt:,.0f} samples at the "
+                    f"trip's time step of {self.dt:.3g} s, more than the cap of {MAX_WINDOW_SAMPLES:,}: "
+                    "is the unit of the time column right?"
+                )
+        for option, window, order in (
+            ("--window", self.p.sg_window, self.p.sg_order),
+            ("--jerk-window", self.p.jerk_window, self.p.jerk_order),
+        ):
+            if window is not None and window_samples(window, self.dt) <= order:
+                from asc_sizing.io.problems import problem
+
+                raise problem(
+                    "command line",
+                    f"{window:g} s holds only {window_samples(window, self.dt)} samples at the time step of "
+                    f"{self.dt:.3g} s of trip {self.key}; a Savitzky-Golay fit of order {order} needs more than "
+                    f"{order}: give a longer {option}" + (" or a lower --order" if option == "--window" else ""),
+                    option,
+                )
         self.steer = self.p.steering_filter(self.dt)
         self.jerk = self.p.jerk_filter(self.dt)
         self.coef, self.jerk_coef = self.steer.coefficients, self.jerk.coefficients
@@ -223,8 +252,7 @@ class TripAccumulator:
             # a pair of neighbours breaks a derivative window if either is missing or a gap lies between
             broken = (steps > gap) | ~both
         if bad_order is not None and bad_order.any():
-            j = int(np.argmax(bad_order))
-            raise TripError(f"time does not increase at t = {t[j]:.6g} s")
+            raise self._time_error(t, int(np.argmax(bad_order)))
         m = n - 1 if final else n  # pairs starting in this block (not the one into the end padding)
         if broken is not None and broken.any():
             starts = broken[h - 1 : h - 1 + m] & fin[h - 1 : h - 1 + m]
@@ -286,6 +314,13 @@ class TripAccumulator:
         v_[L["distance_used"]] += sum_wu
         v_[L["duration_used"]] += n_used * dt
 
+    def _time_error(self, t: np.ndarray, j: int) -> TripError:
+        """The trip's time does not increase from ``t[j]`` to ``t[j + 1]`` (block indices, the
+        ``h`` context samples in front): the error names the sample in the trip and both times."""
+        k = int(self.vec[self.layout["samples"]]) + j + 1 - self.h  # 0-based index in the trip
+        what = "repeats" if t[j + 1] == t[j] else "goes back"
+        return TripError(f"time {what} at sample {k + 1:,} of the trip (t = {t[j + 1]:.6g} s after {t[j]:.6g} s)")
+
     def _block_fused(self, X: np.ndarray, final: bool) -> None:
         """:meth:`_block` with its per-sample work in one compiled pass
         (:func:`asc_sizing.usage._kernel.block_pass`), the sums taken by numpy as there."""
@@ -307,8 +342,7 @@ class TripAccumulator:
         )  # fmt: skip
         clean = bool(iout[K.I_CLEAN])
         if iout[K.I_BAD] >= 0:
-            j = int(iout[K.I_BAD])
-            raise TripError(f"time does not increase at t = {X[0, j]:.6g} s")
+            raise self._time_error(X[0], int(iout[K.I_BAD]))
         v_ = self.vec
         v_[L["gaps"]] += iout[K.I_GAPS]
         v_[L.a_hist] += hist_a

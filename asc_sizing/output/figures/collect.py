@@ -317,12 +317,15 @@ def _figure_of(meas, rep) -> tuple[str, float | None, str]:
 
 
 def bench_figures(check_report, bench, cfg, stamp: Stamp) -> list[FigureItem]:
-    """One overlay figure per recorded trace."""
+    """One overlay figure per recorded trace, named ``bench-<slug>`` with one slug per record
+    (:func:`asc_sizing.output.escape.unique_slugs`: ``a/run.csv`` and ``b/run.csv`` give
+    ``bench-a-run`` and ``bench-b-run``), so that no record's figure replaces another's."""
+    from asc_sizing.output.escape import unique_slugs
     from asc_sizing.output.figures.bench import BENCH_SIZE, fig_bench_trace
 
     items = []
-    for o in trace_overlays(check_report, bench, cfg):
-        stem = Path(o.file).stem
+    names = unique_slugs([tr.file for tr in bench.traces])
+    for o, stem in zip(trace_overlays(check_report, bench, cfg), names, strict=True):
         what = {
             "voltage_step": "the transient model's step with the spec's and the identified parameters; the "
             "maximum-rate window and its slope marked",
@@ -365,6 +368,29 @@ def _encode_group(fn, args, fmt: str, dpi: float) -> list[EncodedFigure]:
     return out
 
 
+def _quiet_worker() -> None:
+    """A figure worker dies with the command that forked it and says nothing itself: on Linux it
+    gets SIGKILL when its parent goes (``prctl(PR_SET_PDEATHSIG)``), and its own stderr goes to
+    the null device, so that a killed ``asc report`` leaves no BrokenPipe tracebacks behind.
+    A figure that fails still reaches the parent as the exception of its task."""
+    import os
+    import signal
+    import sys
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # 1: PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+    try:
+        sys.stderr = open(os.devnull, "w")  # noqa: SIM115 - the worker's whole life
+    except OSError:
+        pass
+
+
 def _encode_in_worker(fn, args, fmt: str, dpi: float) -> list[EncodedFigure]:
     """:func:`_encode_group` in a forked worker, which reports no progress of its own (the parent
     counts the groups)."""
@@ -404,7 +430,7 @@ def encode_figures(groups, fmt: str, jobs: int | None = None, dpi: float | None 
             gc.collect()
             gc.freeze()
             try:
-                with multiprocessing.get_context("fork").Pool(jobs) as pool:
+                with multiprocessing.get_context("fork").Pool(jobs, initializer=_quiet_worker) as pool:
                     work = [(fn, args, fmt, dpi) for fn, args in groups]
                     for part in pool.imap_unordered(_star_encode, work, chunksize=1):
                         parts.append(part)

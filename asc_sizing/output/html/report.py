@@ -1,6 +1,7 @@
 """The design report as one self-contained HTML page: inline CSS and SVG, no script, no
-external resource, A4 print styles. Every interpolated string goes through :func:`_e`; element
-ids made from names go through :func:`slug`.
+external resource, A4 print styles. Every interpolated string goes through :func:`_e`; the HTML
+escaper, :func:`asc_sizing.output.escape.html`); every element id goes through :func:`_id` (the slug,
+:func:`asc_sizing.output.escape.slug`).
 
 The page opens with a one-page summary (verdict, every requirement with its computed, effective,
 design and measured value and margin, the checks that fail or warn, the hints), then the sheet,
@@ -15,9 +16,9 @@ from __future__ import annotations
 
 import math
 import re
-from html import escape
 
 from asc_sizing.constants import DEG_PER_RAD
+from asc_sizing.output.escape import html, slug
 from asc_sizing.output.numbers import eng, unit_text
 from asc_sizing.output.wording.sheet import check_state
 from asc_sizing.report.inputs import ReportInputs
@@ -64,7 +65,12 @@ details > summary { cursor: pointer; color: var(--mute); margin: 6pt 0; }
 
 
 def _e(x) -> str:
-    return escape(str(x), quote=True)
+    return html(x)
+
+
+def _id(*parts) -> str:
+    """An element id from its parts, ``[a-z0-9-]`` only (the one slug function)."""
+    return "-".join(slug(p) for p in parts)
 
 
 def _b(x) -> str:
@@ -73,12 +79,6 @@ def _b(x) -> str:
     from asc_sizing.output.html.assumptions import breakable
 
     return breakable(str(x))
-
-
-def slug(text: str) -> str:
-    """An id or file-name part from any text: lower case ``[a-z0-9-]`` only, runs of anything
-    else as one ``-`` (``bench-Front Step #2.csv`` -> ``bench-front-step-2-csv``)."""
-    return re.sub(r"[^a-z0-9]+", "-", str(text).lower()).strip("-") or "x"
 
 
 def _q(x, unit: str = "", digits: int = 4) -> str:
@@ -93,7 +93,7 @@ def _status(word: str | None) -> str:
 
 
 def _field_anchor(field: str) -> str:
-    return "in-" + re.sub(r"[^A-Za-z0-9_.-]", "_", field)
+    return _id("in", field)
 
 
 # angles and the actuator stiffness are shown as the sheet shows them (deg, deg/s, N*m/deg)
@@ -123,7 +123,8 @@ class _Lines:
         if not hits:
             return f"<code>{_e(field)}</code>"
         lines = sorted({i.line for i in hits if i.line is not None})
-        where = f"line {lines[0]}" if len(lines) == 1 else (f"lines {lines[0]}-{lines[-1]}" if lines else "default")
+        span = f"lines {lines[0]:d}-{lines[-1]:d}" if lines else "default"
+        where = f"line {lines[0]:d}" if len(lines) == 1 else span
         flag = " ASSUMED" if any(i.assumed for i in hits) else ""
         return f'<a href="#{_field_anchor(hits[0].field)}"><code>{_e(field)}</code></a> ({where}){_e(flag)}'
 
@@ -195,11 +196,12 @@ def summary_section(r: ReportInputs) -> str:
     s, ch = r.sheet, r.check
     out = ["<section id='summary' class='summary'><h2>Summary</h2>"]
     out.append(
-        f"<div class='verdict {s.verdict}'>Sheet verdict: {s.verdict.upper()}{' (strict)' if s.strict else ''}</div>"
+        f"<div class='verdict {_e(s.verdict)}'>Sheet verdict: {_e(s.verdict.upper())}"
+        f"{' (strict)' if s.strict else ''}</div>"
     )
     if ch is not None:
         out.append(
-            f"<div class='verdict {ch.verdict}'>Bench verdict: {ch.verdict.upper()} "
+            f"<div class='verdict {_e(ch.verdict)}'>Bench verdict: {_e(ch.verdict.upper())} "
             f"({len(ch.bench_files)} file(s))</div>"
         )
     rows = {(row.actuator, row.requirement.id): row for row in (ch.rows if ch is not None else ())}
@@ -216,7 +218,7 @@ def summary_section(r: ReportInputs) -> str:
             design = (
                 "–"
                 if c is None or c.value is None
-                else f"<a href='#check-{a.axle}-{_e(c.id)}' title='{_e(c.id)}'>{_q(c.value, c.unit)}</a>"
+                else f"<a href='#{_id('check', a.axle, c.id)}' title='{_e(c.id)}'>{_q(c.value, c.unit)}</a>"
             )
             measured = "–" if row is None or row.measured is None else _q(row.measured, q.unit)
             if row is not None and row.margin is not None:
@@ -231,7 +233,7 @@ def summary_section(r: ReportInputs) -> str:
                 margin, state = "–", _status(row.status) if row is not None else "–"
             flag = " ⚑" if q.override_reason else ""
             out.append(
-                f"<tr><td><a href='#req-{a.axle}-{_e(q.id)}'>{_e(q.label)}</a>"
+                f"<tr><td><a href='#{_id('req', a.axle, q.id)}'>{_e(q.label)}</a>"
                 f"<span class='small'> {_e(q.condition_text)}</span></td>"
                 f"<td class='num'>{_q(q.computed, q.unit)}</td><td class='num'>{_requirement_text(q)}{_e(flag)}</td>"
                 f"<td class='num'>{design}</td><td class='num'>{measured}</td><td class='num'>{margin}</td>"
@@ -246,10 +248,10 @@ def summary_section(r: ReportInputs) -> str:
     findings = []
     for a in s.actuators:
         for c in a.checks:
-            state = check_state(c, s.strict)
-            if state in ("fail", "warn"):
+            word = check_state(c, s.strict)
+            if word in ("fail", "warn"):
                 findings.append(
-                    f"<li>{_status(state)} <a href='#check-{a.axle}-{_e(c.id)}'><code>{_e(a.axle)}.{_e(c.id)}</code>"
+                    f"<li>{_status(word)} <a href='#{_id('check', a.axle, c.id)}'><code>{_e(a.axle)}.{_e(c.id)}</code>"
                     f"</a>: {_e(c.detail)}</li>"
                 )
     if ch is not None:
@@ -305,7 +307,7 @@ def sheet_section(r: ReportInputs, lines: _Lines) -> str:
             ins = ", ".join(lines.link(f) for f in q.basis.get("inputs", []))
             at = _basis_html(q.basis)
             out.append(
-                f"<tr id='req-{a.axle}-{_e(q.id)}'><td>{_e(q.label)}</td><td>{_e(q.kind)}</td>"
+                f"<tr id='{_id('req', a.axle, q.id)}'><td>{_e(q.label)}</td><td>{_e(q.kind)}</td>"
                 f"<td class='num'>{_q(q.computed, q.unit)}</td><td class='num'>{_requirement_text(q)}</td>"
                 f"<td>{_e(q.condition_text)}</td>"
                 f"<td>{_e(q.source)}{at}<div class='small'>inputs: {ins}</div>{ov}</td></tr>"
@@ -370,7 +372,7 @@ def checks_section(r: ReportInputs) -> str:
             op = {">=": "≥", "<=": "≤", "within": "within"}.get(c.op, c.op)
             judged = _q(c.value, c.unit) + (f" {_e(op)} {_q(c.limit, c.unit)}" if c.limit is not None else "")
             out.append(
-                f"<tr id='check-{a.axle}-{_e(c.id)}'><td>{_e(title)}<div class='small'><code>{_e(c.id)}</code>"
+                f"<tr id='{_id('check', a.axle, c.id)}'><td>{_e(title)}<div class='small'><code>{_e(c.id)}</code>"
                 f"</div></td><td>{_status(check_state(c, r.sheet.strict))}<div class='small'>{_e(c.level)}</div></td>"
                 f"<td class='num'>{judged}</td><td class='num'>{_margin_cell(check_margin(c), c.limit, c.unit)}</td>"
                 f"<td>{('<b>' + _e(c.eq) + '</b>') if c.eq else ''}{_terms_html(c)}"
@@ -390,7 +392,7 @@ def bench_section(r: ReportInputs) -> str:
     ch = r.check
     out = [
         "<section id='bench'><h2>3. Bench verdict</h2>",
-        f"<p>Verdict: <span class='{ch.verdict}'>{ch.verdict.upper()}</span>; files: "
+        f"<p>Verdict: <span class='{_e(ch.verdict)}'>{_e(ch.verdict.upper())}</span>; files: "
         + ", ".join(f"<code>{_b(f)}</code>" for f in ch.bench_files)
         + "</p>",
         "<table><tr><th>Actuator</th><th>Requirement</th><th class='num'>Effective</th><th class='num'>Measured</th>"
@@ -448,7 +450,7 @@ def _fleet_line(r: ReportInputs) -> str:
     u = f.result
     t = r.cfg.targets
     return (
-        f"{_b(f.source)}: {u.trips} trips, {_q(u.distance_used / 1000, '', 4)} km used; normal use "
+        f"{_b(f.source)}: {u.trips:d} trips, {_q(u.distance_used / 1000, '', 4)} km used; normal use "
         f"p{u.params.normal_use_quantile:g} of |a_y| = {_q(u.normal_use_lateral_acceleration, 'm/s^2')} (spec "
         f"{_q(t.normal_use_lateral_acceleration, 'm/s^2')}); design steering rate p{u.params.design_quantile:g} = "
         f"{_q(u.design_steering_rate, 'deg/s')} (spec {_q(t.design_steering_rate * DEG_PER_RAD, 'deg/s')})"
@@ -458,7 +460,7 @@ def _fleet_line(r: ReportInputs) -> str:
 def fleet_section(r: ReportInputs, number: int) -> str:
     if r.fleet is None:
         return ""
-    out = [f"<section id='fleet'><h2>{number}. Fleet statistics</h2><p>{_fleet_line(r)}</p>"]
+    out = [f"<section id='fleet'><h2>{number:d}. Fleet statistics</h2><p>{_fleet_line(r)}</p>"]
     u = r.fleet.result
     if u is not None:
         j = u.jerk_relation
@@ -477,17 +479,20 @@ def fleet_section(r: ReportInputs, number: int) -> str:
         out.append("</table>")
         if math.isfinite(j.slope):
             out.append(
-                f"<p>Jerk relation (Fig. 10, {j.events} steering events): {_q(j.at_design_steering_rate, 'm/s^3')} at "
+                f"<p>Jerk relation (Fig. 10, {j.events:d} steering events): "
+                f"{_q(j.at_design_steering_rate, 'm/s^3')} at "
                 f"{_q(j.design_steering_rate, 'deg/s')}.</p>"
             )
     out.append("</section>")
     return "\n".join(out)
 
 
-def _svg_inline(data: bytes, prefix: str) -> str:
+def _svg_inline(data: bytes, name: str) -> str:
     """A matplotlib SVG for inlining: the XML prologue dropped, the fixed size replaced by the
     viewBox (the figure takes the column's width) and every element id (and every reference to
-    one) prefixed, so that the ids of several figures on one page stay unique."""
+    one) prefixed with the slug of the figure's ``name``, so that the ids of several figures on
+    one page stay unique and no name can put markup into the page."""
+    prefix = slug(name)
     text = data.decode("utf-8")
     text = text[text.index("<svg") :]
     head_end = text.index(">")
@@ -500,12 +505,11 @@ def _svg_inline(data: bytes, prefix: str) -> str:
 
 def figures_section(figs, number: int = 4) -> str:
     """``figs``: :class:`~asc_sizing.output.figures.EncodedFigure` objects holding SVG."""
-    out = [f"<section id='figures'><h2>{number}. Figures</h2>"]
+    out = [f"<section id='figures'><h2>{number:d}. Figures</h2>"]
     for k, item in enumerate(figs, start=1):
-        fid = slug(item.name)
         out.append(
-            f"<figure id='fig-{fid}' data-figure='{_e(item.name)}'>{_svg_inline(item.data, fid)}"
-            f"<figcaption><b>Figure {k} ({_e(item.paper)}).</b> {_e(item.caption)}</figcaption></figure>"
+            f"<figure id='{_id('fig', item.name)}' data-figure='{_e(item.name)}'>{_svg_inline(item.data, item.name)}"
+            f"<figcaption><b>Figure {k:d} ({_e(item.paper)}).</b> {_e(item.caption)}</figcaption></figure>"
         )
     out.append("</section>")
     return "\n".join(out)
@@ -515,7 +519,7 @@ def assumptions_section(r: ReportInputs, number: int) -> str:
     from asc_sizing.output.html.assumptions import model_assumptions
 
     items = "".join(f"<li>{_e(a)}</li>" for a in model_assumptions(r.cfg))
-    return f"<section id='assumptions'><h2>{number}. Model assumptions</h2><ul>{items}</ul></section>"
+    return f"<section id='assumptions'><h2>{number:d}. Model assumptions</h2><ul>{items}</ul></section>"
 
 
 def _section_of(field: str) -> tuple[str, str]:
@@ -542,9 +546,9 @@ def _input_rows(items, kinds) -> list[str]:
             val = _q(*display(i.value, unit, i.field), 4)
         else:
             val = _value_text(i.value)
-        where = "default" if i.line is None else (f"{_e(i.file)}:{i.line}" if i.file else str(i.line))
+        where = "default" if i.line is None else (f"{_e(i.file)}:{i.line:d}" if i.file else f"{i.line:d}")
         out.append(
-            f"<tr id='{_field_anchor(i.field)}' class='{cls}'><td class='field'><code>{_e(leaf)}</code></td>"
+            f"<tr id='{_field_anchor(i.field)}' class='{_e(cls)}'><td class='field'><code>{_e(leaf)}</code></td>"
             f"<td class='num'>{where}</td><td><code>{_e(i.written)}</code></td>"
             f"<td{' class=num' if number else ''}>{val}</td>"
             f"<td class='small'>{_e(i.comment or desc)}</td></tr>"
@@ -585,8 +589,9 @@ def inputs_appendix(r: ReportInputs) -> str:
     where = f"<code>{_b(r.path)}</code>"
     out = [
         "<section id='inputs'><h2>Appendix A. Inputs</h2>",
-        f"<p class='small'>The {len(given)} values {where} sets, with their lines and as written; {n_assumed} of them "
-        "are marked ASSUMED in the spec's comments. Values are shown in SI, angles in degrees and the "
+        f"<p class='small'>The {len(given)} values {where} sets, with their lines and as written; "
+        f"{n_assumed:d} of them are marked ASSUMED in the spec's comments. Values are shown in SI, angles in "
+        "degrees and the "
         f"actuator stiffness in N·m/deg. The {len(defaults)} fields the spec leaves out take their defaults "
         "(below, behind the toggle; the config reference in the README explains each).</p>",
         INPUTS_HEAD,
@@ -634,7 +639,7 @@ def render(r: ReportInputs, figs, command: str, date: str) -> str:
     body = "\n".join(
         (
             header(r, command, date),
-            "<nav>" + " · ".join(f"<a href='#{k}'>{_e(t)}</a>" for k, t in nav) + "</nav>",
+            "<nav>" + " · ".join(f"<a href='#{_e(k)}'>{_e(t)}</a>" for k, t in nav) + "</nav>",
             summary_section(r),
             sheet_section(r, _Lines(r.inputs)),
             checks_section(r),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from asc_sizing.output.escape import markdown
 from asc_sizing.output.wording.tolerance import (
     SOBOL_NOTE,
     headline,
@@ -15,7 +16,7 @@ from asc_sizing.output.wording.tolerance import (
 
 
 def render(r) -> str:
-    out = ["# Tolerance analysis", ""] + [f"- {x}" for x in headline(r)] + [""]
+    out = ["# Tolerance analysis", ""] + [f"- {markdown(x, table=False)}" for x in headline(r)] + [""]
     out += [
         "| Check | P(pass) | 95 % CI | Value P5 / P50 / P95 | Margin P5 / P50 / P95 | Worst case "
         "| Sobol first / total [95 % CI] | Tornado (margin) |",
