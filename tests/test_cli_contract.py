@@ -217,14 +217,19 @@ def test_no_output_over_an_input(run_cli, tmp_path, name, out_name, in_name, thr
 
 
 @pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs here")
-@pytest.mark.parametrize("name, in_name, _", _pairs(InputPath))
-@pytest.mark.parametrize("where", ["named", "in a directory"])
-def test_a_fifo_as_input_is_refused_unread(run_cli, tmp_path, name, in_name, _, where):
+@pytest.mark.parametrize(
+    "name, in_name, where",
+    [
+        pytest.param(*p.values[:2], where, id=f"{p.id}:{where}")
+        for p in _pairs(InputPath)
+        for where in ("named", "in a directory")
+        if where == "named" or param_kind(_param(COMMANDS[p.values[0]], p.values[1])).directories
+    ],
+)
+def test_a_fifo_as_input_is_refused_unread(run_cli, tmp_path, name, in_name, where):
     cmd = COMMANDS[name]
     in_p = _param(cmd, in_name)
     kind = param_kind(in_p)
-    if where == "in a directory" and not kind.directories:
-        pytest.skip("takes no directory")
     default = IN_DIRECTORY[kind.kind] if where == "in a directory" else SAMPLES[kind.kind][0]
     folder = tmp_path / "fifo"
     folder.mkdir()
