@@ -35,6 +35,9 @@ are the only places the branch rule and the factors ``1/eta_p``, ``eta_n`` are w
 plain floats or numpy arrays alike and call nothing but arithmetic and ``np.maximum``, so the
 numpy reference of the transient model, its compiled kernel and the drive's kernel call the
 same functions (numba compiles them into its kernels, see :mod:`asc_sizing.model._kernel`).
+The three that numba compiles (:func:`drives_load`, :func:`branch_torque`, :func:`stuck_band`)
+carry ``# pragma: no mutate``: mutation testing replaces a mutated function by a dispatcher that
+numba cannot compile, which would fail every kernel test (docs/mutation.md).
 
 Stuck band
 ----------
@@ -76,7 +79,7 @@ def drives_load(direction, tau_fn, tau_b):
     ----------
     Paper, Sec. 3.3, Table 5 and Eqs. (30)-(31).
     """
-    return direction * tau_fn + tau_b >= 0.0
+    return direction * tau_fn + tau_b >= 0.0  # pragma: no mutate
 
 
 def branch_slopes(eta_p, eta_n):
@@ -135,7 +138,7 @@ def branch_torque(x, eta_p, eta_n):
     ----------
     Paper, Sec. 3.3, Eq. (28), Table 5 and Eqs. (30)-(31).
     """
-    return np.maximum(x / eta_p, x * eta_n)
+    return np.maximum(x / eta_p, x * eta_n)  # pragma: no mutate
 
 
 def stuck_band(tau_fn, eta_p, eta_n, tau_b):
@@ -167,7 +170,8 @@ def stuck_band(tau_fn, eta_p, eta_n, tau_b):
     ----------
     Paper, Sec. 3.3, Eq. (28), Table 5 and Eqs. (30)-(31).
     """
-    return branch_torque(tau_fn + tau_b, eta_p, eta_n), -branch_torque(tau_b - tau_fn, eta_p, eta_n)
+    push = branch_torque(tau_fn + tau_b, eta_p, eta_n)  # pragma: no mutate
+    return push, -branch_torque(tau_b - tau_fn, eta_p, eta_n)  # pragma: no mutate
 
 
 def torque_loss(tau_w, omega_wc, eta_p, eta_n, tau_b, printed_signs: bool = False):
