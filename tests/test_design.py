@@ -283,6 +283,30 @@ def test_linear_check_gives_the_analytic_pass_probability(kt_normal):
     assert c["worst_case"]["value"] == pytest.approx(nom * 0.91, rel=1e-12)
     tor = c["tornado"][0]
     assert (tor["low"], tor["high"]) == (pytest.approx(nom * 0.91, rel=1e-12), pytest.approx(nom * 1.09, rel=1e-12))
+    # the margin of a ">=" check against a fixed 585 N*m is value - 585, percentile by percentile
+    # (a shift commutes with the percentiles; only rounding of numbers near 600 differs)
+    for key, value in c["percentiles"].items():
+        assert c["margin_percentiles"][key] == pytest.approx(value - 585.0, abs=1e-9)
+    # a check K_t does not enter, 2 k_t_phi gamma^2 = 49 N*m/deg, passes at every corner with its value
+    (k,) = [c for c in r.checks if c["axle"] == "front" and c["id"] == "total_stiffness_consistency"]
+    assert k["worst_case"]["passed"] is True
+    assert k["worst_case"]["value"] == pytest.approx(2 * 14760 * 0.301**2 * math.pi / 180, rel=1e-12)
+
+
+def test_one_sample_is_a_run_with_the_interval_of_one_trial(kt_normal):
+    """samples = 1 is the smallest run: the pass probability is 0 or 1, and its 95 % Clopper-Pearson
+    interval is that of one trial, solved by hand: 1 - (1 - p) = 0.025 after a pass gives
+    [0.025, 1], (1 - p) = 0.025 after a failure [0, 0.975]. Unseeded, the run takes seed 0, the
+    CLI's --seed default."""
+    from asc_sizing.design import tolerance
+
+    spec, _ = kt_normal
+    r = tolerance.run(spec, samples=1)
+    assert (r.samples, r.seed) == (1, 0)
+    (c,) = [c for c in r.checks if c["axle"] == "front" and c["id"] == "torque_at_current_limit"]
+    p = c["pass_probability"]
+    assert p in (0.0, 1.0)
+    assert c["ci95"] == pytest.approx([0.025, 1.0] if p else [0.0, 0.975], abs=1e-12)
 
 
 def test_uniform_tolerance_on_a_linear_check(cfg):

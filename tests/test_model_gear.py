@@ -46,6 +46,13 @@ def test_printed_table5_generates_power_in_two_rows():
         )
 
 
+def test_printed_table5_branch_at_zero_input_torque():
+    """Table 5 takes the forward row when omega_wc*tau_w >= 0, so at tau_w = 0 (the product is 0)
+    the printed loss is +tau_b for either direction and at rest; the efficiency part is 0."""
+    for omega in (-10.0, 0.0, 10.0):
+        assert torque_loss(0.0, omega, ETA_P, ETA_N, 0.3, printed_signs=True) == 0.3
+
+
 def test_table5_efficiencies_forward_and_reverse():
     # forward (motor drives the load): output power / input power = eta_p without tau_b
     tau_w, omega = 2.0, 50.0

@@ -65,6 +65,8 @@ def test_extended_equations_balance_a_free_body_model(tyred):
     K_t phi_u / d are Eqs. (6')-(7'); the torques of Eq. (15') use the suspension deflection."""
     mu, phi_t = 5.0, 1.0 * DEG
     tq = torques_at(tyred.vehicle, mu, phi_t, 0.6)
+    # the record names the point it was evaluated at, as the rigid-tyre path's does
+    assert (float(tq.mu), float(tq.phi), float(tq.beta)) == (mu, phi_t, 0.6)
     M = {"f": float(tq.front.M_a), "r": float(tq.rear.M_a)}
     K_t, rho, Fh = _hand()
     # unknowns (phi, phi_uf, phi_ur); rows: body, front axle, rear axle
