@@ -281,6 +281,32 @@ def _sheet_checks(cfg):
     return {c.id: c for a in sheet.actuators for c in a.checks}, sheet
 
 
+def test_drive_check_relations_by_hand():
+    """The drive's two sheet checks as relations (the sheet test above is in the slow tier).
+    roll_target is "within": |roll - target| <= tolerance, margin tolerance - |roll - target|; a
+    ramp that never reaches the target (NaN) fails. mean_power is "<=": margin limit - power.
+    The values are exact in binary, so the boundary cases are exact too."""
+    from asc_sizing.checks import relations
+
+    rt = relations.roll_target(np.array([0.75, 1.25, 1.5, 0.5, np.nan]), 1.0, 0.25, 5.0, 0.5)
+    assert (rt.id, rt.unit, rt.op) == ("roll_target", "deg", "within")
+    assert rt.passed.tolist() == [True, True, False, False, False]
+    np.testing.assert_array_equal(rt.margin[:4], [0.0, 0.0, -0.25, -0.25])
+    assert [(t.name, t.unit, t.value[0]) for t in rt.terms] == [
+        ("tolerance", "deg", 0.25),
+        ("a_y", "m/s^2", 5.0),
+        ("ramp_rate", "m/s^3", 0.5),
+    ]
+    mp = relations.mean_power(np.array([15.0, 20.0, 21.0]), 20.0, 500.0, 80.0)
+    assert (mp.id, mp.unit, mp.op) == ("mean_power", "W", "<=")
+    assert mp.passed.tolist() == [True, True, False]
+    np.testing.assert_array_equal(mp.margin, [5.0, 0.0, -1.0])
+    assert [(t.name, t.unit, t.value[0]) for t in mp.terms] == [
+        ("distance", "m", 500.0),
+        ("hydraulic_baseline_power", "W", 80.0),
+    ]
+
+
 @pytest.mark.slow  # three sheets with drives and a hint search (about 1.5 s of CPU)
 def test_sheet_has_drive_checks_only_with_a_drive_section(cfg):
     from asc_sizing.schema.drive import RoadMixSpec

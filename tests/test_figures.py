@@ -103,6 +103,7 @@ def test_rear_requirement_beta_gets_a_curve(ref):
 def test_fig10_design_point_by_hand(ref, stamp):
     c = jerk_curve(ref[0])
     assert c.design == pytest.approx((150.0, 1.4))  # Fig. 10: 150 deg/s -> 1.4 g/s
+    assert c.reference == pytest.approx((150.0, 1.4))  # the relation's point, in deg/s and g0/s
     assert np.allclose(c.jerk, 1.4 / 150.0 * c.steering_rate)
     assert (c.steering_rate[0], c.steering_rate[-1]) == (0.0, pytest.approx(1.5 * 150.0, rel=1e-12))  # 1.5 x the rate
     fig = sizing.fig10_jerk(c, stamp)

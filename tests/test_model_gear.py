@@ -86,6 +86,15 @@ def test_thresholds_invert_eq28(tau_f, tau_b):
     assert lo <= tau_f / N + 1e-12 and tau_f / N <= hi + 1e-12
 
 
+def test_turning_threshold_writes_into_out():
+    """tau_w = direction*max(x/eta_p, eta_n*x) with x = direction*tau_f/n + tau_b, by hand for
+    forward turning (x = 1.1, -0.9, 0.3), written into the caller's array when one is given."""
+    buf = np.zeros(3)
+    got = turning_threshold(np.array([1.0, -1.0, 0.2]), 1.0, ETA_P, ETA_N, 0.1, out=buf)
+    assert got is buf
+    np.testing.assert_allclose(buf, [1.1 / ETA_P, -0.9 * ETA_N, 0.3 / ETA_P], rtol=1e-15)
+
+
 def test_band_ratio_is_eq18_without_loss_constant():
     tau_f = np.array([50.0, 500.0, 900.0])
     ratio = backdrive_threshold(tau_f, N, ETA_P, ETA_N, 0.0) / push_threshold(tau_f, N, ETA_P, ETA_N, 0.0)
