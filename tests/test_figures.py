@@ -61,6 +61,8 @@ def test_fig4_target_and_passive_roll_by_hand(ref, stamp):
     fig = sizing.fig04_target_roll(c, stamp)
     assert np.array_equal(_line(fig, "target").get_ydata(), c.phi_target)
     assert np.array_equal(_line(fig, "passive").get_xdata(), c.mu)
+    # the shaded blend region is labelled with the spec's blend (reference.yaml: hold)
+    assert "blend (hold)" in [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     close_figure(fig)
 
 
@@ -76,6 +78,8 @@ def test_fig7_fig8_curves_are_the_sheet_numbers(ref, stamp):
     # Eq. (15) minus Eq. (12): T_a - m_a = gamma*2*k_t*phi (the torsion spring's passive torque)
     phi = roll_curves(cfg, points=c.mu.size).phi_target / DEG
     assert np.allclose(c.T_a - c.m_a, 0.301 * 2 * 14760 * phi[None, :], rtol=1e-9, atol=1e-9)
+    # Eq. (14) minus Eq. (15): m_phi - T_a = gamma*2*k_c*phi (the coil springs' share)
+    assert np.allclose(c.m_phi - c.T_a, 0.301 * 2 * 10440 * phi[None, :], rtol=1e-9, atol=1e-9)
     req = sheet.actuator("front").requirement("torque")
     assert c.requirement == (req.basis["beta"], req.basis["a_y"], req.computed)
     assert c.effective == 585.0
