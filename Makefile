@@ -3,6 +3,7 @@
 # make test-slow : the slow tier alone (pre-commit try-repo, Dask cluster, headless Chromium, long fuzz, git CI scenarios)
 # make test-all  : both tiers in one run
 # make mutate    : mutation testing of the physics and statistics (mutmut; minutes to hours, not part of CI)
+# make mutate-sample : a seeded sample of it, stratified per file, with the estimated kill rate (about an hour)
 # make bench     : the benchmarks and accuracy studies (minutes; not part of the tests)
 PYTHON ?= python3
 VENV   := .venv
@@ -15,7 +16,7 @@ RUNTIME_STAMP := $(VENV)/.runtime
 # package again, seconds of CPU per run.
 PYTEST := PYTHONDONTWRITEBYTECODE= $(BIN)/python -m pytest
 
-.PHONY: run test test-slow test-all mutate mutate-results lint bench clean
+.PHONY: run test test-slow test-all mutate mutate-sample mutate-results lint bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -49,6 +50,12 @@ MUTANTS ?=
 mutate: $(STAMP)
 	PYTHONDONTWRITEBYTECODE= $(BIN)/mutmut run $(MUTANTS)
 	$(BIN)/mutmut results
+
+# A seeded sample of the scope, stratified per file (benchmarks/mutation_sample.py; docs/mutation.md):
+# one worker under nice, then the per-file table and the estimated kill rate of the whole scope.
+mutate-sample: $(STAMP)
+	$(BIN)/python benchmarks/mutation_sample.py run
+	$(BIN)/python benchmarks/mutation_sample.py report
 
 mutate-results: $(STAMP)
 	$(BIN)/mutmut results

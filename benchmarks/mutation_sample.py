@@ -5,15 +5,16 @@ thousand mutants, hours of CPU on two cores. This script draws a repeatable samp
 file (a stratum), runs only those mutants through mutmut, and estimates the kill rate of the
 whole scope from the sample, with its uncertainty. docs/mutation.md records the last run.
 
-    python benchmarks/mutation_sample.py generate      # write the mutants (no tests run)
+    python benchmarks/mutation_sample.py generate      # write the mutants (no tests run; run does it too)
     python benchmarks/mutation_sample.py list          # the sample: one mutant name a line
     python benchmarks/mutation_sample.py run           # nice -n 19 mutmut run --max-children 1 <sample>
     python benchmarks/mutation_sample.py report        # per-file table and the estimate (Markdown)
 
 Options (all subcommands): ``--seed`` (default 18), ``--scale`` (multiplies every stratum's size).
 ``run`` accepts ``--workers`` (mutmut --max-children, default 1) and ``--no-nice``.
-A second ``run`` resumes: mutmut keeps results in mutants/ and reruns only the named mutants
-(all of the sample again; interrupt with Ctrl-C and ``report`` counts what has been run).
+mutmut runs the named mutants fastest first (by the time of the tests that cover each), so a run
+stopped early (Ctrl-C) has left out the mutants whose tests are slowest; ``report`` counts what
+was run and says what was not. A second ``run`` reruns every named mutant.
 """
 
 from __future__ import annotations
@@ -142,7 +143,7 @@ def report(seed: int, scale: float) -> None:
         for name in names:
             status = _status(codes.get(name))
             counts[status] += 1
-            if status in ("survived", "suspicious"):
+            if status in ("survived", "suspicious", "no tests", "timeout"):
                 survivors.append((status, name))
         for c in cols:
             sums[c] += counts[c]
@@ -196,6 +197,8 @@ def main(argv: list[str] | None = None) -> int:
         for names in sample(a.seed, a.scale).values():
             print("\n".join(names))
     elif a.what == "run":
+        if not all((MUTANTS / (path + ".meta")).exists() for path in STRATA):
+            generate()
         names = [n for v in sample(a.seed, a.scale).values() for n in v]
         cmd = [_mutmut(), "run", "--max-children", str(a.workers), *names]
         if not a.no_nice:
