@@ -11,10 +11,11 @@ whole scope from the sample, with its uncertainty. docs/mutation.md records the 
     python benchmarks/mutation_sample.py report        # per-file table and the estimate (Markdown)
 
 Options (all subcommands): ``--seed`` (default 18), ``--scale`` (multiplies every stratum's size).
-``run`` accepts ``--workers`` (mutmut --max-children, default 1) and ``--no-nice``.
+``run`` accepts ``--workers`` (mutmut --max-children, default 1), ``--no-nice`` and ``--again``.
 mutmut runs the named mutants fastest first (by the time of the tests that cover each), so a run
 stopped early (Ctrl-C) has left out the mutants whose tests are slowest; ``report`` counts what
-was run and says what was not. A second ``run`` reruns every named mutant.
+was run and says what was not. A second ``run`` goes on with the mutants that have no verdict
+yet (``--again``: all of them).
 """
 
 from __future__ import annotations
@@ -190,6 +191,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scale", type=float, default=1.0)
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--no-nice", action="store_true")
+    ap.add_argument("--again", action="store_true", help="run: rerun the mutants that have a verdict too")
     a = ap.parse_args(argv)
     if a.what == "generate":
         generate()
@@ -199,7 +201,14 @@ def main(argv: list[str] | None = None) -> int:
     elif a.what == "run":
         if not all((MUTANTS / (path + ".meta")).exists() for path in STRATA):
             generate()
-        names = [n for v in sample(a.seed, a.scale).values() for n in v]
+        names = []
+        for path, drawn in sample(a.seed, a.scale).items():
+            codes = _meta(path)["exit_code_by_key"]
+            # a verdict stands unless --again; a worker that died (no verdict of its own) is rerun
+            names += [n for n in drawn if a.again or _status(codes.get(n)) in ("not run", "suspicious")]
+        if not names:
+            print("every mutant of the sample has a verdict (--again reruns them)")
+            return 0
         cmd = [_mutmut(), "run", "--max-children", str(a.workers), *names]
         if not a.no_nice:
             cmd = ["nice", "-n", "19", *cmd]
