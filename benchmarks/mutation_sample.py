@@ -9,6 +9,7 @@ whole scope from the sample, with its uncertainty. docs/mutation.md records the 
     python benchmarks/mutation_sample.py list          # the sample: one mutant name a line
     python benchmarks/mutation_sample.py run           # nice -n 19 mutmut run --max-children 1 <sample>
     python benchmarks/mutation_sample.py report        # per-file table and the estimate (Markdown)
+    python benchmarks/mutation_sample.py report --also OLD   # ... counting verdicts kept in a copy OLD of mutants/
 
 Options (all subcommands): ``--seed`` (default 18), ``--scale`` (multiplies every stratum's size).
 ``run`` accepts ``--workers`` (mutmut --max-children, default 1), ``--no-nice`` and ``--again``.
@@ -83,11 +84,22 @@ def generate() -> None:
     print(create_mutants(1))
 
 
+EARLIER: list[Path] = []  # report --also: copies of an earlier mutants/ whose verdicts fill gaps
+
+
 def _meta(path: str) -> dict:
     meta = MUTANTS / (path + ".meta")
     if not meta.exists():
         raise SystemExit(f"{meta} is missing: run `{sys.argv[0]} generate` first")
-    return json.loads(meta.read_text(encoding="utf-8"))
+    data = json.loads(meta.read_text(encoding="utf-8"))
+    codes = data["exit_code_by_key"]
+    for root in EARLIER:
+        old = root / (path + ".meta")
+        if old.exists():
+            for name, code in json.loads(old.read_text(encoding="utf-8"))["exit_code_by_key"].items():
+                if name in codes and codes[name] is None and code is not None:
+                    codes[name] = code
+    return data
 
 
 def population() -> dict[str, list[str]]:
@@ -122,7 +134,8 @@ def report(seed: int, scale: float) -> None:
     """Per-file counts of the sample and a stratified estimate of the whole scope's kill rate.
 
     Estimate: p = sum_h W_h p_h over the files h (W_h = N_h / N, p_h the killed share of the
-    mutants of h that were run; a timeout counts as killed, as mutmut's score does), variance
+    mutants of h that have a verdict; a timeout counts as killed, as mutmut's score does, a
+    mutant no test reaches as not killed), variance
     sum_h W_h^2 p_h (1 - p_h) / (n_h - 1) (1 - n_h / N_h) (sampling without replacement).
     A file with p_h of 0 or 1 contributes no variance by that formula, so its term uses the
     Agresti-Coull-adjusted share (k + 2) / (n + 4) instead, which keeps a small file honest.
@@ -153,7 +166,8 @@ def report(seed: int, scale: float) -> None:
             + " | ".join(str(counts[c]) for c in cols)
             + " |"
         )
-        run = counts["killed"] + counts["timeout"] + counts["survived"] + counts["suspicious"]
+        # a mutant no test reaches counts as not killed; one whose worker died (suspicious) too
+        run = sum(counts[c] for c in ("killed", "timeout", "survived", "suspicious", "no tests"))
         if run:
             w = len(pop[path]) / total_n
             k = counts["killed"] + counts["timeout"]
@@ -192,7 +206,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--no-nice", action="store_true")
     ap.add_argument("--again", action="store_true", help="run: rerun the mutants that have a verdict too")
+    ap.add_argument(
+        "--also",
+        action="append",
+        default=[],
+        type=Path,
+        help="report: a copy of an earlier mutants/ directory; its verdicts count where mutants/ has none",
+    )
     a = ap.parse_args(argv)
+    EARLIER.extend(a.also)
     if a.what == "generate":
         generate()
     elif a.what == "list":

@@ -84,3 +84,24 @@ def test_the_simulate_tables_keep_the_units_of_their_headers(run_cli):
     res = run_cli(["simulate", "step", "--duration", "0.2"])
     assert res.exit_code == 0, res.output
     assert "stall time [s]" in res.stdout and "max rate [N*m/s]" in res.stdout
+
+
+def test_every_unit_on_the_reference_sheet_is_one_the_spec_reader_reads(reference_sheet):
+    """A sheet's units are read by engineers and by consumers of the JSON: the unit of each check
+    and of each of its terms is "-" (dimensionless) or a unit expression the spec reader accepts
+    (a slip such as "N*M" or "n*m/rad" is not one)."""
+    from asc_sizing.units import UnitError, parse_unit
+
+    sheet = reference_sheet[3]
+    bad, seen = [], set()
+    for a in sheet.actuators:
+        for c in a.checks:
+            for where, unit in ((c.id, c.unit), *((f"{c.id}.{t.name}", t.unit) for t in c.terms)):
+                seen.add(unit)
+                if unit != "-":
+                    try:
+                        parse_unit(unit)
+                    except UnitError:
+                        bad.append((a.axle, where, unit))
+    assert bad == []
+    assert {"N*m", "N*m/rad", "N*m/deg", "Hz", "A", "m/s^2"} <= seen
