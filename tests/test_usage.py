@@ -177,6 +177,8 @@ def test_jerk_relation_exact_line():
     assert j.events >= 18
     assert j.slope == pytest.approx(c * RAD_PER_DEG, rel=1e-9)  # per deg/s
     assert j.intercept == pytest.approx(0.0, abs=1e-9)
+    # the events' points are (deg/s, m/s^3, km/h): the trip runs at 60 km/h throughout
+    np.testing.assert_allclose(j.points[:, 2], 60.0, rtol=1e-12)
 
 
 # ---------------------------------------------------------------- synthetic fleet
@@ -210,6 +212,27 @@ def _key_stats(res):
         res.jerk_relation.at_design_steering_rate,
         res.distance,
     )
+
+
+def test_jerk_fit_errors_from_the_event_points_by_hand(merged):
+    """The Fig. 10 line's errors from the textbook OLS formulas on the events' own points,
+    written out here (centred sums, where the fit uses running sums): s^2 = SSR/(n - 2),
+    se(slope) = s/sqrt(Sxx), se of the line at the design rate x0 = s*sqrt(1/n + (x0 - xbar)^2/Sxx).
+    The two ways of summing agree to about 1e-9 here; rel=1e-6 leaves room for that only."""
+    j = merged.jerk_relation
+    x, y = j.points[:, 0] * RAD_PER_DEG, j.points[:, 1]  # rad/s, m/s^3
+    n = x.size
+    assert n == j.events and n >= 10
+    xbar = x.mean()
+    Sxx = float(((x - xbar) ** 2).sum())
+    slope = float(((x - xbar) * (y - y.mean())).sum()) / Sxx
+    icpt = y.mean() - slope * xbar
+    s2 = float(((y - icpt - slope * x) ** 2).sum()) / (n - 2)
+    x0 = j.design_steering_rate * RAD_PER_DEG
+    assert j.slope == pytest.approx(slope * RAD_PER_DEG, rel=1e-6)
+    assert j.residual_sd == pytest.approx(math.sqrt(s2), rel=1e-6)
+    assert j.slope_se == pytest.approx(math.sqrt(s2 / Sxx) * RAD_PER_DEG, rel=1e-6)
+    assert j.at_design_se == pytest.approx(math.sqrt(s2 * (1.0 / n + (x0 - xbar) ** 2 / Sxx)), rel=1e-6)
 
 
 def test_merge_invariance(fleet, merged):
