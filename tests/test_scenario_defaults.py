@@ -35,6 +35,16 @@ def test_values_the_spec_sets_are_kept(write_config):
     assert scenario_torques(cfg, "rear") == (300.0, 130.0)
 
 
+def test_a_value_the_spec_sets_is_kept_when_the_other_is_scaled(write_config):
+    """hold_torque set to 300 N*m, sine_amplitude left out: the hold stays 300 N*m and the sine
+    is the default scaled by the rear's requirement, 130*T_r/585 (56.87 N*m)."""
+    edits = {r"^  hold_torque: .*\n": "  hold_torque: 300 N*m\n", r"^  sine_amplitude: .*\n": ""}
+    cfg, _, _ = load_config(write_config(edits, regex=True).path)
+    hold, sine = scenario_torques(cfg, "rear")
+    assert hold == 300.0
+    assert sine == pytest.approx(130.0 * _rear_requirement(cfg) / 585.0, rel=1e-12)
+
+
 def test_sheet_and_simulate_use_the_scaled_defaults(run_cli, write_config):
     spec = write_config(DROP, regex=True)
     res = run_cli(["size", spec.path, "--no-cache", "-f", "json"])
