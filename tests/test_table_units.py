@@ -105,3 +105,30 @@ def test_every_unit_on_the_reference_sheet_is_one_the_spec_reader_reads(referenc
                         bad.append((a.axle, where, unit))
     assert bad == []
     assert {"N*m", "N*m/rad", "N*m/deg", "Hz", "A", "m/s^2"} <= seen
+
+
+# The names of each check's terms on the reference sheet: what a consumer of the JSON keys on (the
+# contract gives their structure, not their names). A regression golden, written in the paper's
+# symbols; a renamed term is a change of the contract and belongs in the changelog, not by accident.
+TERM_NAMES = {
+    "holding_torque": ("m_a", "T_a", "magnification", "a_y", "beta"),
+    "torque_at_current_limit": ("n", "eta_p", "K_t", "I_max", "tau_b"),
+    "holding_magnification": ("eta_p", "eta_n"),
+    "current_reduction_ratio": ("eta_p", "eta_n", "I_hold", "I_max"),
+    "total_stiffness_consistency": ("tolerance",),
+    "roll_stiffness_split": ("k_c_phi", "k_t_phi", "K_phi"),
+    "torque_rate_model": ("V_test",),
+    "torque_model": ("V", "at_current_limit", "torque_static"),
+    "response_45deg": ("amplitude", "bandwidth"),
+    "holding_current_ratio": ("hold_torque", "I_without", "I_with", "slip_ratio", "eq18_ratio"),
+    "motor_fit": ("tau_m", "t_wall", "N_s", "P", "candidates", "P_spec", "D_core", "D_housing"),
+}
+
+
+def test_the_reference_sheet_names_its_terms_as_the_contract_does(reference_sheet):
+    sheet = reference_sheet[3]
+    names = {(a.axle, c.id): tuple(t.name for t in c.terms) for a in sheet.actuators for c in a.checks}
+    for (axle, cid), got in names.items():
+        if cid in TERM_NAMES:
+            assert got == TERM_NAMES[cid], (axle, cid)
+    assert {cid for _, cid in names} >= set(TERM_NAMES)
