@@ -67,3 +67,15 @@ def test_rear_actuator_of_the_reference_config(cfg):
     bound = p.k_out * p.V_test / (p.n * p.K_e)
     assert 0.95 * bound < res.torque_rate[1] < bound
     assert math.isfinite(res.phase_45deg_frequency[1])
+
+
+def test_requirement_boundaries_are_inclusive():
+    """A requirement met exactly passes: ">=" and "within" include the boundary. The numbers are
+    exact in binary: n*(eta_p*K_t*I_max - tau_b) = 100*(0.5*0.25*8 - 0) = 100 N*m against 100 N*m,
+    and a derived stiffness equal to the specified one with no tolerance at all."""
+    at_limit = relations.torque_at_current_limit(100.0, 100.0, 0.5, 0.25, 8.0, 0.0)
+    assert at_limit.value[0] == 100.0 and bool(at_limit.passed[0])
+    assert not relations.torque_at_current_limit(100.0, 100.0, 0.5, 0.25, 8.0, 0.001).passed[0]
+    same = relations.total_stiffness_consistency(0.8, 0.8, 0.0)
+    assert bool(same.passed[0])
+    assert not relations.total_stiffness_consistency(0.8, 0.81, 0.0).passed[0]
