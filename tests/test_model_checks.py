@@ -35,6 +35,10 @@ def test_checks_ids_levels_and_verdicts(cfg):
     rate, torque = checks["torque_rate_model"], checks["torque_model"]
     assert not relations.torque_rate_model(rate.value, 1600.0, 17.0).passed[0]
     assert not relations.torque_model(torque.value, 950.0, 17.5, True, 876.0).passed[0]
+    # whether the model ended at the current limit is a term of the row, 1 or 0
+    for limited in (True, False):
+        flag = relations.torque_model(torque.value, 950.0, 17.5, limited, 876.0).term("at_current_limit")
+        assert flag.tolist() == [float(limited)]
     assert relations.torque_rate_model(rate.value, rate.value, 17.0).passed[0]  # equal passes (>=)
 
 
