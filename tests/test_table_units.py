@@ -88,8 +88,8 @@ def test_the_simulate_tables_keep_the_units_of_their_headers(run_cli):
 
 def test_every_unit_on_the_reference_sheet_is_one_the_spec_reader_reads(reference_sheet):
     """A sheet's units are read by engineers and by consumers of the JSON: the unit of each check
-    and of each of its terms is "-" (dimensionless) or a unit expression the spec reader accepts
-    (a slip such as "N*M" or "n*m/rad" is not one)."""
+    and of each of its terms, on the sheet and in the batched checks of the design space, is "-"
+    (dimensionless) or a unit expression the spec reader accepts ("N*M", "n*m/rad" are not)."""
     from asc_sizing.units import UnitError, parse_unit
 
     sheet = reference_sheet[3]
@@ -103,6 +103,16 @@ def test_every_unit_on_the_reference_sheet_is_one_the_spec_reader_reads(referenc
                         parse_unit(unit)
                     except UnitError:
                         bad.append((a.axle, where, unit))
+    # the batched checks behind the design space carry their own terms (the sheet rebuilds some)
+    from asc_sizing.checks.batch import evaluate
+
+    for c in evaluate(reference_sheet[0]).checks:
+        for where, unit in ((c.id, c.unit), *((f"{c.id}.{t.name}", t.unit) for t in c.terms)):
+            if unit != "-":
+                try:
+                    parse_unit(unit)
+                except UnitError:
+                    bad.append((c.axle, where, unit))
     assert bad == []
     assert {"N*m", "N*m/rad", "N*m/deg", "Hz", "A", "m/s^2"} <= seen
 
