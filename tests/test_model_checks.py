@@ -83,3 +83,18 @@ def test_requirement_boundaries_are_inclusive():
     same = relations.total_stiffness_consistency(0.8, 0.8, 0.0)
     assert bool(same.passed[0])
     assert not relations.total_stiffness_consistency(0.8, 0.81, 0.0).passed[0]
+
+
+def test_peak_search_grids_cover_the_ranges_without_repeats(cfg):
+    """The peak-torque search runs over 0-5.5 m/s^2 in steps of 0.01 m/s^2 with the target point
+    5 m/s^2 in it, and over beta 0.5-0.7 (21 points, the table's 0.52, 0.6, 0.7 in it): ascending,
+    each value once, no gap wider than the step."""
+    from asc_sizing.checks.chain import search_grids
+
+    mu, beta = search_grids(cfg)
+    for grid, lo, hi, step, points in ((mu, 0.0, 5.5, 0.01, (5.0,)), (beta, 0.5, 0.7, 0.01, (0.52, 0.6, 0.7))):
+        assert (grid[0], grid[-1]) == (lo, pytest.approx(hi, abs=1e-12))
+        assert np.all(np.diff(grid) > 0)
+        assert np.diff(grid).max() <= step * (1 + 1e-9)
+        assert all(p in grid for p in points)
+        assert grid.size >= round((hi - lo) / step) + 1
