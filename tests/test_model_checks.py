@@ -35,6 +35,10 @@ def test_checks_ids_levels_and_verdicts(cfg):
     rate, torque = checks["torque_rate_model"], checks["torque_model"]
     assert not relations.torque_rate_model(rate.value, 1600.0, 17.0).passed[0]
     assert not relations.torque_model(torque.value, 950.0, 17.5, True, 876.0).passed[0]
+    # whether the model ended at the current limit is a term of the row, 1 or 0
+    for limited in (True, False):
+        flag = relations.torque_model(torque.value, 950.0, 17.5, limited, 876.0).term("at_current_limit")
+        assert flag.tolist() == [float(limited)]
     assert relations.torque_rate_model(rate.value, rate.value, 17.0).passed[0]  # equal passes (>=)
 
 
@@ -67,3 +71,30 @@ def test_rear_actuator_of_the_reference_config(cfg):
     bound = p.k_out * p.V_test / (p.n * p.K_e)
     assert 0.95 * bound < res.torque_rate[1] < bound
     assert math.isfinite(res.phase_45deg_frequency[1])
+
+
+def test_requirement_boundaries_are_inclusive():
+    """A requirement met exactly passes: ">=" and "within" include the boundary. The numbers are
+    exact in binary: n*(eta_p*K_t*I_max - tau_b) = 100*(0.5*0.25*8 - 0) = 100 N*m against 100 N*m,
+    and a derived stiffness equal to the specified one with no tolerance at all."""
+    at_limit = relations.torque_at_current_limit(100.0, 100.0, 0.5, 0.25, 8.0, 0.0)
+    assert at_limit.value[0] == 100.0 and bool(at_limit.passed[0])
+    assert not relations.torque_at_current_limit(100.0, 100.0, 0.5, 0.25, 8.0, 0.001).passed[0]
+    same = relations.total_stiffness_consistency(0.8, 0.8, 0.0)
+    assert bool(same.passed[0])
+    assert not relations.total_stiffness_consistency(0.8, 0.81, 0.0).passed[0]
+
+
+def test_peak_search_grids_cover_the_ranges_without_repeats(cfg):
+    """The peak-torque search runs over 0-5.5 m/s^2 in steps of 0.01 m/s^2 with the target point
+    5 m/s^2 in it, and over beta 0.5-0.7 (21 points, the table's 0.52, 0.6, 0.7 in it): ascending,
+    each value once, no gap wider than the step."""
+    from asc_sizing.checks.chain import search_grids
+
+    mu, beta = search_grids(cfg)
+    for grid, lo, hi, step, points in ((mu, 0.0, 5.5, 0.01, (5.0,)), (beta, 0.5, 0.7, 0.01, (0.52, 0.6, 0.7))):
+        assert (grid[0], grid[-1]) == (lo, pytest.approx(hi, abs=1e-12))
+        assert np.all(np.diff(grid) > 0)
+        assert np.diff(grid).max() <= step * (1 + 1e-9)
+        assert all(p in grid for p in points)
+        assert grid.size >= round((hi - lo) / step) + 1

@@ -46,6 +46,13 @@ def test_printed_table5_generates_power_in_two_rows():
         )
 
 
+def test_printed_table5_branch_at_zero_input_torque():
+    """Table 5 takes the forward row when omega_wc*tau_w >= 0, so at tau_w = 0 (the product is 0)
+    the printed loss is +tau_b for either direction and at rest; the efficiency part is 0."""
+    for omega in (-10.0, 0.0, 10.0):
+        assert torque_loss(0.0, omega, ETA_P, ETA_N, 0.3, printed_signs=True) == 0.3
+
+
 def test_table5_efficiencies_forward_and_reverse():
     # forward (motor drives the load): output power / input power = eta_p without tau_b
     tau_w, omega = 2.0, 50.0
@@ -77,6 +84,15 @@ def test_thresholds_invert_eq28(tau_f, tau_b):
     lo = backdrive_threshold(tau_f, N, ETA_P, ETA_N, tau_b)
     hi = push_threshold(tau_f, N, ETA_P, ETA_N, tau_b)
     assert lo <= tau_f / N + 1e-12 and tau_f / N <= hi + 1e-12
+
+
+def test_turning_threshold_writes_into_out():
+    """tau_w = direction*max(x/eta_p, eta_n*x) with x = direction*tau_f/n + tau_b, by hand for
+    forward turning (x = 1.1, -0.9, 0.3), written into the caller's array when one is given."""
+    buf = np.zeros(3)
+    got = turning_threshold(np.array([1.0, -1.0, 0.2]), 1.0, ETA_P, ETA_N, 0.1, out=buf)
+    assert got is buf
+    np.testing.assert_allclose(buf, [1.1 / ETA_P, -0.9 * ETA_N, 0.3 / ETA_P], rtol=1e-15)
 
 
 def test_band_ratio_is_eq18_without_loss_constant():
