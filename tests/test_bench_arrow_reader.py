@@ -63,16 +63,23 @@ def test_what_the_arrow_path_reads_loadtxt_reads_the_same(case):
     assert np.array_equal(got, want) and np.array_equal(np.signbit(got), np.signbit(want))
 
 
+@pytest.fixture(autouse=True)
+def _small_threshold(monkeypatch):
+    """The arrow path from 256 kB on, so that a trace above its threshold stays cheap to read
+    (the path is the same above any threshold)."""
+    monkeypatch.setattr(_csv, "ARROW_MIN_BYTES", 1 << 18)
+
+
 def _long_trace(tmp_path, bad: str | None = None):
-    """A voltage-step trace of about 6 MB (above the arrow path's threshold)."""
-    rows = 150_000
+    """A voltage-step trace of about 400 kB (above the arrow path's threshold)."""
+    rows = 10_000
     t = np.arange(rows) * 1e-4
     T = 900.0 * (1.0 - np.exp(-t / 0.5)) * (1.0 - np.exp(-t / 0.004))
     buf = io.StringIO()
     np.savetxt(buf, np.column_stack([t, np.where(t > 0, 17.0, 0.0), T, T / 49.0]), fmt="%.9g", delimiter=",")
     lines = buf.getvalue().split("\n")
     if bad is not None:
-        lines[100_000] = lines[100_000].rsplit(",", 1)[0] + "," + bad
+        lines[8_000] = lines[8_000].rsplit(",", 1)[0] + "," + bad
     p = tmp_path / "step.csv"
     p.write_text("# test: voltage_step\ntime [s],voltage [V],torque [N*m],angle [deg]\n" + "\n".join(lines))
     assert p.stat().st_size > _csv.ARROW_MIN_BYTES
@@ -81,7 +88,11 @@ def _long_trace(tmp_path, bad: str | None = None):
 
 def test_a_long_record_reads_the_same_with_and_without_pyarrow(tmp_path, monkeypatch):
     p = _long_trace(tmp_path)
+    read = []
+    arrow_numbers = _csv.arrow_numbers
+    monkeypatch.setattr(_csv, "arrow_numbers", lambda *a: read.append(arrow_numbers(*a)) or read[-1])
     with_arrow = read_trace(p).channels
+    assert read and read[0] is not None  # the block went through the arrow path
     monkeypatch.setattr(_csv, "_arrow_installed", False)
     without = read_trace(p).channels
     assert with_arrow.keys() == without.keys()
@@ -99,4 +110,4 @@ def test_a_bad_cell_of_a_long_record_is_named_as_without_pyarrow(tmp_path, monke
             read_trace(p)
         messages.append(str(err.value))
     assert messages[0] == messages[1]
-    assert ":100003:" in messages[0]  # two header lines above the rows
+    assert ":8003:" in messages[0]  # two header lines above the rows
