@@ -238,7 +238,7 @@ def test_cold_efficiency_margin_is_the_hand_calculation(cfg):
 def test_temperature_study_above_the_reference_needs_no_cold_efficiencies(write_config, run_cli):
     spec = write_config({"actuators:\n": "operating_temperature: [20, 85]\nactuators:\n"})
     res = run_cli(["size", spec.path, "--format", "json"])
-    assert res.exit_code in (0, 1), res.output
+    assert res.exit_code == 0, res.output  # the reference passes between 20 and 85 degC
     ids = {c["id"] for a in json.loads(res.stdout)["actuators"] for c in a["checks"]}
     assert "torque_at_current_limit_temperature" in ids
 

@@ -160,7 +160,7 @@ def test_bad_tyre_values_are_input_errors(write_config, run_cli):
     # a plausible but unusual value is a warning on the sheet
     spec = write_config({tr: f"{tr}\n    tyre_vertical_stiffness: 2000 kN/m"})
     r = run_cli(["size", spec.path, "--format", "json"])
-    assert r.exit_code in (0, 1), r.output
+    assert r.exit_code == 0, r.output  # a warning only: the verdict stays PASS
     ids = [c["id"] for c in json.loads(r.stdout)["actuators"][0]["checks"]]
     assert "plausible_tyre_vertical_stiffness" in ids
 
