@@ -142,6 +142,7 @@ def test_distance_weighting_and_minimum_speed(tmp_path):
     lat = res.lateral_acceleration
     assert lat.mean == pytest.approx((1.01 * 100 + 3.01 * 200) / 300, rel=1e-12)
     assert lat.sd == pytest.approx(math.sqrt(100 * 200) / 300 * 2.0, rel=1e-9)
+    assert lat.rms == pytest.approx(math.sqrt((1.01**2 * 100 + 3.01**2 * 200) / 300), rel=1e-12)
     # p50 lies in bin [3.00, 3.05) holding 2/3 of the distance: 3.00 + (0.5 - 1/3) / (2/3) * 0.05
     assert lat.quantiles["p50"] == pytest.approx(3.0125, abs=1e-12)
     share = np.array(lat.distance_share)
