@@ -75,11 +75,6 @@ def protect(path, name: str | None = None) -> None:
         _run.inputs.setdefault((st.st_dev, st.st_ino), str(path if name is None else name))
 
 
-def protected() -> tuple[str, ...]:
-    """The inputs recorded in this run, as named when recorded."""
-    return tuple(_run.inputs.values())
-
-
 def _input_at(target: str) -> str | None:
     st = _stat(target)
     return None if st is None else _run.inputs.get((st.st_dev, st.st_ino))

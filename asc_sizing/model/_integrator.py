@@ -139,7 +139,7 @@ class _Branch:
         self.g = np.broadcast_to(np.asarray(g, dtype=float), (nb,))
         self._p, self._dt, self._kappa = p, dt, kappa
         X, s, sigma = _zoh.branch_inputs(p.R_total, p.L, p.K_t, p.K_e, p.J, p.D, self.g, kappa, dt)
-        coef = _zoh.unbalance((exponentials or _zoh.exponentials)(X, s), sigma)
+        coef = _zoh.branch_coefficients(X, s, sigma, exponentials)
         # loop coefficients, contiguous per row: end (i, omega, q) from (i, omega, q), u and c
         self.C = np.ascontiguousarray(coef[0:9].reshape(3, 3, nb))
         self.Gu = np.ascontiguousarray(coef[9:12])

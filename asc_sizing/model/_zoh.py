@@ -302,7 +302,7 @@ def branch_inputs(R, L, K_t, K_e, J, D, g, kappa, h):
     return out, s, sigma
 
 
-def branch_coefficients(X: np.ndarray, s: np.ndarray, sigma: np.ndarray) -> np.ndarray:
+def branch_coefficients(X: np.ndarray, s: np.ndarray, sigma: np.ndarray, exp=None) -> np.ndarray:
     """Step coefficients from :func:`branch_inputs`: every scenario at once on arrays, or one at a
     time in floats for a small batch (:data:`ROWS_ONE_BY_ONE`); the same operations either way.
 
@@ -312,6 +312,9 @@ def branch_coefficients(X: np.ndarray, s: np.ndarray, sigma: np.ndarray) -> np.n
     s : ndarray of int, shape (B,)
     sigma : ndarray, shape (B,)
         As :func:`branch_inputs` returns them.
+    exp : callable, optional
+        ``exp(X, s)``, the exponentials of the batch (default :func:`exponentials`; the compiled
+        kernel's gives the same bits).
 
     Returns
     -------
@@ -319,7 +322,7 @@ def branch_coefficients(X: np.ndarray, s: np.ndarray, sigma: np.ndarray) -> np.n
         Rows 0-8 ``C`` (end ``(i, omega, q)`` from the start, row-major), rows 9-11 ``Gu`` (per
         volt of ``u``), rows 12-14 ``Gc`` (per N*m of ``c = s*tau_b``).
     """
-    return unbalance(exponentials(X, s), sigma)
+    return unbalance((exp or exponentials)(X, s), sigma)
 
 
 def exponentials(X: np.ndarray, s: np.ndarray) -> np.ndarray:
