@@ -28,6 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import _measure as measure
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -38,19 +39,8 @@ BARE = [PY, "-c", "import numpy, pydantic, typer, rich, yaml"]
 
 def run(cmd) -> tuple[float, float, float]:
     """Wall time [s], CPU time (user + system) [s] and peak RSS [MiB] of one child process."""
-    t = time.perf_counter()
-    pid = os.fork()
-    if pid == 0:
-        fd = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(fd, 1)
-        os.dup2(fd, 2)
-        os.execv(cmd[0], cmd)
-    _, status, usage = os.wait4(pid, 0)
-    wall = time.perf_counter() - t
-    code = os.waitstatus_to_exitcode(status)
-    if code not in (0, 1):
-        raise SystemExit(f"{cmd} exited {code}")
-    return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0
+    r = measure.run(cmd)
+    return r.wall, r.cpu, r.rss_mib
 
 
 def write_trace(path: Path, rows: int, seed: int = 0) -> None:

@@ -27,11 +27,11 @@ import argparse
 import compileall
 import os
 import random
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
+import _measure as measure
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -42,9 +42,8 @@ HOSTILE = [float("nan"), float("inf"), -1.0, 0.0, 1e308, "12 parsecs", "1e999 N*
 
 def cpu(args: list[str]) -> tuple[float, int]:
     """CPU time (user + system) [s] and exit code of one run of ``args``."""
-    proc = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _, status, usage = os.wait4(proc.pid, 0)
-    return usage.ru_utime + usage.ru_stime, os.waitstatus_to_exitcode(status)
+    r = measure.run(args, cwd=ROOT, codes=None)
+    return r.cpu, r.code
 
 
 def alias_bomb(levels: int = 9, width: int = 9) -> str:

@@ -56,6 +56,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
+
+import _measure as measure  # noqa: E402 (benchmarks/ is on the path)
+
 PY = sys.executable
 ASC = str(Path(PY).with_name("asc"))
 BARE = [PY, "-c", "import numpy, pydantic, typer, rich, yaml"]
@@ -69,20 +72,8 @@ def load() -> str:
 
 def child(cmd, env=None) -> tuple[float, float]:
     """CPU time (user + system) and wall time of one child process [s]."""
-    t = time.perf_counter()
-    pid = os.fork()
-    if pid == 0:
-        fd = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(fd, 1)
-        os.dup2(fd, 2)
-        if env is not None:
-            os.execve(cmd[0], cmd, env)
-        os.execv(cmd[0], cmd)
-    _, status, usage = os.wait4(pid, 0)
-    code = os.waitstatus_to_exitcode(status)
-    if code not in (0, 1):
-        raise SystemExit(f"{cmd} exited {code}")
-    return usage.ru_utime + usage.ru_stime, time.perf_counter() - t
+    r = measure.run(cmd, env)
+    return r.cpu, r.wall
 
 
 def paired(cmd, base, runs: int, env=None) -> tuple[float, float, float]:
@@ -385,14 +376,8 @@ NO_NUMBA = "import sys; sys.modules['numba'] = None; sys.argv[0] = 'asc'; from a
 
 def _child_stderr(cmd, env=None) -> tuple[float, float, str]:
     """CPU time, wall time and standard error of one child process."""
-    with tempfile.TemporaryFile(mode="w+") as err:
-        t = time.perf_counter()
-        p = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=err)
-        _, status, usage = os.wait4(p.pid, 0)
-        p.returncode = os.waitstatus_to_exitcode(status)
-        wall = time.perf_counter() - t
-        err.seek(0)
-        return usage.ru_utime + usage.ru_stime, wall, err.read()
+    r = measure.run(cmd, env, stderr=True, codes=None)
+    return r.cpu, r.wall, r.stderr
 
 
 def drive_hour_python(runs: int) -> None:

@@ -14,12 +14,12 @@ from __future__ import annotations
 
 import argparse
 import compileall
-import os
 import statistics
 import subprocess
 import sys
-import time
 from pathlib import Path
+
+import _measure as measure
 
 ROOT = Path(__file__).resolve().parents[1]
 PY = sys.executable
@@ -28,12 +28,8 @@ TARGET = 1.6
 
 def cpu_and_wall(args: list[str]) -> tuple[float, float]:
     """CPU (user + system) and wall time [s] of one run of ``args``."""
-    t = time.perf_counter()
-    proc = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    _, _, usage = os.wait4(proc.pid, 0)
-    wall = time.perf_counter() - t
-    proc.returncode = 0
-    return usage.ru_utime + usage.ru_stime, wall
+    r = measure.run(args, cwd=ROOT, codes=None)
+    return r.cpu, r.wall
 
 
 def main() -> None:
